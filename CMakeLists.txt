@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.16)
+project(davil LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# Debian's mujocoConfig.cmake points at /usr/include/libqhull_r, which no package we need
+# installs, so the imported target is unusable: find the library and header directly.
+find_library(MUJOCO_LIBRARY mujoco REQUIRED)
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+add_library(davil_mujoco INTERFACE)
+target_include_directories(davil_mujoco INTERFACE ${MUJOCO_INCLUDE_DIR})
+target_link_libraries(davil_mujoco INTERFACE ${MUJOCO_LIBRARY})
+find_package(orocos_kdl REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(NLopt REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(Java COMPONENTS Development REQUIRED)
+find_program(LCM_GEN lcm-gen REQUIRED)
+find_library(LCM_LIBRARY lcm REQUIRED)
+
+# Model files are read at run time from here unless DAVIL_MODELS_DIR says otherwise.
+set(DAVIL_MODELS_DIR "${CMAKE_SOURCE_DIR}/models")
+
+enable_testing()
+
+add_subdirectory(lcmtypes)
+add_subdirectory(sim_server)
+add_subdirectory(trajectory)
+add_subdirectory(controller)
+add_subdirectory(tests)
+add_subdirectory(bench)

@@ -1,0 +1,11 @@
+# Controller-side robot model (KDL from the URDF) and the controller process.
+add_library(davil_controller STATIC robot_model.cc dual_arm_model.cc)
+target_include_directories(davil_controller PUBLIC ${CMAKE_SOURCE_DIR} ${orocos_kdl_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
+target_compile_definitions(davil_controller PRIVATE DAVIL_MODELS_DIR="${DAVIL_MODELS_DIR}")
+target_link_libraries(davil_controller PUBLIC Eigen3::Eigen ${orocos_kdl_LIBRARIES} ${urdfdom_LIBRARIES})
+
+add_library(davil_controller_node STATIC controller_node.cc)
+target_link_libraries(davil_controller_node PUBLIC davil_controller davil_node)
+
+add_executable(controller main.cc)
+target_link_libraries(controller PRIVATE davil_controller_node)

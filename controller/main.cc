@@ -1,0 +1,35 @@
+// controller: joint torque commands for both arms from ARM_STATE, over LCM.
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+
+#include "controller/controller_node.h"
+#include "node/flags.h"
+
+namespace {
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop = true; }
+}  // namespace
+
+int main(int argc, char** argv) {
+  davil::Flags flags("controller", "Answers every ARM_STATE with a TORQUE_CMD; reports HEALTH.");
+  davil::ControllerNodeOptions o;
+  flags.add("lcm-url", o.lcm_url, "LCM bus (keep ttl=0: traffic stays on this host)");
+  flags.add("mode", o.mode, "control law: hold (gravity compensation at the current posture)");
+  flags.add("duration", "0", "stop after this many simulated seconds (0: until SIGINT/SIGTERM)");
+  flags.add("state-timeout-ms", "0", "exit with an error when no ARM_STATE arrives for this long (0: wait)");
+  int code = 0;
+  if (!flags.parse(argc, argv, &code)) return code;
+  try {
+    o.lcm_url = flags.str("lcm-url");
+    o.mode = flags.str("mode");
+    o.duration_s = flags.num("duration");
+    o.state_timeout_ms = flags.integer("state-timeout-ms");
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    return davil::run_controller_node(o, g_stop);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "controller: %s\n", e.what());
+    return 2;
+  }
+}

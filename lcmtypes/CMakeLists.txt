@@ -1,0 +1,39 @@
+# Message contract: C++ headers and a Java jar (for lcm-spy) generated from the .lcm files.
+file(GLOB LCM_FILES ${CMAKE_CURRENT_SOURCE_DIR}/*.lcm)
+set(GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/gen)
+set(CPP_OUT "")
+foreach(f ${LCM_FILES})
+  get_filename_component(n ${f} NAME_WE)
+  list(APPEND CPP_OUT ${GEN_DIR}/davil/${n}.hpp)
+endforeach()
+add_custom_command(
+  OUTPUT ${CPP_OUT}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${GEN_DIR}
+  COMMAND ${LCM_GEN} --cpp --cpp-std c++11 --cpp-hpath ${GEN_DIR} ${LCM_FILES}
+  DEPENDS ${LCM_FILES}
+  COMMENT "lcm-gen (C++)")
+add_custom_target(davil_lcmtypes_cpp DEPENDS ${CPP_OUT})
+
+set(JAVA_DIR ${CMAKE_CURRENT_BINARY_DIR}/java)
+set(TYPES_JAR ${CMAKE_BINARY_DIR}/davil_lcmtypes.jar)
+set(LCM_JAR /usr/share/java/lcm.jar)
+add_custom_command(
+  OUTPUT ${TYPES_JAR}
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${JAVA_DIR}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${JAVA_DIR}/src ${JAVA_DIR}/classes
+  COMMAND ${LCM_GEN} --java --jpath ${JAVA_DIR}/src ${LCM_FILES}
+  COMMAND sh -c "${Java_JAVAC_EXECUTABLE} -nowarn -cp ${LCM_JAR} -d ${JAVA_DIR}/classes ${JAVA_DIR}/src/davil/*.java"
+  COMMAND ${Java_JAR_EXECUTABLE} cf ${TYPES_JAR} -C ${JAVA_DIR}/classes .
+  DEPENDS ${LCM_FILES}
+  COMMENT "lcm-gen (Java) and davil_lcmtypes.jar")
+add_custom_target(davil_lcmtypes_jar ALL DEPENDS ${TYPES_JAR})
+
+add_library(davil_lcmtypes INTERFACE)
+add_dependencies(davil_lcmtypes davil_lcmtypes_cpp)
+target_include_directories(davil_lcmtypes INTERFACE ${GEN_DIR})
+target_link_libraries(davil_lcmtypes INTERFACE ${LCM_LIBRARY})
+
+# Node runtime shared by every process: LCM subscription helpers and the real-time loop clock.
+add_library(davil_node STATIC node/rt_clock.cc node/stats.cc node/flags.cc)
+target_include_directories(davil_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(davil_node PUBLIC davil_lcmtypes)

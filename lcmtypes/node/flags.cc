@@ -1,0 +1,115 @@
+#include "node/flags.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+namespace davil {
+
+Flags::Flags(std::string program, std::string summary)
+    : program_(std::move(program)), summary_(std::move(summary)) {
+  add_bool("help", "show this help and exit");
+}
+
+void Flags::add(const std::string& name, const std::string& def, const std::string& help) {
+  flags_[name] = Flag{def, def, help, false};
+  order_.push_back(name);
+}
+
+void Flags::add_bool(const std::string& name, const std::string& help) {
+  flags_[name] = Flag{"false", "false", help, true};
+  order_.push_back(name);
+}
+
+std::string Flags::usage() const {
+  std::ostringstream os;
+  os << "usage: " << program_ << " [flags]\n" << summary_ << "\n\nflags:\n";
+  for (const auto& n : order_) {
+    const Flag& f = flags_.at(n);
+    os << "  --" << n;
+    if (!f.is_bool) os << " <" << (f.def.empty() ? "value" : f.def) << ">";
+    os << "\n      " << f.help << "\n";
+  }
+  return os.str();
+}
+
+bool Flags::parse(int argc, char** argv, int* exit_code) {
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a.rfind("--", 0) != 0) {
+      std::fprintf(stderr, "%s: unexpected argument '%s' (see --help)\n", program_.c_str(), a.c_str());
+      *exit_code = 2;
+      return false;
+    }
+    std::string name = a.substr(2), value;
+    bool has_value = false;
+    size_t eq = name.find('=');
+    if (eq != std::string::npos) {
+      value = name.substr(eq + 1);
+      name = name.substr(0, eq);
+      has_value = true;
+    }
+    auto it = flags_.find(name);
+    if (it == flags_.end()) {
+      std::fprintf(stderr, "%s: unknown flag --%s (see --help)\n", program_.c_str(), name.c_str());
+      *exit_code = 2;
+      return false;
+    }
+    if (it->second.is_bool) {
+      it->second.value = has_value ? value : "true";
+      continue;
+    }
+    if (!has_value) {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "%s: flag --%s needs a value\n", program_.c_str(), name.c_str());
+        *exit_code = 2;
+        return false;
+      }
+      value = argv[++i];
+    }
+    it->second.value = value;
+  }
+  if (on("help")) {
+    std::printf("%s", usage().c_str());
+    *exit_code = 0;
+    return false;
+  }
+  return true;
+}
+
+std::string Flags::str(const std::string& name) const { return flags_.at(name).value; }
+
+double Flags::num(const std::string& name) const {
+  const std::string& v = str(name);
+  size_t pos = 0;
+  double d = 0;
+  try {
+    d = std::stod(v, &pos);
+  } catch (...) {
+    pos = 0;
+  }
+  if (pos != v.size() || v.empty() || !std::isfinite(d))
+    throw std::invalid_argument("flag --" + name + ": '" + v + "' is not a finite number");
+  return d;
+}
+
+int64_t Flags::integer(const std::string& name) const {
+  const std::string& v = str(name);
+  size_t pos = 0;
+  long long d = 0;
+  try {
+    d = std::stoll(v, &pos);
+  } catch (...) {
+    pos = 0;
+  }
+  if (pos != v.size() || v.empty()) throw std::invalid_argument("flag --" + name + ": '" + v + "' is not an integer");
+  return d;
+}
+
+bool Flags::on(const std::string& name) const {
+  const std::string& v = str(name);
+  return v == "true" || v == "1" || v == "yes";
+}
+
+}  // namespace davil

@@ -1,0 +1,102 @@
+#include "sim_server/command_guard.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace davil {
+
+const char* to_string(Verdict v) {
+  switch (v) {
+    case Verdict::kAccepted: return "accepted";
+    case Verdict::kWrongSize: return "wrong joint count";
+    case Verdict::kNotFinite: return "NaN or Inf";
+    case Verdict::kOutOfRange: return "finger command out of range";
+    case Verdict::kFromFuture: return "answers a state tick not yet published";
+  }
+  return "?";
+}
+
+GuardLimits GuardLimits::for_scene(const Scene& scene) {
+  GuardLimits l;
+  const mjModel* m = scene.model();
+  for (int i = 0; i < kDof; ++i) {
+    std::string n = std::string(i < kArmDof ? "l" : "r") + "_tau" + std::to_string(i % kArmDof + 1);
+    int act = mj_name2id(m, mjOBJ_ACTUATOR, n.c_str());
+    l.tau_max[i] = m->actuator_ctrlrange[2 * act + 1];
+  }
+  l.dt = scene.timestep();
+  // Heavier damping on the four big joints; keeps a released arm well under 0.5 rad/s.
+  for (int a = 0; a < kNumArms; ++a)
+    for (int j = 0; j < kArmDof; ++j) l.fallback_damping[a * kArmDof + j] = j < 4 ? 10.0 : 3.0;
+  return l;
+}
+
+CommandGuard::CommandGuard(const GuardLimits& limits) : limits_(limits) {}
+
+void CommandGuard::reset() {
+  has_cmd_ = false;
+  has_prev_ = false;
+  fallback_ = true;
+  cmd_width_ = {kMaxFingerWidth, kMaxFingerWidth};
+  cmd_force_ = {kMaxGripForce, kMaxGripForce};
+}
+
+Verdict CommandGuard::submit(const TorqueCommand& cmd, int64_t current_tick) {
+  Verdict v = Verdict::kAccepted;
+  if (cmd.num_joints != kDof || cmd.tau == nullptr) {
+    v = Verdict::kWrongSize;
+  } else {
+    for (int i = 0; i < kDof && v == Verdict::kAccepted; ++i)
+      if (!std::isfinite(cmd.tau[i])) v = Verdict::kNotFinite;
+    for (int a = 0; a < kNumArms && v == Verdict::kAccepted; ++a) {
+      if (!std::isfinite(cmd.finger_width[a]) || !std::isfinite(cmd.finger_force[a]))
+        v = Verdict::kNotFinite;
+      else if (cmd.finger_width[a] < 0 || cmd.finger_width[a] > kMaxFingerWidth + 1e-9 ||
+               cmd.finger_force[a] < 0 || cmd.finger_force[a] > kMaxGripForce + 1e-9)
+        v = Verdict::kOutOfRange;
+    }
+    if (v == Verdict::kAccepted && cmd.state_tick > current_tick) v = Verdict::kFromFuture;
+  }
+  if (v != Verdict::kAccepted) {
+    ++rejected_;
+    return v;
+  }
+  // An older command than the one held (reordered packets) is valid but not newer: keep ours.
+  if (!has_cmd_ || cmd.state_tick >= cmd_state_tick_) {
+    has_cmd_ = true;
+    cmd_state_tick_ = cmd.state_tick;
+    for (int i = 0; i < kDof; ++i) cmd_tau_[i] = cmd.tau[i];
+    cmd_width_ = cmd.finger_width;
+    cmd_force_ = cmd.finger_force;
+  }
+  return v;
+}
+
+SimInput CommandGuard::input(int64_t tick, const Vector14& bias, const Vector14& qd) {
+  SimInput in;
+  fallback_ = !has_cmd_ || tick - cmd_state_tick_ > limits_.stale_ticks;
+  Vector14 want;
+  if (fallback_) {
+    want = bias - limits_.fallback_damping.cwiseProduct(qd);
+  } else {
+    want = cmd_tau_;
+    ++applied_;
+  }
+  in.finger_width = cmd_width_;
+  in.finger_force = cmd_force_;
+  bool clamped = false;
+  double step = limits_.tau_rate_max * limits_.dt;
+  for (int i = 0; i < kDof; ++i) {
+    double t = want[i];
+    if (has_prev_) t = std::clamp(t, prev_tau_[i] - step, prev_tau_[i] + step);
+    t = std::clamp(t, -limits_.tau_max[i], limits_.tau_max[i]);
+    clamped |= t != want[i];
+    in.tau[i] = t;
+  }
+  if (clamped && !fallback_) ++clamped_;
+  prev_tau_ = in.tau;
+  has_prev_ = true;
+  return in;
+}
+
+}  // namespace davil

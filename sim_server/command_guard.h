@@ -1,0 +1,69 @@
+// CommandGuard: the driver-side safety layer between received torque commands and the physics,
+// modelled on real arm drivers (libfranka, Drake's iiwa driver). It
+//  - rejects and counts commands with NaN/Inf, a wrong joint count, finger fields out of
+//    range, or a state tick from the future: they are never applied;
+//  - clamps torques to the joint torque limits and to the torque rate limit (1000 Nm/s);
+//  - falls back to gravity compensation plus joint damping when the newest accepted command
+//    answers a state more than `stale_ticks` old (or no command has arrived yet).
+// sim_server's process and the in-process runner both put it in front of Scene, so the two
+// apply bit-identical torques.
+#pragma once
+#include <array>
+#include <cstdint>
+
+#include "sim_server/scene.h"
+
+namespace davil {
+
+struct TorqueCommand {
+  int64_t state_tick = 0;      // tick of the state this command answers
+  int num_joints = 0;
+  const double* tau = nullptr;  // num_joints values, Nm
+  std::array<double, 2> finger_width{};
+  std::array<double, 2> finger_force{};
+};
+
+enum class Verdict { kAccepted, kWrongSize, kNotFinite, kOutOfRange, kFromFuture };
+const char* to_string(Verdict v);
+
+struct GuardLimits {
+  Vector14 tau_max = Vector14::Constant(87.0);  // Nm, per joint (Scene: from the model's actuators)
+  double tau_rate_max = 1000.0;                  // Nm/s
+  double dt = 0.001;                             // s per tick
+  int64_t stale_ticks = 20;                      // Franka stops after 20 lost 1 ms packets
+  Vector14 fallback_damping = Vector14::Zero();  // Nm s/rad
+  static GuardLimits for_scene(const Scene& scene);
+};
+
+class CommandGuard {
+ public:
+  explicit CommandGuard(const GuardLimits& limits);
+
+  // Validates and stores the command; `current_tick` is the newest state tick published.
+  Verdict submit(const TorqueCommand& cmd, int64_t current_tick);
+  // The input to apply at `tick`: the last accepted command or the fallback, then clamped.
+  // `bias` is C qd + g at the current state, `qd` the joint velocities.
+  SimInput input(int64_t tick, const Vector14& bias, const Vector14& qd);
+  // Forget the last command and the torque history (episode reset).
+  void reset();
+
+  bool fallback() const { return fallback_; }
+  int64_t applied() const { return applied_; }
+  int64_t rejected() const { return rejected_; }
+  int64_t clamped() const { return clamped_; }
+  const GuardLimits& limits() const { return limits_; }
+
+ private:
+  GuardLimits limits_;
+  bool has_cmd_ = false;
+  int64_t cmd_state_tick_ = 0;
+  Vector14 cmd_tau_ = Vector14::Zero();
+  std::array<double, 2> cmd_width_{kMaxFingerWidth, kMaxFingerWidth};
+  std::array<double, 2> cmd_force_{kMaxGripForce, kMaxGripForce};
+  bool has_prev_ = false;
+  Vector14 prev_tau_ = Vector14::Zero();
+  bool fallback_ = true;
+  int64_t applied_ = 0, rejected_ = 0, clamped_ = 0;
+};
+
+}  // namespace davil

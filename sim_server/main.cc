@@ -1,0 +1,45 @@
+// sim_server: MuJoCo physics for the two arms and the object, over LCM.
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+
+#include "node/flags.h"
+#include "sim_server/sim_node.h"
+
+namespace {
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop = true; }
+}  // namespace
+
+int main(int argc, char** argv) {
+  davil::Flags flags("sim_server",
+                     "Simulates both Panda arms and one object; publishes ARM_STATE and HEALTH, applies "
+                     "TORQUE_CMD, resets on TASK_REQUEST.");
+  davil::SimNodeOptions o;
+  flags.add("lcm-url", o.lcm_url, "LCM bus (keep ttl=0: traffic stays on this host)");
+  flags.add("object", o.scene.object, "object in the scene: chair, crate, laptop, monitor, stockpot, stool");
+  flags.add("mass", "1", "object mass in kg: 0.5, 1, 2.5 or 5");
+  flags.add("models-dir", o.scene.models_dir, "directory holding scene_<object>.xml");
+  flags.add_bool("lockstep", "step only when the command answering the last state arrives");
+  flags.add("timeout-ms", "10000", "lockstep: exit with an error after this long without a valid command");
+  flags.add("stale-ms", "20", "real-time: fall back to gravity compensation + damping after this command age");
+  flags.add("duration", "0", "stop after this many simulated seconds (0: run until SIGINT/SIGTERM)");
+  int code = 0;
+  if (!flags.parse(argc, argv, &code)) return code;
+  try {
+    o.lcm_url = flags.str("lcm-url");
+    o.scene.object = flags.str("object");
+    o.scene.mass = flags.num("mass");
+    o.scene.models_dir = flags.str("models-dir");
+    o.lockstep = flags.on("lockstep");
+    o.timeout_ms = flags.integer("timeout-ms");
+    o.stale_ms = flags.integer("stale-ms");
+    o.duration_s = flags.num("duration");
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    return davil::run_sim_node(o, g_stop);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sim_server: %s\n", e.what());
+    return 2;
+  }
+}

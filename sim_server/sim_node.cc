@@ -1,0 +1,216 @@
+#include "sim_server/sim_node.h"
+
+#include <davil/arm_state_t.hpp>
+#include <davil/health_t.hpp>
+#include <davil/task_request_t.hpp>
+#include <davil/torque_command_t.hpp>
+
+#include <cmath>
+#include <cstdio>
+
+#include "node/bus.h"
+#include "node/stats.h"
+
+namespace davil {
+
+namespace {
+
+class SimNode {
+ public:
+  SimNode(const SimNodeOptions& o) : opt_(o), lcm_(o.lcm_url) {
+    require_good(lcm_, o.lcm_url);
+    load(o.scene);
+    lcm_.subscribe(channel::kTorqueCmd, &SimNode::on_command, this);
+    lcm_.subscribe(channel::kTaskRequest, &SimNode::on_task, this);
+    state_msg_.num_joints = kDof;
+    state_msg_.q.resize(kDof);
+    state_msg_.qd.resize(kDof);
+    state_msg_.tau.resize(kDof);
+  }
+
+  int run(const std::atomic<bool>& stop) { return opt_.lockstep ? run_lockstep(stop) : run_realtime(stop); }
+
+ private:
+  void load(const SceneConfig& c) {
+    scene_ = std::make_unique<Scene>(c);
+    GuardLimits l = GuardLimits::for_scene(*scene_);
+    l.stale_ticks = opt_.stale_ms;
+    guard_ = std::make_unique<CommandGuard>(l);
+  }
+
+  void on_command(const lcm::ReceiveBuffer*, const std::string&, const torque_command_t* m) {
+    TorqueCommand c;
+    c.state_tick = m->state_tick;
+    c.num_joints = m->num_joints == int(m->tau.size()) ? m->num_joints : -1;
+    c.tau = m->tau.data();
+    for (int a = 0; a < 2; ++a) {
+      c.finger_width[a] = m->finger_width[a];
+      c.finger_force[a] = m->finger_force[a];
+    }
+    Verdict v = guard_->submit(c, scene_->tick());
+    if (v != Verdict::kAccepted) {
+      if (guard_->rejected() <= 10 || guard_->rejected() % 1000 == 0)
+        std::fprintf(stderr, "sim_server: rejected command seq %lld for tick %lld: %s (%lld rejected so far)\n",
+                     (long long)m->seq, (long long)m->state_tick, to_string(v), (long long)guard_->rejected());
+      rejected_since_publish_ = true;
+      return;
+    }
+    if (m->state_tick == scene_->tick()) answered_ = true;
+    int64_t sent = published_us_[m->state_tick & 1023];
+    if (!opt_.lockstep && sent > 0) latency_.add(double(monotonic_us() - sent));
+  }
+
+  void on_task(const lcm::ReceiveBuffer*, const std::string&, const task_request_t* m) {
+    try {
+      SceneConfig c = scene_->config();
+      c.object = m->object;
+      c.mass = m->mass;
+      if (c.object != scene_->config().object || c.mass != scene_->config().mass) load(c);
+      StartState s = scene_->standard_start();
+      for (int k = 0; k < 7; ++k) s.object_pose[k] = m->start_pose[k];
+      if (!(s.object_pose.allFinite() && s.object_pose.tail<4>().norm() > 0.5))
+        throw std::invalid_argument("task request start_pose is not a finite pose with a unit quaternion");
+      scene_->reset(s);
+      guard_->reset();
+      episode_ = m->episode;
+      answered_ = false;
+      reset_pending_ = true;
+      std::fprintf(stderr, "sim_server: episode %lld: %s at %g kg\n", (long long)episode_, c.object.c_str(), c.mass);
+    } catch (const std::exception& e) {
+      error_ = std::string("task request rejected: ") + e.what();
+      std::fprintf(stderr, "sim_server: %s\n", error_.c_str());
+    }
+  }
+
+  void step() {
+    SimInput in = guard_->input(scene_->tick(), scene_->bias(), scene_->state().qd);
+    scene_->step(in);
+    answered_ = false;
+  }
+
+  void publish_state() {
+    SimState s = scene_->state();
+    arm_state_t& m = state_msg_;
+    m.utime = wall_us();
+    m.tick = s.tick;
+    m.episode = episode_;
+    m.sim_time = s.time;
+    for (int i = 0; i < kDof; ++i) {
+      m.q[i] = s.q[i];
+      m.qd[i] = s.qd[i];
+      m.tau[i] = s.tau[i];
+    }
+    for (int a = 0; a < 2; ++a) {
+      m.finger_width[a] = s.finger_width[a];
+      for (int k = 0; k < 6; ++k) m.wrench[a][k] = s.wrench[a][k];
+    }
+    m.object_valid = true;
+    for (int k = 0; k < 7; ++k) m.object_pose[k] = s.object_pose[k];
+    for (int k = 0; k < 6; ++k) m.object_twist[k] = s.object_twist[k];
+    m.contact_count = s.contacts;
+    m.fallback = guard_->fallback();
+    m.commands_applied = guard_->applied();
+    m.commands_rejected = guard_->rejected();
+    m.commands_clamped = guard_->clamped();
+    published_us_[s.tick & 1023] = monotonic_us();
+    lcm_.publish(channel::kArmState, &m);
+    rejected_since_publish_ = false;
+  }
+
+  void maybe_health(int64_t now_us) {
+    if (now_us - last_health_us_ < 100000) return;
+    health_t h;
+    h.utime = wall_us();
+    h.process = "sim_server";
+    h.status = error_.empty() ? 1 : 2;
+    h.message = error_;
+    h.tick = scene_->tick();
+    h.late_ticks = late_ticks_;
+    h.period_p50_us = period_.percentile(0.5);
+    h.period_p99_us = period_.percentile(0.99);
+    h.period_max_us = period_.max();
+    h.latency_p50_us = latency_.percentile(0.5);
+    h.latency_p99_us = latency_.percentile(0.99);
+    h.latency_max_us = latency_.max();
+    lcm_.publish(channel::kHealth, &h);
+    period_.clear();
+    latency_.clear();
+    last_health_us_ = now_us;
+  }
+
+  bool done() const { return opt_.duration_s > 0 && scene_->state().time >= opt_.duration_s - 1e-9; }
+
+  int run_lockstep(const std::atomic<bool>& stop) {
+    publish_state();
+    int64_t waiting_since = monotonic_us(), last_pub = waiting_since;
+    while (!stop && !done()) {
+      lcm_.handleTimeout(5);
+      int64_t now = monotonic_us();
+      maybe_health(now);
+      if (reset_pending_) {
+        reset_pending_ = false;
+        publish_state();
+        waiting_since = last_pub = now;
+        continue;
+      }
+      if (answered_) {
+        step();
+        publish_state();
+        waiting_since = last_pub = now;
+        continue;
+      }
+      if (rejected_since_publish_ || now - last_pub > 50000) {
+        publish_state();
+        last_pub = now;
+      }
+      if (now - waiting_since > opt_.timeout_ms * 1000) {
+        std::fprintf(stderr, "sim_server: lockstep timeout: no valid command for tick %lld within %lld ms\n",
+                     (long long)scene_->tick(), (long long)opt_.timeout_ms);
+        return 3;
+      }
+    }
+    return 0;
+  }
+
+  int run_realtime(const std::atomic<bool>& stop) {
+    RtClock clock(int64_t(scene_->timestep() * 1e9));
+    int64_t prev = monotonic_us();
+    while (!stop && !done()) {
+      drain(lcm_);
+      reset_pending_ = false;
+      step();
+      publish_state();
+      int64_t now = monotonic_us();
+      maybe_health(now);
+      clock.wait_next();
+      late_ticks_ = clock.late_ticks();
+      int64_t t = monotonic_us();
+      period_.add(double(t - prev));
+      prev = t;
+    }
+    std::fprintf(stderr, "sim_server: %lld ticks, %lld late, %lld commands rejected\n", (long long)scene_->tick(),
+                 (long long)late_ticks_, (long long)guard_->rejected());
+    return 0;
+  }
+
+  SimNodeOptions opt_;
+  lcm::LCM lcm_;
+  std::unique_ptr<Scene> scene_;
+  std::unique_ptr<CommandGuard> guard_;
+  arm_state_t state_msg_{};
+  int64_t episode_ = 0;
+  bool answered_ = false, reset_pending_ = false, rejected_since_publish_ = false;
+  int64_t published_us_[1024]{};
+  int64_t last_health_us_ = 0, late_ticks_ = 0;
+  SampleStats period_{2000}, latency_{2000};
+  std::string error_;
+};
+
+}  // namespace
+
+int run_sim_node(const SimNodeOptions& options, const std::atomic<bool>& stop) {
+  SimNode node(options);
+  return node.run(stop);
+}
+
+}  // namespace davil

@@ -1,0 +1,31 @@
+// SimNode: sim_server's LCM face. Publishes ARM_STATE every tick, feeds TORQUE_CMD through the
+// CommandGuard into the Scene, resets on TASK_REQUEST and reports HEALTH at 10 Hz.
+//  - lockstep: steps only when an accepted command answering the last state arrives; while
+//    waiting it republishes the state every 50 ms (late joiners, lost packets) and gives up
+//    with an error after `timeout_ms`.
+//  - real-time: 1 kHz on absolute deadlines, counting late ticks; the guard falls back to
+//    gravity compensation + damping when commands go stale.
+#pragma once
+#include <atomic>
+#include <memory>
+#include <string>
+
+#include "sim_server/command_guard.h"
+#include "sim_server/scene.h"
+
+namespace davil {
+
+struct SimNodeOptions {
+  std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
+  SceneConfig scene;
+  bool lockstep = false;
+  int64_t timeout_ms = 10000;  // lockstep: longest wait for a command
+  int64_t stale_ms = 20;       // real-time: command age that triggers the fallback
+  double duration_s = 0;       // stop after this much simulated time; 0 = until signalled
+};
+
+// Runs until `stop` is set, the duration is reached, or a lockstep timeout. Returns the
+// process exit code (0 clean, 3 lockstep timeout) and prints errors to stderr.
+int run_sim_node(const SimNodeOptions& options, const std::atomic<bool>& stop);
+
+}  // namespace davil

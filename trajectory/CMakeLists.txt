@@ -1,0 +1,1 @@
+# Trajectory library (Control issue).
