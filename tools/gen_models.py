@@ -274,7 +274,7 @@ def write_dual_panda():
          f'    <default class="finger"><joint type="slide" range="0 {FINGER_TRAVEL}" damping="{FINGER_DAMPING}" armature="{FINGER_ARMATURE}"/></default>\n',
          '    <default class="hand"><geom rgba="0.2 0.2 0.2 1"/></default>\n',
          '    <default class="pad"><geom condim="4" friction="1 0.005 0.0001" solref="0.01 1" rgba="0.1 0.5 0.1 1"/></default>\n',
-         '    <default class="object"><geom condim="3" friction="1 0.005 0.0001" rgba="0.6 0.45 0.3 1"/></default>\n',
+         '    <default class="object"><geom group="2" condim="3" friction="1 0.005 0.0001" rgba="0.6 0.45 0.3 1"/></default>\n',
          '  </default>\n',
          '  <worldbody>\n',
          '    <light pos="0.5 0 2.5" dir="0 0 -1" directional="true"/>\n',
@@ -352,12 +352,12 @@ OBJECTS["crate"] = dict(
 # parallel to x, 1 cm thick in y) pinched from above.
 _pot = octagon_wall(0.15, 0.22, 0.006, 0.006, 0.62) + [("cylinder", (0.15, 0.003), (0, 0, 0.003), None, 0.26)]
 for _s in (1, -1):
-    _pot += [box(0.08, 0.01, 0.02, 0, _s * 0.185, 0.20, 0.04),
-             box(0.01, 0.035, 0.02, 0.035, _s * 0.1675, 0.20, 0.01), box(0.01, 0.035, 0.02, -0.035, _s * 0.1675, 0.20, 0.01)]
+    _pot += [box(0.08, 0.01, 0.02, 0, _s * 0.195, 0.20, 0.04),
+             box(0.01, 0.04, 0.02, 0.035, _s * 0.17, 0.20, 0.01), box(0.01, 0.04, 0.02, -0.035, _s * 0.17, 0.20, 0.01)]
 OBJECTS["stockpot"] = dict(
     geoms=_pot,
-    grasps=[((0.0, 0.185, 0.20), TOP_Y, (0.0, -0.185, 0.20), TOP_Y),
-            ((0.02, 0.185, 0.20), TOP_Y, (0.02, -0.185, 0.20), TOP_Y)])
+    grasps=[((0.0, 0.195, 0.20), TOP_Y, (0.0, -0.195, 0.20), TOP_Y),
+            ((0.02, 0.195, 0.20), TOP_Y, (0.02, -0.195, 0.20), TOP_Y)])
 
 # Laptop: 0.22 x 0.32 x 0.02 m base, lid open 100 degrees; lifted by the lid's top edge.
 _lid_tilt = math.radians(10)
