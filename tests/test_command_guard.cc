@@ -1,0 +1,110 @@
+// CommandGuard: what reaches the physics from a received command.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "sim_server/command_guard.h"
+
+namespace davil {
+namespace {
+
+GuardLimits limits() {
+  GuardLimits l;
+  for (int i = 0; i < kDof; ++i) {
+    l.tau_max[i] = i % 7 < 4 ? 87 : 12;
+    l.fallback_damping[i] = 10;
+  }
+  return l;
+}
+
+TorqueCommand cmd(const Vector14& tau, int64_t tick) {
+  TorqueCommand c;
+  c.state_tick = tick;
+  c.num_joints = kDof;
+  c.tau = tau.data();
+  c.finger_width = {0.02, 0.03};
+  c.finger_force = {70, 40};
+  return c;
+}
+
+TEST(CommandGuard, AcceptedCommandIsAppliedAsGiven) {
+  CommandGuard g(limits());
+  Vector14 tau = Vector14::LinSpaced(-5, 5);
+  ASSERT_EQ(g.submit(cmd(tau, 0), 0), Verdict::kAccepted);
+  SimInput in = g.input(0, Vector14::Zero(), Vector14::Zero());
+  EXPECT_FALSE(g.fallback());
+  EXPECT_EQ(in.tau, tau);
+  EXPECT_EQ(in.finger_width[1], 0.03);
+  EXPECT_EQ(in.finger_force[1], 40);
+}
+
+TEST(CommandGuard, BadCommandsAreRejectedCountedAndNeverApplied) {
+  CommandGuard g(limits());
+  Vector14 good = Vector14::Constant(1.0);
+  ASSERT_EQ(g.submit(cmd(good, 0), 0), Verdict::kAccepted);
+  Vector14 nan = good;
+  nan[9] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(g.submit(cmd(nan, 1), 1), Verdict::kNotFinite);
+  Vector14 inf = good;
+  inf[0] = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(g.submit(cmd(inf, 1), 1), Verdict::kNotFinite);
+  TorqueCommand short_cmd = cmd(good, 1);
+  short_cmd.num_joints = 7;
+  EXPECT_EQ(g.submit(short_cmd, 1), Verdict::kWrongSize);
+  TorqueCommand wide = cmd(good, 1);
+  wide.finger_width[0] = 0.2;
+  EXPECT_EQ(g.submit(wide, 1), Verdict::kOutOfRange);
+  TorqueCommand strong = cmd(good, 1);
+  strong.finger_force[1] = -1;
+  EXPECT_EQ(g.submit(strong, 1), Verdict::kOutOfRange);
+  EXPECT_EQ(g.submit(cmd(good * 2, 5), 1), Verdict::kFromFuture);
+  EXPECT_EQ(g.rejected(), 6);
+  SimInput in = g.input(1, Vector14::Zero(), Vector14::Zero());
+  EXPECT_EQ(in.tau, good);  // still the last good command
+  EXPECT_TRUE(in.tau.allFinite());
+}
+
+TEST(CommandGuard, TorqueClampedToLimitsAndRate) {
+  CommandGuard g(limits());
+  ASSERT_EQ(g.submit(cmd(Vector14::Zero(), 0), 0), Verdict::kAccepted);
+  g.input(0, Vector14::Zero(), Vector14::Zero());
+  ASSERT_EQ(g.submit(cmd(Vector14::Constant(500.0), 1), 1), Verdict::kAccepted);
+  SimInput in = g.input(1, Vector14::Zero(), Vector14::Zero());
+  // 1000 Nm/s at 1 ms: one newton-metre per tick.
+  for (int i = 0; i < kDof; ++i) EXPECT_DOUBLE_EQ(in.tau[i], 1.0);
+  for (int t = 2; t < 200; ++t) {
+    ASSERT_EQ(g.submit(cmd(Vector14::Constant(500.0), t), t), Verdict::kAccepted);
+    in = g.input(t, Vector14::Zero(), Vector14::Zero());
+  }
+  for (int i = 0; i < kDof; ++i) EXPECT_DOUBLE_EQ(in.tau[i], i % 7 < 4 ? 87 : 12);
+  EXPECT_GT(g.clamped(), 0);
+}
+
+TEST(CommandGuard, StaleCommandFallsBackToGravityAndDamping) {
+  CommandGuard g(limits());
+  Vector14 bias = Vector14::Constant(3.0), qd = Vector14::Constant(0.1);
+  // No command yet: fallback from the first tick.
+  SimInput in = g.input(0, bias, qd);
+  EXPECT_TRUE(g.fallback());
+  EXPECT_TRUE(in.tau.isApprox(Vector14::Constant(2.0)));
+  Vector14 tau = Vector14::Constant(2.5);
+  ASSERT_EQ(g.submit(cmd(tau, 10), 10), Verdict::kAccepted);
+  in = g.input(10, bias, qd);
+  EXPECT_FALSE(g.fallback());
+  in = g.input(30, bias, qd);  // 20 ticks old: still valid
+  EXPECT_FALSE(g.fallback());
+  in = g.input(31, bias, qd);  // 21 ticks old: stale
+  EXPECT_TRUE(g.fallback());
+  EXPECT_TRUE(in.tau.isApprox(Vector14::Constant(2.0)));
+}
+
+TEST(CommandGuard, OlderCommandDoesNotReplaceNewer) {
+  CommandGuard g(limits());
+  ASSERT_EQ(g.submit(cmd(Vector14::Constant(1.0), 8), 8), Verdict::kAccepted);
+  ASSERT_EQ(g.submit(cmd(Vector14::Constant(-1.0), 7), 8), Verdict::kAccepted);
+  EXPECT_EQ(g.input(8, Vector14::Zero(), Vector14::Zero()).tau, Vector14::Constant(1.0));
+}
+
+}  // namespace
+}  // namespace davil
