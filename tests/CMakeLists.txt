@@ -17,3 +17,33 @@ target_link_libraries(test_sim_server_lcm PRIVATE davil_controller davil_node GT
 target_compile_definitions(test_sim_server_lcm PRIVATE SIM_SERVER_BIN="$<TARGET_FILE:sim_server>")
 add_dependencies(test_sim_server_lcm sim_server)
 gtest_discover_tests(test_sim_server_lcm PROPERTIES TIMEOUT 120)
+
+# The committed model files are exactly what the generator writes from DESIGN.md's facts.
+add_test(NAME models_match_generator
+  COMMAND sh -c "rm -rf gen_models_out && python3 ${CMAKE_SOURCE_DIR}/tools/gen_models.py --out gen_models_out && diff -r gen_models_out ${CMAKE_SOURCE_DIR}/models"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# MuJoCo's own model check (load, save, reload, compare) on every scene.
+find_program(MUJOCO_TESTXML mujoco-testxml REQUIRED)
+file(GLOB SCENES ${CMAKE_SOURCE_DIR}/models/scene_*.xml)
+foreach(scene ${SCENES})
+  get_filename_component(n ${scene} NAME_WE)
+  add_test(NAME mujoco_testxml_${n} COMMAND ${MUJOCO_TESTXML} ${scene} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(mujoco_testxml_${n} PROPERTIES FAIL_REGULAR_EXPRESSION "[Ee]rror")
+endforeach()
+
+# lcm-spy starts on Java 17 with our types on its classpath (headless X server).
+add_test(NAME lcm_spy_finds_project_types
+  COMMAND sh -c "xvfb-run -a timeout 8 ${CMAKE_SOURCE_DIR}/tools/lcm-spy.sh --lcm-url 'udpm://239.255.76.67:7821?ttl=0'; true"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+file(GLOB LCM_TYPE_FILES ${CMAKE_SOURCE_DIR}/lcmtypes/*.lcm)
+list(LENGTH LCM_TYPE_FILES N_LCM_TYPES)
+set_tests_properties(lcm_spy_finds_project_types PROPERTIES
+  PASS_REGULAR_EXPRESSION "Found ${N_LCM_TYPES} LCM types" ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 60)
+
+# The README's main command, on its own port.
+add_test(NAME demo_hold_over_lcm
+  COMMAND ${CMAKE_SOURCE_DIR}/tools/demo.sh --lcm-url "udpm://239.255.76.67:7822?ttl=0")
+set_tests_properties(demo_hold_over_lcm PROPERTIES
+  ENVIRONMENT "DAVIL_SKIP_SETUP=1;DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
+  PASS_REGULAR_EXPRESSION "joint drift: [0-9.]+e-0[4-9] rad|joint drift: [0-9.]+e-[1-9][0-9] rad" TIMEOUT 60)

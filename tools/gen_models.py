@@ -4,10 +4,11 @@
 The Panda facts (modified DH, Gaz et al. 2019 inertias, datasheet limits) come from
 DESIGN.md section 3. The URDF (controller side) and the MJCF scene (simulator side) are
 generated from the same numbers so the two cannot drift apart; tests/ checks that they agree.
-Run from the repository root:  python3 tools/gen_models.py
+usage: python3 tools/gen_models.py [--out DIR]   (default: models/ beside this script)
 """
 import math
 import os
+import sys
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "models")
 
@@ -457,6 +458,11 @@ def write_grasps():
 
 
 def main():
+    global ROOT
+    if len(sys.argv) == 3 and sys.argv[1] == "--out":
+        ROOT = sys.argv[2]
+    elif len(sys.argv) != 1:
+        sys.exit("usage: gen_models.py [--out DIR]")
     os.makedirs(os.path.join(ROOT, "objects"), exist_ok=True)
     write_urdf()
     write_dual_panda()

@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# The whole test suite through CTest (sets up and builds first). Extra arguments go to ctest,
+# e.g. tools/test.sh -R ModelAgreement
+set -euo pipefail
+here="$(cd "$(dirname "$0")/.." && pwd)"
+"$here/tools/setup.sh"
+cd "${DAVIL_BUILD_DIR:-$here/build}"
+ctest --output-on-failure --timeout 600 "$@"
