@@ -6,7 +6,7 @@
      objects (contype 1, conaffinity 1) touch everything. -->
 <mujoco model="dual_panda">
   <compiler angle="radian" autolimits="true" inertiafromgeom="auto"/>
-  <option timestep="0.001" integrator="implicit" cone="elliptic" impratio="10"
+  <option timestep="0.001" integrator="Euler" cone="elliptic" impratio="10"
           noslip_iterations="20" gravity="0 0 -9.81"/>
   <size nconmax="200" njmax="800"/>
   <default>

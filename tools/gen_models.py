@@ -265,7 +265,9 @@ def write_dual_panda():
          '<mujoco model="dual_panda">\n',
          '  <compiler angle="radian" autolimits="true" inertiafromgeom="auto"/>\n',
          # noslip: without it a heavy pinched object creeps out of the pads (DESIGN section 1).
-         '  <option timestep="0.001" integrator="implicit" cone="elliptic" impratio="10"\n'
+         # Euler: the only stiff parts (finger servo, joint damping) are stable at 1 ms, and
+         # MuJoCo 2.2's implicit integrator costs ~30 us a step here.
+         '  <option timestep="0.001" integrator="Euler" cone="elliptic" impratio="10"\n'
          '          noslip_iterations="20" gravity="0 0 -9.81"/>\n',
          '  <size nconmax="200" njmax="800"/>\n',
          '  <default>\n',
@@ -342,9 +344,11 @@ RIM = 0.012  # pad centre sits this far below the top edge it pinches
 OBJECTS = {}
 
 # Crate: open box 0.30 x 0.40 x 0.25 m, 1 cm walls; pinch the left/right walls at the rim.
+# The walls stand on the bottom plate (from z = 2 mm) so only the plate touches the table:
+# four contacts instead of twenty, which is most of the step time at rest.
 OBJECTS["crate"] = dict(
-    geoms=[box(0.30, 0.01, 0.25, 0, 0.195, 0.125, 0.22), box(0.30, 0.01, 0.25, 0, -0.195, 0.125, 0.22),
-           box(0.01, 0.38, 0.25, 0.145, 0, 0.125, 0.17), box(0.01, 0.38, 0.25, -0.145, 0, 0.125, 0.17),
+    geoms=[box(0.30, 0.01, 0.248, 0, 0.195, 0.126, 0.22), box(0.30, 0.01, 0.248, 0, -0.195, 0.126, 0.22),
+           box(0.01, 0.38, 0.248, 0.145, 0, 0.126, 0.17), box(0.01, 0.38, 0.248, -0.145, 0, 0.126, 0.17),
            box(0.28, 0.38, 0.01, 0, 0, 0.005, 0.22)],
     grasps=[((0.0, 0.195, 0.25 - RIM), TOP_Y, (0.0, -0.195, 0.25 - RIM), TOP_Y),
             ((0.06, 0.195, 0.25 - RIM), TOP_Y, (0.06, -0.195, 0.25 - RIM), TOP_Y)])
@@ -406,7 +410,7 @@ OBJECTS["stool"] = dict(
 _chair = [box(0.40, 0.40, 0.03, 0, 0, 0.435, 0.4), box(0.02, 0.40, 0.40, -0.19, 0, 0.65, 0.28)]
 for _x in (0.18, -0.18):
     for _y in (0.18, -0.18):
-        _chair.append(box(0.03, 0.03, 0.42, _x, _y, 0.21, 0.08))
+        _chair.append(cap(0.015, (_x, _y, 0.42), (_x, _y, 0.015), 0.08))  # round legs: one contact each
 OBJECTS["chair"] = dict(
     geoms=_chair,
     grasps=[((0.0, 0.2 - RIM, 0.435), SIDE_L, (0.0, -0.2 + RIM, 0.435), SIDE_R),

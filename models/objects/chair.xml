@@ -6,9 +6,9 @@
     <site name="object_origin" size="0.01" rgba="0 0 1 0.5"/>
     <geom class="object" type="box" size="0.2 0.2 0.015" pos="0 0 0.435" mass="0.4"/>
     <geom class="object" type="box" size="0.01 0.2 0.2" pos="-0.19 0 0.65" mass="0.28"/>
-    <geom class="object" type="box" size="0.015 0.015 0.21" pos="0.18 0.18 0.21" mass="0.08"/>
-    <geom class="object" type="box" size="0.015 0.015 0.21" pos="0.18 -0.18 0.21" mass="0.08"/>
-    <geom class="object" type="box" size="0.015 0.015 0.21" pos="-0.18 0.18 0.21" mass="0.08"/>
-    <geom class="object" type="box" size="0.015 0.015 0.21" pos="-0.18 -0.18 0.21" mass="0.08"/>
+    <geom class="object" type="capsule" size="0.015" fromto="0.18 0.18 0.42 0.18 0.18 0.015" mass="0.08"/>
+    <geom class="object" type="capsule" size="0.015" fromto="0.18 -0.18 0.42 0.18 -0.18 0.015" mass="0.08"/>
+    <geom class="object" type="capsule" size="0.015" fromto="-0.18 0.18 0.42 -0.18 0.18 0.015" mass="0.08"/>
+    <geom class="object" type="capsule" size="0.015" fromto="-0.18 -0.18 0.42 -0.18 -0.18 0.015" mass="0.08"/>
   </body>
 </mujoco>

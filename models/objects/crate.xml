@@ -4,10 +4,10 @@
   <body name="object" pos="0.5 0 0">
     <freejoint name="object_free"/>
     <site name="object_origin" size="0.01" rgba="0 0 1 0.5"/>
-    <geom class="object" type="box" size="0.15 0.005 0.125" pos="0 0.195 0.125" mass="0.22"/>
-    <geom class="object" type="box" size="0.15 0.005 0.125" pos="0 -0.195 0.125" mass="0.22"/>
-    <geom class="object" type="box" size="0.005 0.19 0.125" pos="0.145 0 0.125" mass="0.17"/>
-    <geom class="object" type="box" size="0.005 0.19 0.125" pos="-0.145 0 0.125" mass="0.17"/>
+    <geom class="object" type="box" size="0.15 0.005 0.124" pos="0 0.195 0.126" mass="0.22"/>
+    <geom class="object" type="box" size="0.15 0.005 0.124" pos="0 -0.195 0.126" mass="0.22"/>
+    <geom class="object" type="box" size="0.005 0.19 0.124" pos="0.145 0 0.126" mass="0.17"/>
+    <geom class="object" type="box" size="0.005 0.19 0.124" pos="-0.145 0 0.126" mass="0.17"/>
     <geom class="object" type="box" size="0.14 0.19 0.005" pos="0 0 0.005" mass="0.22"/>
   </body>
 </mujoco>
