@@ -47,3 +47,7 @@ add_test(NAME demo_hold_over_lcm
 set_tests_properties(demo_hold_over_lcm PROPERTIES
   ENVIRONMENT "DAVIL_SKIP_SETUP=1;DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
   PASS_REGULAR_EXPRESSION "joint drift: [0-9.]+e-0[4-9] rad|joint drift: [0-9.]+e-[1-9][0-9] rad" TIMEOUT 60)
+
+add_executable(test_trajectory test_trajectory.cc)
+target_link_libraries(test_trajectory PRIVATE davil_trajectory GTest::gtest_main)
+gtest_discover_tests(test_trajectory PROPERTIES TIMEOUT 60)

@@ -1,5 +1,5 @@
 # Trajectory library: poses, grasp pairs, and (Control issue) the pick-and-place plan.
-add_library(davil_trajectory STATIC grasp_table.cc)
+add_library(davil_trajectory STATIC grasp_table.cc quintic.cc motion.cc plan.cc)
 target_include_directories(davil_trajectory PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(davil_trajectory PRIVATE DAVIL_MODELS_DIR="${DAVIL_MODELS_DIR}")
 target_link_libraries(davil_trajectory PUBLIC Eigen3::Eigen)
