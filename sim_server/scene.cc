@@ -192,6 +192,11 @@ SimState Scene::state() const {
       s.qd[a * kArmDof + j] = data_->qvel[arm_dof_[a][j]];
     }
     s.finger_width[a] = data_->qpos[finger_qpos_[a][0]] + data_->qpos[finger_qpos_[a][1]];
+    int site = tcp_site_[a];
+    mjtNum quat[4];
+    mju_mat2Quat(quat, data_->site_xmat + 9 * site);
+    for (int k = 0; k < 3; ++k) s.tool_pose[a][k] = data_->site_xpos[3 * site + k];
+    for (int k = 0; k < 4; ++k) s.tool_pose[a][3 + k] = quat[k];
     for (int k = 0; k < 3; ++k) {
       s.wrench[a][k] = data_->sensordata[ft_force_adr_[a] + k];
       s.wrench[a][3 + k] = data_->sensordata[ft_torque_adr_[a] + k];

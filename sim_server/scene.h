@@ -51,6 +51,7 @@ struct SimState {
   Vector14 qd = Vector14::Zero();
   Vector14 tau = Vector14::Zero();  // torque applied during the last tick
   std::array<double, 2> finger_width{};
+  std::array<Eigen::Matrix<double, 7, 1>, 2> tool_pose{};  // tool site per arm: p, qw qx qy qz
   std::array<Vector6, 2> wrench{};  // F/T sensor, hand frame
   Eigen::Matrix<double, 7, 1> object_pose = Eigen::Matrix<double, 7, 1>::Zero();  // p, qw qx qy qz
   Vector6 object_twist = Vector6::Zero();  // world frame, linear then angular

@@ -102,6 +102,7 @@ class SimNode {
     }
     for (int a = 0; a < 2; ++a) {
       m.finger_width[a] = s.finger_width[a];
+      for (int k = 0; k < 7; ++k) m.tool_pose[a][k] = s.tool_pose[a][k];
       for (int k = 0; k < 6; ++k) m.wrench[a][k] = s.wrench[a][k];
     }
     m.object_valid = true;

@@ -1,0 +1,42 @@
+// What every controller (QP variable impedance, classical impedance, gravity hold) takes and
+// gives each tick. Joint vectors are [left 7 | right 7]; arm 0 is the left arm.
+#pragma once
+#include <array>
+
+#include "controller/dual_arm_model.h"
+#include "trajectory/plan.h"
+
+namespace davil {
+
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+using Vector7d = Eigen::Matrix<double, 7, 1>;
+
+struct ControlInput {
+  Vector14d q = Vector14d::Zero(), qd = Vector14d::Zero();
+  std::array<double, 2> finger_width{};
+  PlanSample ref;                 // references sampled from the plan at this tick
+  std::array<Vector6d, 2> K{};    // stiffness per arm: kx ky kz (N/m), k_phi k_theta k_psi (Nm/rad)
+};
+
+struct ControlOutput {
+  Vector14d tau = Vector14d::Zero();     // full joint torque, gravity included
+  std::array<double, 2> finger_width{}, finger_force{};
+  std::array<Pose, 2> x;                 // measured tool poses
+  std::array<Vector6d, 2> ee_error{};    // position (m), orientation (rad)
+  std::array<Matrix6d, 2> D{};           // damping used
+  int qp_status = -1;                    // 0 solved, 1 infeasible (fallback ran), -1 no QP
+  int qp_iterations = 0;
+  double qp_solve_us = 0;
+};
+
+class ControlLaw {
+ public:
+  virtual ~ControlLaw() = default;
+  virtual const char* name() const = 0;
+  // Posture reference for the posture task / null space (set at reset and at grasp contact).
+  virtual void set_posture(const Vector14d& q_ref) = 0;
+  virtual void compute(const ControlInput& in, ControlOutput* out) = 0;
+};
+
+}  // namespace davil

@@ -1,0 +1,74 @@
+#include "controller/episode_runner.h"
+
+#include <chrono>
+
+namespace davil {
+
+ArmStateView view_of(const SimState& s) {
+  ArmStateView v;
+  v.tick = s.tick;
+  v.q = s.q;
+  v.qd = s.qd;
+  v.finger_width = s.finger_width;
+  v.object = Pose::from7(s.object_pose.data());
+  return v;
+}
+
+std::array<Pose, 2> tool_poses(const SimState& s) {
+  return {Pose::from7(s.tool_pose[0].data()), Pose::from7(s.tool_pose[1].data())};
+}
+
+EpisodeRunner::EpisodeRunner(const std::string& models_dir)
+    : models_dir_(models_dir),
+      grasps_(GraspTable::load(models_dir + "/grasps.txt")),
+      model_(models_dir + "/panda.urdf") {}
+
+Scene& EpisodeRunner::scene(const std::string& object, double mass) {
+  if (!scene_ || scene_->config().object != object || scene_->config().mass != mass)
+    scene_ = std::make_unique<Scene>(SceneConfig{models_dir_, object, mass});
+  return *scene_;
+}
+
+EpisodeResult EpisodeRunner::run(const EpisodeConfig& config, StiffnessSource& stiffness) {
+  auto wall0 = std::chrono::steady_clock::now();
+  const Task& task = config.task;
+  Scene& sc = scene(task.object, task.mass);
+  StartState start = sc.standard_start();
+  task.start.to7(start.object_pose.data());
+  sc.reset(start);
+  CommandGuard guard(GuardLimits::for_scene(sc));
+  TaskController ctl(model_, config.controller);
+  SimState s = sc.state();
+  ctl.start(make_plan(task, grasps_, tool_poses(s), config.timing), view_of(s));
+  stiffness.reset(uint64_t(task.seed));
+
+  EpisodeResult res;
+  ControlOutput out;
+  double qp_sum = 0;
+  while (true) {
+    ArmStateView v = view_of(s);
+    ctl.step(v, stiffness.at(s.tick), &out);
+    if (ctl.done()) break;
+    if (config.on_command) config.on_command(s.tick, ctl.ref(), out);
+    if (config.record_torques) res.torques.push_back(out.tau);
+    qp_sum += out.qp_solve_us;
+    res.qp_solve_us_max = std::max(res.qp_solve_us_max, out.qp_solve_us);
+    TorqueCommand cmd;
+    cmd.state_tick = s.tick;
+    cmd.num_joints = kDof;
+    cmd.tau = out.tau.data();
+    cmd.finger_width = out.finger_width;
+    cmd.finger_force = out.finger_force;
+    guard.submit(cmd, s.tick);
+    sc.step(guard.input(s.tick, sc.bias(), s.qd));
+    s = sc.state();
+    if (config.on_tick) config.on_tick(s.tick, ctl.ref(), sc);
+  }
+  res.metrics = ctl.metrics();
+  res.ticks = s.tick;
+  res.qp_solve_us_mean = res.ticks ? qp_sum / double(res.ticks) : 0;
+  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return res;
+}
+
+}  // namespace davil

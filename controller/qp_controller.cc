@@ -1,0 +1,123 @@
+#include "controller/qp_controller.h"
+
+#include <chrono>
+
+#include "controller/impedance_task.h"
+
+namespace davil {
+
+namespace {
+constexpr int kBoxRows = 28, kTorqueRows = 28;  // both arms: 2 x 7 lower/upper
+}
+
+QpController::QpController(const DualArmModel& model, std::unique_ptr<QpSolver> solver, const QpControllerConfig& config)
+    : model_(model), solver_(std::move(solver)), cfg_(config) {}
+
+void QpController::build(const ControlInput& in) {
+  const int m = kBoxRows + kTorqueRows + (in.ref.grasped ? 1 : 0);
+  problem_.resize(14, m);
+  grasp_width_ = (in.ref.ee[0].pose.p - in.ref.ee[1].pose.p).norm();
+  const double h = cfg_.limit_horizon, dt = cfg_.dt;
+  for (int a = 0; a < 2; ++a) {
+    const ArmDynamics& d = dyn_[a];
+    ImpedanceTerms& it = terms_[a];
+    const ArmLimits& lim = model_.arm(a).limits();
+    Vector7d q = in.q.segment<7>(7 * a), qd = in.qd.segment<7>(7 * a);
+    impedance_terms(d, qd, in.ref.ee[a], in.K[a], &it);
+    // Impedance task: J qdd should equal Lambda^-1 f - Jd qd.
+    Vector6d c = it.Lambda_inv * it.f - d.Jdqd;
+    // Posture task pulls toward the posture reference, critically damped.
+    Vector7d b = cfg_.k_null.cwiseProduct(q_ref_.segment<7>(7 * a) - q) - 2.0 * cfg_.k_null.cwiseSqrt().cwiseProduct(qd);
+    problem_.H.block<7, 7>(7 * a, 7 * a) =
+        2.0 * (cfg_.w_imp * d.J.transpose() * d.J + cfg_.w_pos * Eigen::Matrix<double, 7, 7>::Identity());
+    problem_.g.segment<7>(7 * a) = -2.0 * (cfg_.w_imp * d.J.transpose() * c + cfg_.w_pos * b);
+    for (int j = 0; j < 7; ++j) {
+      int i = 7 * a + j;
+      double lo = std::max(2.0 * (lim.q_min[j] - q[j] - qd[j] * h) / (h * h), (-lim.qd_max[j] - qd[j]) / dt);
+      double hi = std::min(2.0 * (lim.q_max[j] - q[j] - qd[j] * h) / (h * h), (lim.qd_max[j] - qd[j]) / dt);
+      problem_.A(i, i) = 1.0;
+      problem_.b[i] = lo;
+      problem_.A(14 + i, i) = -1.0;
+      problem_.b[14 + i] = -hi;
+      // Torque limits: tau_min <= M qdd + h <= tau_max.
+      problem_.A.block<1, 7>(kBoxRows + i, 7 * a) = d.M.row(j);
+      problem_.b[kBoxRows + i] = -lim.tau_max[j] - d.h[j];
+      problem_.A.block<1, 7>(kBoxRows + 14 + i, 7 * a) = -d.M.row(j);
+      problem_.b[kBoxRows + 14 + i] = d.h[j] - lim.tau_max[j];
+    }
+  }
+  if (in.ref.grasped) {
+    Eigen::Vector3d sep = predicted_separation(in, Eigen::VectorXd::Zero(14));
+    distance_row(in, sep.normalized(), m - 1);
+  }
+}
+
+Eigen::Vector3d QpController::predicted_separation(const ControlInput& in, const Eigen::VectorXd& qdd) const {
+  const double h = cfg_.limit_horizon;
+  Eigen::Vector3d s = Eigen::Vector3d::Zero();
+  for (int a = 0; a < 2; ++a) {
+    const ArmDynamics& d = dyn_[a];
+    Eigen::Vector3d p = d.tool.translation() + h * d.J.topRows<3>() * in.qd.segment<7>(7 * a) +
+                        0.5 * h * h * d.J.topRows<3>() * qdd.segment<7>(7 * a);
+    s += a == 0 ? p : Eigen::Vector3d(-p);
+  }
+  return s;
+}
+
+void QpController::distance_row(const ControlInput& in, const Eigen::Vector3d& n, int row) {
+  // n' s(qdd) <= W_G + tol, with s affine in qdd:  -n' (h^2/2)(Jp_L qdd_L - Jp_R qdd_R) >= n' s(0) - W_G - tol
+  const double h = cfg_.limit_horizon;
+  Eigen::Vector3d s0 = predicted_separation(in, Eigen::VectorXd::Zero(14));
+  problem_.A.row(row).setZero();
+  problem_.A.block<1, 7>(row, 0) = -0.5 * h * h * n.transpose() * dyn_[0].J.topRows<3>();
+  problem_.A.block<1, 7>(row, 7) = 0.5 * h * h * n.transpose() * dyn_[1].J.topRows<3>();
+  problem_.b[row] = n.dot(s0) - grasp_width_ - cfg_.distance_tol;
+}
+
+void QpController::compute(const ControlInput& in, ControlOutput* out) {
+  model_.compute(in.q, in.qd, in.finger_width, &dyn_);
+  build(in);
+  auto t0 = std::chrono::steady_clock::now();
+  QpStatus st = solver_->solve(problem_, &result_);
+  int iterations = result_.iterations;
+  if (st == QpStatus::kSolved && in.ref.grasped) {
+    // Re-cut along the solution's own separation while it still stretches the grasp.
+    for (int k = 0; k < 3; ++k) {
+      Eigen::Vector3d s = predicted_separation(in, result_.x);
+      if (s.norm() <= grasp_width_ + cfg_.distance_tol + 1e-9) break;
+      distance_row(in, s.normalized(), problem_.m() - 1);
+      st = solver_->solve(problem_, &result_);
+      iterations += result_.iterations;
+      if (st != QpStatus::kSolved) break;
+    }
+  }
+  bool infeasible = st != QpStatus::kSolved;
+  if (infeasible) {
+    // Fallback: first without the distance cut, then with torque limits only, then free.
+    const int keep[3] = {kBoxRows + kTorqueRows, kTorqueRows, 0};
+    for (int level = 0; level < 3 && st != QpStatus::kSolved; ++level) {
+      int m = keep[level];
+      reduced_.H = problem_.H;
+      reduced_.g = problem_.g;
+      reduced_.A = problem_.A.middleRows(kBoxRows + kTorqueRows - m, m);
+      reduced_.b = problem_.b.segment(kBoxRows + kTorqueRows - m, m);
+      st = solver_->solve(reduced_, &result_);
+      iterations += result_.iterations;
+    }
+  }
+  out->qp_solve_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  out->qp_iterations = iterations;
+  out->qp_status = infeasible ? 1 : 0;
+  for (int a = 0; a < 2; ++a) {
+    const ArmDynamics& d = dyn_[a];
+    Vector7d qdd = st == QpStatus::kSolved ? Vector7d(result_.x.segment<7>(7 * a)) : Vector7d::Zero();
+    out->tau.segment<7>(7 * a) = d.M * qdd + d.h;
+    out->D[a] = terms_[a].D;
+    out->ee_error[a] = terms_[a].e;
+    out->x[a] = Pose::from(d.tool);
+  }
+  out->finger_width = in.ref.finger_width;
+  out->finger_force = in.ref.finger_force;
+}
+
+}  // namespace davil

@@ -1,0 +1,57 @@
+// QpController: the paper's optimisation-based variable impedance controller for both arms.
+// Each tick it solves for qdd = [qdd_L; qdd_R]:
+//   min  w_imp sum |J qdd + Jd qd - Lambda^-1 f|^2 + w_pos sum |qdd - (K_null (q_r - q) - 2 sqrt(K_null) qd)|^2
+//   s.t. q_min <= q + qd h + qdd h^2/2 <= q_max          (h = limit horizon)
+//        -qd_max <= qd + qdd dt <= qd_max
+//        tau_min <= M qdd + h_bias <= tau_max
+//        |p_L(t+h) - p_R(t+h)| <= W_G + tol               (while the object is held)
+// and commands tau = M qdd* + h_bias. The distance constraint enters as a linear cut along the
+// predicted hand separation, re-cut (up to 3 times) if the solution still violates it.
+// Infeasible QPs run a defined fallback - drop the distance cut, then the joint position and
+// velocity rows, then every constraint - and the tick is reported infeasible.
+#pragma once
+#include <memory>
+
+#include "controller/control_law.h"
+#include "controller/impedance_task.h"
+#include "controller/qp_solver.h"
+
+namespace davil {
+
+struct QpControllerConfig {
+  double w_imp = 10.0, w_pos = 0.01;
+  Vector7d k_null = (Vector7d() << 100, 100, 55, 55, 22.5, 20, 5).finished();  // 1/s^2
+  double dt = 0.001;            // control step (velocity limits)
+  double limit_horizon = 0.05;  // s, look-ahead for joint position limits and the hand distance
+  double distance_tol = 0.01;   // m, allowed stretch of the grasp width W_G
+};
+
+class QpController : public ControlLaw {
+ public:
+  QpController(const DualArmModel& model, std::unique_ptr<QpSolver> solver, const QpControllerConfig& config = {});
+  const char* name() const override { return "QP variable impedance"; }
+  void set_posture(const Vector14d& q_ref) override { q_ref_ = q_ref; }
+  void compute(const ControlInput& in, ControlOutput* out) override;
+
+  // The QP of the last tick as built (before any fallback): for tests and benchmarks.
+  const QpProblem& last_problem() const { return problem_; }
+  QpSolver& solver() { return *solver_; }
+
+ private:
+  void build(const ControlInput& in);
+  // Hand-distance cut along unit direction n, written into row `row` of problem_.
+  void distance_row(const ControlInput& in, const Eigen::Vector3d& n, int row);
+  Eigen::Vector3d predicted_separation(const ControlInput& in, const Eigen::VectorXd& qdd) const;
+
+  const DualArmModel& model_;
+  std::unique_ptr<QpSolver> solver_;
+  QpControllerConfig cfg_;
+  Vector14d q_ref_ = Vector14d::Zero();
+  std::array<ArmDynamics, 2> dyn_;
+  std::array<ImpedanceTerms, 2> terms_;
+  QpProblem problem_, reduced_;
+  QpResult result_;
+  double grasp_width_ = 0;
+};
+
+}  // namespace davil

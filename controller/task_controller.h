@@ -1,0 +1,59 @@
+// TaskController: one tick of the controller for an episode, shared by the controller process
+// and the in-process episode runner so both compute bit-identical torques. It samples the plan
+// at t = tick * dt, keeps the posture reference (start posture, then the posture at grasp
+// contact, as in the paper), runs the control law and updates the episode metrics.
+#pragma once
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "controller/episode_metrics.h"
+#include "controller/ic_controller.h"
+#include "controller/qp_controller.h"
+
+namespace davil {
+
+struct ArmStateView {
+  int64_t tick = 0;
+  Vector14d q = Vector14d::Zero(), qd = Vector14d::Zero();
+  std::array<double, 2> finger_width{};
+  Pose object;
+};
+
+struct TaskControllerConfig {
+  std::string law = "qp";        // qp | ic
+  std::string solver = "dual";   // qp only: dual (Goldfarb-Idnani) | slsqp (NLopt reference)
+  QpControllerConfig qp;
+  IcControllerConfig ic;
+  double dt = 0.001;
+};
+
+// Throws std::invalid_argument naming the valid choices.
+std::unique_ptr<ControlLaw> make_control_law(const DualArmModel& model, const TaskControllerConfig& config);
+
+class TaskController {
+ public:
+  TaskController(const DualArmModel& model, const TaskControllerConfig& config);
+  void start(const Plan& plan, const ArmStateView& first);
+  // Computes the command for state s with stiffness K.
+  void step(const ArmStateView& s, const std::array<Vector6d, 2>& K, ControlOutput* out);
+  const PlanSample& ref() const { return in_.ref; }
+  const Plan& plan() const { return plan_; }
+  const EpisodeMetrics& metrics() const { return metrics_; }
+  bool done() const { return in_.ref.done; }
+  // Called after the plan is sampled and before the law runs (tests perturb references).
+  void set_input_hook(std::function<void(ControlInput&)> hook) { hook_ = std::move(hook); }
+  ControlLaw& law() { return *law_; }
+
+ private:
+  const DualArmModel& model_;
+  TaskControllerConfig cfg_;
+  std::unique_ptr<ControlLaw> law_;
+  Plan plan_;
+  ControlInput in_;
+  EpisodeMetrics metrics_;
+  bool contact_posture_set_ = false;
+  std::function<void(ControlInput&)> hook_;
+};
+
+}  // namespace davil

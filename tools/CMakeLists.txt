@@ -1,0 +1,2 @@
+add_executable(run_episodes run_episodes.cc)
+target_link_libraries(run_episodes PRIVATE davil_episode davil_node)
