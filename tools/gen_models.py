@@ -311,13 +311,14 @@ def write_dual_panda():
 # object frame (origin at the centre of its footprint on the table, z up), and grasp pairs
 # (tool-point pose of the left and right hand in the object frame).
 # Hand orientations used by the grasps:
-#   TOP_Y : pointing down, fingers closing along the object's y axis (pinch a wall normal to y)
+#   TOP_Y : pointing down, fingers closing along the object's y axis (pinch a wall normal to y);
+#           the hand's x axis along +x, as at the ready posture, so no half turn of joint 7
 #   TOP_X : pointing down, fingers closing along x (pinch a plate normal to x)
 #   SIDE_L/SIDE_R : horizontal, pointing at the object from +y / -y, fingers closing along z
-TOP_Y = rot_y(math.pi)
-TOP_X = matmul(rot_y(math.pi), rot_z(math.pi / 2))
+TOP_Y = rot_x(math.pi)
+TOP_X = matmul(rot_x(math.pi), rot_z(math.pi / 2))
 SIDE_L = rot_x(math.pi / 2)
-SIDE_R = matmul(rot_z(math.pi), rot_x(math.pi / 2))
+SIDE_R = rot_x(-math.pi / 2)
 
 
 def box(sx, sy, sz, x, y, z, share, euler=None):
@@ -353,27 +354,32 @@ OBJECTS["crate"] = dict(
     grasps=[((0.0, 0.195, 0.25 - RIM), TOP_Y, (0.0, -0.195, 0.25 - RIM), TOP_Y),
             ((0.06, 0.195, 0.25 - RIM), TOP_Y, (0.06, -0.195, 0.25 - RIM), TOP_Y)])
 
-# Stockpot: octagonal pot, radius 0.15 m, 0.22 m tall, with a bar handle on each side (bar
-# parallel to x, 1 cm thick in y) pinched from above.
+# Stockpot: octagonal pot, radius 0.15 m, 0.22 m tall, with a flat handle on each side sticking
+# out along y (1 cm thick in x, 2.5 cm tall), pinched from above with the fingers closing along
+# x. Each hand's weak axis (rotation about its pinch axis) is then across the line between the
+# hands, which the other hand blocks: pinching along y would let the pot swing about that line.
 _pot = octagon_wall(0.15, 0.22, 0.006, 0.006, 0.62) + [("cylinder", (0.15, 0.003), (0, 0, 0.003), None, 0.26)]
 for _s in (1, -1):
-    _pot += [box(0.08, 0.01, 0.02, 0, _s * 0.195, 0.20, 0.04),
-             box(0.01, 0.04, 0.02, 0.035, _s * 0.17, 0.20, 0.01), box(0.01, 0.04, 0.02, -0.035, _s * 0.17, 0.20, 0.01)]
+    _pot += [box(0.01, 0.07, 0.025, 0, _s * 0.18, 0.1975, 0.06)]
 OBJECTS["stockpot"] = dict(
     geoms=_pot,
-    grasps=[((0.0, 0.195, 0.20), TOP_Y, (0.0, -0.195, 0.20), TOP_Y),
-            ((0.02, 0.195, 0.20), TOP_Y, (0.02, -0.195, 0.20), TOP_Y)])
+    grasps=[((0.0, 0.19, 0.20), TOP_X, (0.0, -0.19, 0.20), TOP_X),
+            ((0.0, 0.18, 0.20), TOP_X, (0.0, -0.18, 0.20), TOP_X)])
 
-# Laptop: 0.22 x 0.32 x 0.02 m base, lid open 100 degrees; lifted by the lid's top edge.
-_lid_tilt = math.radians(10)
+# Laptop: 0.22 x 0.32 x 0.02 m base, lid opened 70 degrees (leaning 20 degrees forward of
+# vertical); lifted by the lid's top edge. At this angle the centre of mass sits almost under
+# that edge, so the laptop hangs level: a two-hand pinch only resists turning about the line
+# between the hands through its 2 cm pads (~1.4 Nm per hand at 70 N), far less than a 5 kg
+# body's weight would need at a 10 cm offset.
+_lid_lean = math.radians(20)
 _lid_h = 0.21
-_lid_cx = -0.11 - math.sin(_lid_tilt) * _lid_h / 2
-_lid_cz = 0.02 + math.cos(_lid_tilt) * _lid_h / 2
-_lid_top = (-0.11 - math.sin(_lid_tilt) * (_lid_h - RIM), 0.02 + math.cos(_lid_tilt) * (_lid_h - RIM))
-_lid_rot = matmul(rot_y(-_lid_tilt), TOP_X)
+_lid_dir = (math.sin(_lid_lean), math.cos(_lid_lean))  # (x, z) along the lid, hinge to top edge
+_lid_c = (-0.11 + _lid_dir[0] * _lid_h / 2, 0.02 + _lid_dir[1] * _lid_h / 2)
+_lid_top = (-0.11 + _lid_dir[0] * (_lid_h - RIM), 0.02 + _lid_dir[1] * (_lid_h - RIM))
+_lid_rot = matmul(rot_y(_lid_lean), TOP_X)
 OBJECTS["laptop"] = dict(
-    geoms=[box(0.22, 0.32, 0.02, 0, 0, 0.01, 0.6),
-           ("box", (0.004, 0.16, _lid_h / 2), (_lid_cx, 0, _lid_cz), (0, -_lid_tilt, 0), 0.4)],
+    geoms=[box(0.22, 0.32, 0.02, 0, 0, 0.01, 0.55),
+           ("box", (0.004, 0.16, _lid_h / 2), (_lid_c[0], 0, _lid_c[1]), (0, _lid_lean, 0), 0.45)],
     grasps=[((_lid_top[0], 0.12, _lid_top[1]), _lid_rot, (_lid_top[0], -0.12, _lid_top[1]), _lid_rot),
             ((_lid_top[0], 0.14, _lid_top[1]), _lid_rot, (_lid_top[0], -0.14, _lid_top[1]), _lid_rot)])
 

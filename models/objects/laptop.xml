@@ -4,7 +4,7 @@
   <body name="object" pos="0.5 0 0">
     <freejoint name="object_free"/>
     <site name="object_origin" size="0.01" rgba="0 0 1 0.5"/>
-    <geom class="object" type="box" size="0.11 0.16 0.01" pos="0 0 0.01" mass="0.6"/>
-    <geom class="object" type="box" size="0.004 0.16 0.105" pos="-0.1282330587 0 0.1234048141" euler="0 -0.1745329252 0" mass="0.4"/>
+    <geom class="object" type="box" size="0.11 0.16 0.01" pos="0 0 0.01" mass="0.55"/>
+    <geom class="object" type="box" size="0.004 0.16 0.105" pos="-0.07408788495 0 0.1186677252" euler="0 0.3490658504 0" mass="0.45"/>
   </body>
 </mujoco>

@@ -13,11 +13,7 @@
     <geom class="object" type="box" size="0.003 0.06313203436 0.11" pos="-2.755455298e-17 -0.15 0.116" euler="0 0 4.71238898" mass="0.0775"/>
     <geom class="object" type="box" size="0.003 0.06313203436 0.11" pos="0.1060660172 -0.1060660172 0.116" euler="0 0 5.497787144" mass="0.0775"/>
     <geom class="object" type="cylinder" size="0.15 0.003" pos="0 0 0.003" mass="0.26"/>
-    <geom class="object" type="box" size="0.04 0.005 0.01" pos="0 0.195 0.2" mass="0.04"/>
-    <geom class="object" type="box" size="0.005 0.02 0.01" pos="0.035 0.17 0.2" mass="0.01"/>
-    <geom class="object" type="box" size="0.005 0.02 0.01" pos="-0.035 0.17 0.2" mass="0.01"/>
-    <geom class="object" type="box" size="0.04 0.005 0.01" pos="0 -0.195 0.2" mass="0.04"/>
-    <geom class="object" type="box" size="0.005 0.02 0.01" pos="0.035 -0.17 0.2" mass="0.01"/>
-    <geom class="object" type="box" size="0.005 0.02 0.01" pos="-0.035 -0.17 0.2" mass="0.01"/>
+    <geom class="object" type="box" size="0.005 0.035 0.0125" pos="0 0.18 0.1975" mass="0.06"/>
+    <geom class="object" type="box" size="0.005 0.035 0.0125" pos="0 -0.18 0.1975" mass="0.06"/>
   </body>
 </mujoco>
