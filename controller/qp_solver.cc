@@ -26,7 +26,9 @@ KktError kkt_error(const QpProblem& p, const QpResult& r) {
     double slack = (p.A.row(i).dot(r.x) - p.b[i]) / scale;
     e.primal = std::max(e.primal, -slack);
     e.dual = std::max(e.dual, -r.lambda[i]);
-    e.complementarity = std::max(e.complementarity, std::abs(r.lambda[i] * slack));
+    // |lambda s| relative to the multiplier's size: a strongly active row may carry a large
+    // multiplier, and what matters is that its slack is ~0.
+    e.complementarity = std::max(e.complementarity, std::abs(r.lambda[i] * slack) / (1.0 + std::abs(r.lambda[i])));
   }
   return e;
 }

@@ -51,3 +51,7 @@ set_tests_properties(demo_hold_over_lcm PROPERTIES
 add_executable(test_trajectory test_trajectory.cc)
 target_link_libraries(test_trajectory PRIVATE davil_trajectory GTest::gtest_main)
 gtest_discover_tests(test_trajectory PROPERTIES TIMEOUT 60)
+
+add_executable(test_qp_solver test_qp_solver.cc)
+target_link_libraries(test_qp_solver PRIVATE davil_controller GTest::gtest_main)
+gtest_discover_tests(test_qp_solver PROPERTIES TIMEOUT 300)

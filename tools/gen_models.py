@@ -411,8 +411,10 @@ OBJECTS["stool"] = dict(
     geoms=[("cylinder", (0.17, 0.015), (0, 0, 0.435), None, 0.6)] + _legs,
     grasps=[_rim_grasp(0.0), _rim_grasp(math.radians(15))])
 
-# Chair: 0.40 x 0.40 m seat at 0.45 m, four legs, 0.40 m backrest. Pair 0: side grasps at the
-# seat edges; pair 1: top-down pinches on the backrest's top edge.
+# Chair: 0.40 x 0.40 m seat at 0.45 m, four legs, 0.40 m backrest. Side grasps at the seat
+# edges: pair 0 at the seat's middle, pair 1 8 cm back, nearer the centre of mass (the backrest
+# pulls it back). A pinch on the backrest's top edge was tried and drops the chair: its line is
+# 0.4 m above and 0.15 m behind the centre of mass, far beyond what the pads can hold.
 _chair = [box(0.40, 0.40, 0.03, 0, 0, 0.435, 0.4), box(0.02, 0.40, 0.40, -0.19, 0, 0.65, 0.28)]
 for _x in (0.18, -0.18):
     for _y in (0.18, -0.18):
@@ -420,7 +422,7 @@ for _x in (0.18, -0.18):
 OBJECTS["chair"] = dict(
     geoms=_chair,
     grasps=[((0.0, 0.2 - RIM, 0.435), SIDE_L, (0.0, -0.2 + RIM, 0.435), SIDE_R),
-            ((-0.19, 0.15, 0.85 - RIM), TOP_X, (-0.19, -0.15, 0.85 - RIM), TOP_X)])
+            ((-0.08, 0.2 - RIM, 0.435), SIDE_L, (-0.08, -0.2 + RIM, 0.435), SIDE_R)])
 
 
 def write_object(name, spec):
