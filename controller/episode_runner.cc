@@ -38,6 +38,7 @@ EpisodeResult EpisodeRunner::run(const EpisodeConfig& config, StiffnessSource& s
   sc.reset(start);
   CommandGuard guard(GuardLimits::for_scene(sc));
   TaskController ctl(model_, config.controller);
+  if (config.input_hook) ctl.set_input_hook(config.input_hook);
   SimState s = sc.state();
   ctl.start(make_plan(task, grasps_, tool_poses(s), config.timing), view_of(s));
   stiffness.reset(uint64_t(task.seed));

@@ -21,6 +21,7 @@ struct EpisodeConfig {
   // Optional hooks: edit the command before it reaches the guard; observe the scene each tick.
   std::function<void(int64_t tick, const PlanSample& ref, ControlOutput& cmd)> on_command;
   std::function<void(int64_t tick, const PlanSample& ref, const Scene& scene)> on_tick;
+  std::function<void(ControlInput&)> input_hook;  // edit references/K before the law runs
 };
 
 struct EpisodeResult {

@@ -15,7 +15,7 @@
     <default class="arm"><joint axis="0 0 1"/><geom contype="2" conaffinity="1" rgba="0.95 0.95 0.95 1"/></default>
     <default class="finger"><joint type="slide" range="0 0.04" damping="300.0" armature="1.0"/></default>
     <default class="hand"><geom rgba="0.2 0.2 0.2 1"/></default>
-    <default class="pad"><geom condim="4" friction="1 0.005 0.0001" solref="0.01 1" rgba="0.1 0.5 0.1 1"/></default>
+    <default class="pad"><geom condim="4" friction="1 0.005 0.0001" solref="0.005 1" rgba="0.1 0.5 0.1 1"/></default>
     <default class="object"><geom group="2" condim="3" friction="1 0.005 0.0001" rgba="0.6 0.45 0.3 1"/></default>
   </default>
   <worldbody>

@@ -55,3 +55,7 @@ gtest_discover_tests(test_trajectory PROPERTIES TIMEOUT 60)
 add_executable(test_qp_solver test_qp_solver.cc)
 target_link_libraries(test_qp_solver PRIVATE davil_controller GTest::gtest_main)
 gtest_discover_tests(test_qp_solver PROPERTIES TIMEOUT 300)
+
+add_executable(test_episodes test_episodes.cc)
+target_link_libraries(test_episodes PRIVATE davil_episode GTest::gtest_main)
+gtest_discover_tests(test_episodes PROPERTIES TIMEOUT 600)

@@ -276,7 +276,7 @@ def write_dual_panda():
          f'    <default class="arm"><joint axis="0 0 1"/><geom contype="2" conaffinity="1" rgba="0.95 0.95 0.95 1"/></default>\n',
          f'    <default class="finger"><joint type="slide" range="0 {FINGER_TRAVEL}" damping="{FINGER_DAMPING}" armature="{FINGER_ARMATURE}"/></default>\n',
          '    <default class="hand"><geom rgba="0.2 0.2 0.2 1"/></default>\n',
-         '    <default class="pad"><geom condim="4" friction="1 0.005 0.0001" solref="0.01 1" rgba="0.1 0.5 0.1 1"/></default>\n',
+         '    <default class="pad"><geom condim="4" friction="1 0.005 0.0001" solref="0.005 1" rgba="0.1 0.5 0.1 1"/></default>\n',
          '    <default class="object"><geom group="2" condim="3" friction="1 0.005 0.0001" rgba="0.6 0.45 0.3 1"/></default>\n',
          '  </default>\n',
          '  <worldbody>\n',
@@ -390,30 +390,23 @@ OBJECTS["monitor"] = dict(
     grasps=[((0.0, 0.2, 0.45 - RIM), TOP_X, (0.0, -0.2, 0.45 - RIM), TOP_X),
             ((0.0, 0.24, 0.45 - RIM), TOP_X, (0.0, -0.24, 0.45 - RIM), TOP_X)])
 
-# Stool: round seat (radius 0.17 m, 3 cm thick) at 0.45 m on four splayed legs; side grasps
-# with one finger above and one below the seat edge.
+# Stool: square seat (0.34 m, 3 cm thick) at 0.45 m on four splayed round legs; side grasps
+# with one finger above and one below the seat edge. (A round seat was tried: MuJoCo 2.2's
+# cylinder-box contacts push the pads out along the radius, 2 cm against the hand's stiffness.)
 _legs = []
 for _k in range(4):
     _a = math.pi / 4 + _k * math.pi / 2
-    _legs.append(cap(0.015, (0.11 * math.cos(_a), 0.11 * math.sin(_a), 0.42),
-                     (0.16 * math.cos(_a), 0.16 * math.sin(_a), 0.015), 0.1))
-_seat_r = 0.17 - RIM
-
-
-def _rim_grasp(ang):
-    c, s = math.cos(ang), math.sin(ang)
-    left = ((-s * _seat_r, c * _seat_r, 0.435), matmul(rot_z(ang), SIDE_L))
-    right = ((s * _seat_r, -c * _seat_r, 0.435), matmul(rot_z(ang), SIDE_R))
-    return (left[0], left[1], right[0], right[1])
-
-
+    _legs.append(cap(0.015, (0.15 * math.cos(_a), 0.15 * math.sin(_a), 0.42),
+                     (0.2 * math.cos(_a), 0.2 * math.sin(_a), 0.015), 0.1))
+_seat = 0.17 - RIM
 OBJECTS["stool"] = dict(
-    geoms=[("cylinder", (0.17, 0.015), (0, 0, 0.435), None, 0.6)] + _legs,
-    grasps=[_rim_grasp(0.0), _rim_grasp(math.radians(15))])
+    geoms=[box(0.34, 0.34, 0.03, 0, 0, 0.435, 0.6)] + _legs,
+    grasps=[((0.0, _seat, 0.435), SIDE_L, (0.0, -_seat, 0.435), SIDE_R),
+            ((0.05, _seat, 0.435), SIDE_L, (0.05, -_seat, 0.435), SIDE_R)])
 
 # Chair: 0.40 x 0.40 m seat at 0.45 m, four legs, 0.40 m backrest. Side grasps at the seat
-# edges: pair 0 at the seat's middle, pair 1 8 cm back, nearer the centre of mass (the backrest
-# pulls it back). A pinch on the backrest's top edge was tried and drops the chair: its line is
+# edges: pair 0 through the centre of mass (5.3 cm behind the seat's middle: the backrest pulls
+# it back), pair 1 at the seat's middle. A pinch on the backrest's top edge was tried and drops the chair: its line is
 # 0.4 m above and 0.15 m behind the centre of mass, far beyond what the pads can hold.
 _chair = [box(0.40, 0.40, 0.03, 0, 0, 0.435, 0.4), box(0.02, 0.40, 0.40, -0.19, 0, 0.65, 0.28)]
 for _x in (0.18, -0.18):
@@ -421,8 +414,8 @@ for _x in (0.18, -0.18):
         _chair.append(cap(0.015, (_x, _y, 0.42), (_x, _y, 0.015), 0.08))  # round legs: one contact each
 OBJECTS["chair"] = dict(
     geoms=_chair,
-    grasps=[((0.0, 0.2 - RIM, 0.435), SIDE_L, (0.0, -0.2 + RIM, 0.435), SIDE_R),
-            ((-0.08, 0.2 - RIM, 0.435), SIDE_L, (-0.08, -0.2 + RIM, 0.435), SIDE_R)])
+    grasps=[((-0.053, 0.2 - RIM, 0.435), SIDE_L, (-0.053, -0.2 + RIM, 0.435), SIDE_R),
+            ((0.0, 0.2 - RIM, 0.435), SIDE_L, (0.0, -0.2 + RIM, 0.435), SIDE_R)])
 
 
 def write_object(name, spec):

@@ -4,10 +4,10 @@
   <body name="object" pos="0.5 0 0">
     <freejoint name="object_free"/>
     <site name="object_origin" size="0.01" rgba="0 0 1 0.5"/>
-    <geom class="object" type="cylinder" size="0.17 0.015" pos="0 0 0.435" mass="0.6"/>
-    <geom class="object" type="capsule" size="0.015" fromto="0.07778174593 0.07778174593 0.42 0.113137085 0.113137085 0.015" mass="0.1"/>
-    <geom class="object" type="capsule" size="0.015" fromto="-0.07778174593 0.07778174593 0.42 -0.113137085 0.113137085 0.015" mass="0.1"/>
-    <geom class="object" type="capsule" size="0.015" fromto="-0.07778174593 -0.07778174593 0.42 -0.113137085 -0.113137085 0.015" mass="0.1"/>
-    <geom class="object" type="capsule" size="0.015" fromto="0.07778174593 -0.07778174593 0.42 0.113137085 -0.113137085 0.015" mass="0.1"/>
+    <geom class="object" type="box" size="0.17 0.17 0.015" pos="0 0 0.435" mass="0.6"/>
+    <geom class="object" type="capsule" size="0.015" fromto="0.1060660172 0.1060660172 0.42 0.1414213562 0.1414213562 0.015" mass="0.1"/>
+    <geom class="object" type="capsule" size="0.015" fromto="-0.1060660172 0.1060660172 0.42 -0.1414213562 0.1414213562 0.015" mass="0.1"/>
+    <geom class="object" type="capsule" size="0.015" fromto="-0.1060660172 -0.1060660172 0.42 -0.1414213562 -0.1414213562 0.015" mass="0.1"/>
+    <geom class="object" type="capsule" size="0.015" fromto="0.1060660172 -0.1060660172 0.42 0.1414213562 -0.1414213562 0.015" mass="0.1"/>
   </body>
 </mujoco>
