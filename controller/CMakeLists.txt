@@ -5,7 +5,7 @@ target_compile_definitions(davil_controller PRIVATE DAVIL_MODELS_DIR="${DAVIL_MO
 target_link_libraries(davil_controller PUBLIC davil_trajectory Eigen3::Eigen ${orocos_kdl_LIBRARIES} ${urdfdom_LIBRARIES} NLopt::nlopt)
 
 add_library(davil_controller_node STATIC controller_node.cc)
-target_link_libraries(davil_controller_node PUBLIC davil_controller davil_node)
+target_link_libraries(davil_controller_node PUBLIC davil_controller davil_trajectory_node davil_node)
 
 add_executable(controller main.cc)
 target_link_libraries(controller PRIVATE davil_controller_node)

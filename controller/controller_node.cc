@@ -1,27 +1,49 @@
 #include "controller/controller_node.h"
 
 #include <davil/arm_state_t.hpp>
-#include <davil/health_t.hpp>
+#include <davil/controller_status_t.hpp>
+#include <davil/plan_t.hpp>
+#include <davil/stiffness_t.hpp>
 #include <davil/torque_command_t.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 
-#include "controller/dual_arm_model.h"
+#include "controller/task_controller.h"
 #include "node/bus.h"
+#include "node/health.h"
 #include "node/stats.h"
+#include "trajectory/plan_msg.h"
 
 namespace davil {
 
 namespace {
 
+bool finite7(const double* v) {
+  for (int k = 0; k < 7; ++k)
+    if (!std::isfinite(v[k])) return false;
+  return true;
+}
+
 class ControllerNode {
  public:
-  explicit ControllerNode(const ControllerNodeOptions& o) : opt_(o), lcm_(o.lcm_url) {
+  explicit ControllerNode(const ControllerNodeOptions& o) : opt_(o), lcm_(o.lcm_url), health_(lcm_, "controller") {
     require_good(lcm_, o.lcm_url);
-    if (o.mode != "hold") throw std::invalid_argument("unknown controller mode '" + o.mode + "': valid modes are hold");
+    if (o.mode != "hold" && o.mode != "qp" && o.mode != "ic")
+      throw std::invalid_argument("unknown controller mode '" + o.mode + "': valid modes are qp, ic, hold");
+    if (o.mode != "hold") {
+      TaskControllerConfig c;
+      c.law = o.mode;
+      c.solver = o.solver;
+      ctl_.emplace(model_, c);
+    }
+    k_ = {o.default_k, o.default_k};
     lcm_.subscribe(channel::kArmState, &ControllerNode::on_state, this);
+    lcm_.subscribe(channel::kPlan, &ControllerNode::on_plan, this);
+    lcm_.subscribe(channel::kStiffness, &ControllerNode::on_stiffness, this);
     cmd_.num_joints = 14;
     cmd_.tau.resize(14);
   }
@@ -29,15 +51,17 @@ class ControllerNode {
   int run(const std::atomic<bool>& stop) {
     int64_t last_state = monotonic_us();
     while (!stop && !finished_) {
-      if (lcm_.handleTimeout(10) > 0) last_state = monotonic_us();
-      int64_t now = monotonic_us();
-      publish_health(now);
-      if (opt_.state_timeout_ms > 0 && now - last_state > opt_.state_timeout_ms * 1000) {
+      if (lcm_.handleTimeout(10) > 0) last_state = std::max(last_state, last_state_us_);
+      health_.msg().latency_p50_us = compute_.percentile(0.5);
+      health_.msg().latency_p99_us = compute_.percentile(0.99);
+      health_.msg().latency_max_us = compute_.max();
+      health_.tick(answered_tick_);
+      if (opt_.state_timeout_ms > 0 && monotonic_us() - last_state > opt_.state_timeout_ms * 1000) {
         std::fprintf(stderr, "controller: no ARM_STATE for %lld ms\n", (long long)opt_.state_timeout_ms);
         return 3;
       }
     }
-    if (have_first_) {
+    if (opt_.mode == "hold" && have_first_) {
       double drift = (last_q_ - q0_).cwiseAbs().maxCoeff();
       std::printf("joint drift: %.3e rad (max over 14 joints after %.3f s)\n", drift, last_time_ - t0_);
     }
@@ -45,60 +69,144 @@ class ControllerNode {
   }
 
  private:
+  void on_plan(const lcm::ReceiveBuffer*, const std::string&, const plan_t* m) {
+    if (plan_ && plan_->episode == m->episode) return;
+    try {
+      plan_ = from_msg(*m);
+      health_.ok();
+    } catch (const std::exception& e) {
+      health_.error(std::string("plan rejected: ") + e.what());
+      std::fprintf(stderr, "controller: plan for episode %lld rejected: %s\n", (long long)m->episode, e.what());
+      return;
+    }
+    if (pending_ && pending_->episode == m->episode) {
+      arm_state_t s = *pending_;
+      pending_.reset();
+      answer(s);
+    }
+  }
+
+  void on_stiffness(const lcm::ReceiveBuffer*, const std::string&, const stiffness_t* m) {
+    StiffnessPair k;
+    for (int a = 0; a < 2; ++a)
+      for (int i = 0; i < 6; ++i) {
+        if (!std::isfinite(m->k[a][i]) || m->k[a][i] < 0 || m->k[a][i] > 1e5) {
+          ++rejected_stiffness_;
+          return;
+        }
+        k[a][i] = m->k[a][i];
+      }
+    k_ = k;
+  }
+
   void on_state(const lcm::ReceiveBuffer*, const std::string&, const arm_state_t* s) {
-    if (s->num_joints != 14 || int(s->q.size()) != 14) return;
-    if (s->tick <= last_tick_ && s->episode == episode_) return;  // a republished state already answered
-    Vector14d q, qd;
+    last_state_us_ = monotonic_us();
+    if (s->num_joints != 14 || s->q.size() != 14 || s->qd.size() != 14) return;
+    for (int i = 0; i < 14; ++i)
+      if (!std::isfinite(s->q[i]) || !std::isfinite(s->qd[i])) return;
+    if (!finite7(s->object_pose) || !finite7(s->tool_pose[0]) || !finite7(s->tool_pose[1])) return;
+    if (s->episode == answered_episode_ && s->tick <= answered_tick_) return;  // republished, already answered
+    if (opt_.mode != "hold" && (!plan_ || plan_->episode != s->episode)) {
+      pending_ = *s;  // answered as soon as the plan arrives
+      return;
+    }
+    answer(*s);
+  }
+
+  void answer(const arm_state_t& s) {
+    auto t_in = std::chrono::steady_clock::now();
+    ArmStateView v;
+    v.tick = s.tick;
     for (int i = 0; i < 14; ++i) {
-      q[i] = s->q[i];
-      qd[i] = s->qd[i];
+      v.q[i] = s.q[i];
+      v.qd[i] = s.qd[i];
     }
-    if (!q.allFinite() || !qd.allFinite()) return;
-    episode_ = s->episode;
-    last_tick_ = s->tick;
-    if (!have_first_) {
-      q0_ = q;
-      t0_ = s->sim_time;
-      have_first_ = true;
+    v.finger_width = {s.finger_width[0], s.finger_width[1]};
+    v.object = Pose::from7(s.object_pose);
+    bool new_episode = s.episode != answered_episode_ || !started_;
+    answered_episode_ = s.episode;
+    answered_tick_ = s.tick;
+    ControlOutput out;
+    if (opt_.mode == "hold") {
+      out.tau = model_.bias(v.q, v.qd, v.finger_width);
+      out.finger_width = v.finger_width;
+      out.finger_force = {kMaxGrip, kMaxGrip};
+      if (!have_first_) {
+        q0_ = v.q;
+        t0_ = s.sim_time;
+        have_first_ = true;
+      }
+      last_q_ = v.q;
+      last_time_ = s.sim_time;
+      if (opt_.duration_s > 0 && s.sim_time - t0_ >= opt_.duration_s - 1e-9) finished_ = true;
+    } else {
+      if (new_episode) ctl_->start(*plan_, v);
+      ctl_->step(v, k_, &out);
     }
-    last_q_ = q;
-    last_time_ = s->sim_time;
-    int64_t t_in = monotonic_us();
-    Vector14d tau = model_.bias(q, qd, {s->finger_width[0], s->finger_width[1]});
+    started_ = true;
     cmd_.utime = wall_us();
     cmd_.seq = ++seq_;
-    cmd_.state_tick = s->tick;
-    for (int i = 0; i < 14; ++i) cmd_.tau[i] = tau[i];
+    cmd_.state_tick = s.tick;
+    for (int i = 0; i < 14; ++i) cmd_.tau[i] = out.tau[i];
     for (int a = 0; a < 2; ++a) {
-      cmd_.finger_width[a] = s->finger_width[a];
-      cmd_.finger_force[a] = 70.0;
+      cmd_.finger_width[a] = out.finger_width[a];
+      cmd_.finger_force[a] = out.finger_force[a];
     }
     lcm_.publish(channel::kTorqueCmd, &cmd_);
-    compute_.add(double(monotonic_us() - t_in));
-    if (opt_.duration_s > 0 && s->sim_time - t0_ >= opt_.duration_s - 1e-9) finished_ = true;
+    double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t_in).count();
+    compute_.add(us);
+    if (opt_.mode != "hold") publish_status(s, out, us);
   }
 
-  void publish_health(int64_t now) {
-    if (now - last_health_ < 100000) return;
-    health_t h{};
-    h.utime = wall_us();
-    h.process = "controller";
-    h.status = 1;
-    h.tick = last_tick_;
-    h.latency_p50_us = compute_.percentile(0.5);
-    h.latency_p99_us = compute_.percentile(0.99);
-    h.latency_max_us = compute_.max();
-    lcm_.publish(channel::kHealth, &h);
-    compute_.clear();
-    last_health_ = now;
+  void publish_status(const arm_state_t& s, const ControlOutput& out, double tick_us) {
+    controller_status_t& st = status_;
+    const PlanSample& ref = ctl_->ref();
+    const EpisodeMetrics& m = ctl_->metrics();
+    st.utime = wall_us();
+    st.tick = seq_;
+    st.state_tick = s.tick;
+    st.episode = s.episode;
+    st.stage = int8_t(ref.stage);
+    st.controller = opt_.mode == "qp" ? 0 : 1;
+    for (int a = 0; a < 2; ++a) {
+      ref.ee[a].pose.to7(st.x_ref[a]);
+      out.x[a].to7(st.x[a]);
+      for (int i = 0; i < 6; ++i) {
+        st.ee_error[a][i] = out.ee_error[a][i];
+        st.k[a][i] = k_[a][i];
+      }
+      for (int i = 0; i < 36; ++i) st.d[a][i] = out.D[a](i / 6, i % 6);
+      st.ee_tracking_error[a] = m.ee_error(a);
+    }
+    ref.object.pose.to7(st.object_ref);
+    for (int k = 0; k < 7; ++k) st.object[k] = s.object_pose[k];
+    st.object_error = (ref.object.pose.p - Eigen::Vector3d(s.object_pose[0], s.object_pose[1], s.object_pose[2])).norm();
+    st.qp_status = int8_t(out.qp_status);
+    st.qp_iterations = out.qp_iterations;
+    st.qp_solve_us = out.qp_solve_us;
+    st.tick_us = tick_us;
+    st.tracking_error = m.tracking_error();
+    st.max_object_error = m.max_object_error();
+    st.infeasible_ticks = m.infeasible_ticks();
+    st.dropped = m.dropped();
+    st.success = m.success();
+    st.torque_digest = int64_t(m.torque_digest());
+    lcm_.publish(channel::kControllerStatus, &st);
   }
 
+  static constexpr double kMaxGrip = 70.0;
   ControllerNodeOptions opt_;
   lcm::LCM lcm_;
+  HealthReporter health_;
   DualArmModel model_;
+  std::optional<TaskController> ctl_;
+  std::optional<Plan> plan_;
+  std::optional<arm_state_t> pending_;
+  StiffnessPair k_;
   torque_command_t cmd_{};
-  int64_t seq_ = 0, last_tick_ = -1, episode_ = 0, last_health_ = 0;
-  bool have_first_ = false, finished_ = false;
+  controller_status_t status_{};
+  int64_t seq_ = 0, answered_tick_ = -1, answered_episode_ = -1, last_state_us_ = 0, rejected_stiffness_ = 0;
+  bool started_ = false, have_first_ = false, finished_ = false;
   Vector14d q0_ = Vector14d::Zero(), last_q_ = Vector14d::Zero();
   double t0_ = 0, last_time_ = 0;
   SampleStats compute_{2000};

@@ -1,17 +1,26 @@
-// ControllerNode: the controller's LCM face. Answers every ARM_STATE with a TORQUE_CMD for the
-// same tick (so it works unchanged against a lockstep or a real-time sim_server) and reports
-// HEALTH. Mode "hold": gravity compensation from the robot model, tau = C qd + g, which keeps
-// both arms where they are; it prints the joint drift when it stops.
+// ControllerNode: the controller process's LCM face. Answers every ARM_STATE with a TORQUE_CMD
+// for the same tick (so it runs unchanged against a lockstep or a real-time sim_server) and a
+// CONTROLLER_STATUS; reports HEALTH. Modes:
+//   qp   - the QP variable impedance controller (TaskController) following the episode's PLAN
+//   ic   - the classical impedance baseline, same plan
+//   hold - gravity compensation at the current posture (tau = C qd + g); prints the drift.
+// It only commands when a state arrives: no state, no command (the driver then goes stale and
+// falls back). Until the plan of a new episode arrives it does not answer that episode's states.
+// K comes from STIFFNESS (per arm); before the first one the default; a stale K is kept.
 #pragma once
 #include <atomic>
 #include <string>
+
+#include "controller/stiffness_source.h"
 
 namespace davil {
 
 struct ControllerNodeOptions {
   std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
-  std::string mode = "hold";
-  double duration_s = 0;       // stop after this much simulated time (0: until signalled)
+  std::string mode = "qp";
+  std::string solver = "dual";
+  Vector6d default_k = default_stiffness();
+  double duration_s = 0;         // hold mode: stop after this much simulated time (0: until signalled)
   int64_t state_timeout_ms = 0;  // exit with an error if no state arrives for this long (0: wait)
 };
 

@@ -18,6 +18,18 @@ std::array<Pose, 2> tool_poses(const SimState& s) {
   return {Pose::from7(s.tool_pose[0].data()), Pose::from7(s.tool_pose[1].data())};
 }
 
+Task make_task(const Scene& scene, int64_t seed, int grasp_pair, int64_t episode) {
+  Task t;
+  t.episode = episode;
+  t.object = scene.config().object;
+  t.mass = scene.config().mass;
+  t.seed = seed;
+  t.grasp_pair = grasp_pair;
+  t.start = Pose::from7(scene.standard_start().object_pose.data());
+  t.goal = sample_goal(t.start, uint64_t(seed));
+  return t;
+}
+
 EpisodeRunner::EpisodeRunner(const std::string& models_dir)
     : models_dir_(models_dir),
       grasps_(GraspTable::load(models_dir + "/grasps.txt")),

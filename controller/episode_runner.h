@@ -47,6 +47,10 @@ class EpisodeRunner {
   std::unique_ptr<Scene> scene_;
 };
 
+// The standard task for a scene: the object at its start pose (the scene's "start" keyframe),
+// the goal drawn by sample_goal from the seed. Used in-process and by the LCM episode client.
+Task make_task(const Scene& scene, int64_t seed, int grasp_pair = 0, int64_t episode = 0);
+
 // Start state view and tool poses as a driver reports them (shared with the LCM nodes).
 ArmStateView view_of(const SimState& s);
 std::array<Pose, 2> tool_poses(const SimState& s);

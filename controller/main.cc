@@ -2,6 +2,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <stdexcept>
 
 #include "controller/controller_node.h"
 #include "node/flags.h"
@@ -15,14 +16,24 @@ int main(int argc, char** argv) {
   davil::Flags flags("controller", "Answers every ARM_STATE with a TORQUE_CMD; reports HEALTH.");
   davil::ControllerNodeOptions o;
   flags.add("lcm-url", o.lcm_url, "LCM bus (keep ttl=0: traffic stays on this host)");
-  flags.add("mode", o.mode, "control law: hold (gravity compensation at the current posture)");
-  flags.add("duration", "0", "stop after this many simulated seconds (0: until SIGINT/SIGTERM)");
+  flags.add("mode", o.mode, "qp (QP variable impedance), ic (classical impedance) or hold (gravity compensation)");
+  flags.add("solver", o.solver, "qp mode: dual (Goldfarb-Idnani, default) or slsqp (NLopt reference, slow)");
+  flags.add("k", "", "default stiffness kx,ky,kz,kphi,ktheta,kpsi before any STIFFNESS message (default 1500,1500,1500,150,150,150)");
+  flags.add("duration", "0", "hold mode: stop after this many simulated seconds (0: until SIGINT/SIGTERM)");
   flags.add("state-timeout-ms", "0", "exit with an error when no ARM_STATE arrives for this long (0: wait)");
   int code = 0;
   if (!flags.parse(argc, argv, &code)) return code;
   try {
     o.lcm_url = flags.str("lcm-url");
     o.mode = flags.str("mode");
+    o.solver = flags.str("solver");
+    if (!flags.str("k").empty()) {
+      auto& k = o.default_k;
+      char extra = 0;
+      if (std::sscanf(flags.str("k").c_str(), "%lf,%lf,%lf,%lf,%lf,%lf%c", &k[0], &k[1], &k[2], &k[3], &k[4], &k[5], &extra) != 6 ||
+          !k.allFinite() || (k.array() < 0).any())
+        throw std::invalid_argument("flag --k: '" + flags.str("k") + "' is not six non-negative numbers");
+    }
     o.duration_s = flags.num("duration");
     o.state_timeout_ms = flags.integer("state-timeout-ms");
     std::signal(SIGINT, on_signal);

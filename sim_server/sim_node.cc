@@ -178,8 +178,11 @@ class SimNode {
     int64_t prev = monotonic_us();
     while (!stop && !done()) {
       drain(lcm_);
-      reset_pending_ = false;
-      step();
+      if (reset_pending_) {
+        reset_pending_ = false;  // this tick publishes the reset state (tick 0) instead of stepping
+      } else {
+        step();
+      }
       publish_state();
       int64_t now = monotonic_us();
       maybe_health(now);

@@ -14,11 +14,7 @@ class Episodes : public ::testing::Test {
   static void TearDownTestSuite() { delete runner_; }
   EpisodeConfig config(const std::string& object, double mass, const std::string& law = "qp", int64_t seed = 1) {
     EpisodeConfig c;
-    c.task.object = object;
-    c.task.mass = mass;
-    c.task.seed = seed;
-    c.task.start = Pose::from7(runner_->scene(object, mass).standard_start().object_pose.data());
-    c.task.goal = sample_goal(c.task.start, uint64_t(seed));
+    c.task = make_task(runner_->scene(object, mass), seed);
     c.controller.law = law;
     return c;
   }

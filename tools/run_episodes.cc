@@ -33,13 +33,7 @@ int main(int argc, char** argv) {
       for (double m : masses)
         for (int64_t i = 0; i < flags.integer("episodes"); ++i) {
           EpisodeConfig c;
-          c.task.object = o;
-          c.task.mass = m;
-          c.task.seed = flags.integer("seed") + i;
-          c.task.grasp_pair = int(flags.integer("grasp"));
-          Scene& sc = runner.scene(o, m);
-          c.task.start = Pose::from7(sc.standard_start().object_pose.data());
-          c.task.goal = sample_goal(c.task.start, uint64_t(c.task.seed));
+          c.task = make_task(runner.scene(o, m), flags.integer("seed") + i, int(flags.integer("grasp")));
           c.controller.law = flags.str("law");
           c.controller.solver = flags.str("solver");
           EpisodeResult r = runner.run(c, K);

@@ -18,6 +18,8 @@ struct Pose {
   }
   static Pose from(const Eigen::Isometry3d& t) { return {t.translation(), Eigen::Quaterniond(t.linear()).normalized()}; }
   static Pose from7(const double* v) { return {{v[0], v[1], v[2]}, Eigen::Quaterniond(v[3], v[4], v[5], v[6]).normalized()}; }
+  // As sent, bit for bit (for poses that were normalised before they were written out).
+  static Pose raw7(const double* v) { return {{v[0], v[1], v[2]}, Eigen::Quaterniond(v[3], v[4], v[5], v[6])}; }
   void to7(double* v) const {
     for (int k = 0; k < 3; ++k) v[k] = p[k];
     v[3] = q.w(); v[4] = q.x(); v[5] = q.y(); v[6] = q.z();

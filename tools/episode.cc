@@ -1,0 +1,114 @@
+// episode: runs one pick-and-place episode on a running process group over LCM. Waits until the
+// named processes report healthy, sends the TASK_REQUEST, waits for the controller to report the
+// episode done, and prints the episode's metrics, first of all "tracking error: <metres>".
+// Exit codes: 0 episode completed, 2 bad flags/task, 3 timeout (what was missing is printed).
+#include <davil/arm_state_t.hpp>
+#include <davil/controller_status_t.hpp>
+#include <davil/health_t.hpp>
+
+#include <cstdio>
+#include <set>
+#include <sstream>
+
+#include "controller/episode_runner.h"
+#include "node/bus.h"
+#include "node/flags.h"
+#include "trajectory/plan_msg.h"
+
+using namespace davil;
+
+namespace {
+struct Listener {
+  std::set<std::string> healthy;
+  int64_t episode = -1;
+  bool reset_seen = false, done = false;
+  controller_status_t last{};
+  int64_t statuses = 0;
+  void on_health(const lcm::ReceiveBuffer*, const std::string&, const health_t* h) {
+    if (h->status == 1) healthy.insert(h->process);
+    else if (h->status == 2) std::fprintf(stderr, "episode: %s reports: %s\n", h->process.c_str(), h->message.c_str());
+  }
+  void on_state(const lcm::ReceiveBuffer*, const std::string&, const arm_state_t* s) {
+    if (s->episode == episode) reset_seen = true;
+  }
+  void on_status(const lcm::ReceiveBuffer*, const std::string&, const controller_status_t* s) {
+    if (s->episode != episode) return;
+    last = *s;
+    ++statuses;
+    if (s->stage == kDone) done = true;
+  }
+};
+}  // namespace
+
+int main(int argc, char** argv) {
+  Flags flags("episode", "Runs one pick-and-place episode over LCM and prints its tracking error.");
+  flags.add("lcm-url", "udpm://239.255.76.67:7667?ttl=0", "LCM bus (keep ttl=0)");
+  flags.add("object", "chair", "chair, crate, laptop, monitor, stockpot, stool");
+  flags.add("mass", "1", "kg: 0.5, 1, 2.5, 5");
+  flags.add("seed", "1", "task seed (goal and waypoint height)");
+  flags.add("grasp", "0", "grasp pair");
+  flags.add("episode", "1", "episode id (must differ from the previous episode on this bus)");
+  flags.add("wait-healthy", "sim_server,trajectory,controller", "processes that must report healthy first ('' = none)");
+  flags.add("timeout", "120", "seconds to wait for the episode (wall clock)");
+  int code = 0;
+  if (!flags.parse(argc, argv, &code)) return code;
+  try {
+    Scene scene({default_models_dir(), flags.str("object"), flags.num("mass")});
+    Task task = make_task(scene, flags.integer("seed"), int(flags.integer("grasp")), flags.integer("episode"));
+    GraspTable::load(GraspTable::default_path()).pair(task.object, task.grasp_pair);  // clear error now
+    std::string url = flags.str("lcm-url");
+    lcm::LCM lcm(url);
+    require_good(lcm, url);
+    Listener l;
+    l.episode = task.episode;
+    lcm.subscribe(channel::kHealth, &Listener::on_health, &l);
+    lcm.subscribe(channel::kArmState, &Listener::on_state, &l);
+    lcm.subscribe(channel::kControllerStatus, &Listener::on_status, &l);
+    const int64_t deadline = monotonic_us() + int64_t(flags.num("timeout") * 1e6);
+    std::set<std::string> need;
+    std::stringstream names(flags.str("wait-healthy"));
+    for (std::string n; std::getline(names, n, ',');)
+      if (!n.empty()) need.insert(n);
+    auto missing = [&] {
+      std::string m;
+      for (const auto& n : need)
+        if (!l.healthy.count(n)) m += (m.empty() ? "" : ", ") + n;
+      return m;
+    };
+    while (!missing().empty()) {
+      lcm.handleTimeout(20);
+      if (monotonic_us() > deadline) {
+        std::fprintf(stderr, "episode: timeout waiting for healthy: %s\n", missing().c_str());
+        return 3;
+      }
+    }
+    task_request_t req = to_msg(task);
+    int64_t last_req = 0;
+    while (!l.done) {
+      int64_t now = monotonic_us();
+      if (!l.reset_seen && now - last_req > 500000) {
+        req.utime = wall_us();
+        lcm.publish(channel::kTaskRequest, &req);
+        last_req = now;
+      }
+      lcm.handleTimeout(20);
+      if (now > deadline) {
+        std::fprintf(stderr, "episode: timeout: %s\n",
+                     !l.reset_seen ? "sim_server never reset to this episode"
+                                   : (l.statuses == 0 ? "no CONTROLLER_STATUS for this episode" : "the episode did not finish"));
+        return 3;
+      }
+    }
+    const controller_status_t& s = l.last;
+    std::printf("tracking error: %.6f\n", s.tracking_error);
+    std::printf("object %s %.1f kg, seed %lld: %s%s, max object error %.4f m, end-effector errors %.4f / %.4f m, "
+                "infeasible QP ticks %lld, torque digest %016llx, %lld status messages\n",
+                task.object.c_str(), task.mass, (long long)task.seed, s.success ? "placed" : "NOT placed",
+                s.dropped ? " (dropped)" : "", s.max_object_error, s.ee_tracking_error[0], s.ee_tracking_error[1],
+                (long long)s.infeasible_ticks, (unsigned long long)s.torque_digest, (long long)l.statuses);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "episode: %s\n", e.what());
+    return 2;
+  }
+}

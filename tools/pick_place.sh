@@ -1,0 +1,75 @@
+#!/usr/bin/env bash
+# Starts the process group (sim_server, trajectory, controller) on one LCM URL, waits until each
+# reports healthy, runs one pick-and-place episode, prints its tracking error and shuts every
+# process down - also on Ctrl-C, and at once if any process dies.
+# usage: tools/pick_place.sh [--lockstep] [--object chair] [--mass 1] [--seed 1] [--grasp 0]
+#                            [--mode qp|ic] [--solver dual|slsqp] [--k kx,ky,kz,kr,kp,kyaw]
+#                            [--lcm-url URL] [--log FILE] [--timeout S]
+set -uo pipefail
+here="$(cd "$(dirname "$0")/.." && pwd)"
+bin="${DAVIL_BUILD_DIR:-$here/build}"
+url="udpm://239.255.76.67:7667?ttl=0"
+object=chair mass=1 seed=1 grasp=0 mode=qp solver=dual k="" log="" lockstep="" timeout=120
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --lockstep) lockstep=--lockstep; shift ;;
+    --object) object="$2"; shift 2 ;;
+    --mass) mass="$2"; shift 2 ;;
+    --seed) seed="$2"; shift 2 ;;
+    --grasp) grasp="$2"; shift 2 ;;
+    --mode) mode="$2"; shift 2 ;;
+    --solver) solver="$2"; shift 2 ;;
+    --k) k="$2"; shift 2 ;;
+    --lcm-url) url="$2"; shift 2 ;;
+    --log) log="$2"; shift 2 ;;
+    --timeout) timeout="$2"; shift 2 ;;
+    -h|--help) sed -n '2,8p' "$0"; exit 0 ;;
+    *) echo "pick_place.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
+  esac
+done
+case "$url" in *ttl=0*) ;; *) echo "pick_place.sh: the LCM URL must keep ttl=0 (traffic stays on this host)" >&2; exit 2 ;; esac
+
+pids=() names=()
+cleanup() {
+  trap - EXIT INT TERM
+  for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null; done
+  for i in 1 2 3 4 5 6 7 8 9 10; do
+    alive=0
+    for p in "${pids[@]}"; do kill -0 "$p" 2>/dev/null && alive=1; done
+    [ $alive = 0 ] && break
+    sleep 0.2
+  done
+  for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null; done
+  wait 2>/dev/null
+}
+trap cleanup EXIT
+trap 'echo "pick_place.sh: interrupted" >&2; exit 130' INT TERM
+
+start() {  # name command...
+  names+=("$1"); shift
+  "$@" &
+  pids+=($!)
+}
+kflag=()
+[ -n "$k" ] && kflag=(--k "$k")
+[ -n "$log" ] && start lcm-logger lcm-logger --lcm-url="$url" --quiet --force "$log"
+start sim_server "$bin/sim_server/sim_server" --lcm-url "$url" --object "$object" --mass "$mass" $lockstep --timeout-ms 30000
+start trajectory "$bin/trajectory/trajectory" --lcm-url "$url"
+start controller "$bin/controller/controller" --lcm-url "$url" --mode "$mode" --solver "$solver" "${kflag[@]}"
+
+"$bin/tools/episode" --lcm-url "$url" --object "$object" --mass "$mass" --seed "$seed" --grasp "$grasp" \
+  --timeout "$timeout" &
+client=$!
+# Watchdog: if any process of the group dies before the episode ends, stop everything.
+while kill -0 "$client" 2>/dev/null; do
+  for i in "${!pids[@]}"; do
+    if ! kill -0 "${pids[$i]}" 2>/dev/null; then
+      echo "pick_place.sh: ${names[$i]} exited early; stopping the group" >&2
+      kill "$client" 2>/dev/null
+      exit 4
+    fi
+  done
+  sleep 0.1
+done
+wait "$client"
+exit $?

@@ -1,0 +1,82 @@
+#include "trajectory/trajectory_node.h"
+
+#include <davil/arm_state_t.hpp>
+
+#include <cstdio>
+#include <optional>
+
+#include "node/bus.h"
+#include "node/health.h"
+#include "trajectory/plan_msg.h"
+
+namespace davil {
+
+namespace {
+
+class TrajectoryNode {
+ public:
+  explicit TrajectoryNode(const TrajectoryNodeOptions& o)
+      : lcm_(o.lcm_url), health_(lcm_, "trajectory"),
+        grasps_(GraspTable::load(o.grasps_path.empty() ? GraspTable::default_path() : o.grasps_path)) {
+    require_good(lcm_, o.lcm_url);
+    lcm_.subscribe(channel::kTaskRequest, &TrajectoryNode::on_task, this);
+    lcm_.subscribe(channel::kArmState, &TrajectoryNode::on_state, this);
+  }
+
+  int run(const std::atomic<bool>& stop) {
+    while (!stop) {
+      lcm_.handleTimeout(20);
+      health_.tick(seq_);
+      if (plan_ && monotonic_us() - last_publish_ > 500000) publish();
+    }
+    return 0;
+  }
+
+ private:
+  void on_task(const lcm::ReceiveBuffer*, const std::string&, const task_request_t* m) {
+    if (task_ && task_->episode == m->episode) return;  // repeated request
+    task_ = from_msg(*m);
+    plan_.reset();
+  }
+
+  void on_state(const lcm::ReceiveBuffer*, const std::string&, const arm_state_t* s) {
+    // The first state of the episode (tick 0 unless it was lost in real-time mode) gives the
+    // hands' start poses.
+    if (!task_ || plan_ || s->episode != task_->episode) return;
+    try {
+      std::array<Pose, 2> tools{Pose::from7(s->tool_pose[0]), Pose::from7(s->tool_pose[1])};
+      plan_ = to_msg(make_plan(*task_, grasps_, tools));
+      health_.ok();
+      std::fprintf(stderr, "trajectory: episode %lld: plan for %s, %.1f s\n", (long long)task_->episode,
+                   task_->object.c_str(), plan_->stages.back().t_end);
+      publish();
+    } catch (const std::exception& e) {
+      health_.error(std::string("task rejected: ") + e.what());
+      std::fprintf(stderr, "trajectory: task for episode %lld rejected: %s\n", (long long)task_->episode, e.what());
+      task_.reset();
+    }
+  }
+
+  void publish() {
+    plan_->utime = wall_us();
+    plan_->seq = ++seq_;
+    lcm_.publish(channel::kPlan, &*plan_);
+    last_publish_ = monotonic_us();
+  }
+
+  lcm::LCM lcm_;
+  HealthReporter health_;
+  GraspTable grasps_;
+  std::optional<Task> task_;
+  std::optional<plan_t> plan_;
+  int64_t seq_ = 0, last_publish_ = 0;
+};
+
+}  // namespace
+
+int run_trajectory_node(const TrajectoryNodeOptions& options, const std::atomic<bool>& stop) {
+  TrajectoryNode node(options);
+  return node.run(stop);
+}
+
+}  // namespace davil

@@ -1,0 +1,18 @@
+// TrajectoryNode: the trajectory process's LCM face. On TASK_REQUEST it waits for the first arm
+// state of that episode (the reset, tick 0: the hands' start poses), builds the plan and publishes
+// it on PLAN, then republishes it at 2 Hz for late joiners. Bad tasks are reported on HEALTH
+// and stderr, never fatal.
+#pragma once
+#include <atomic>
+#include <string>
+
+namespace davil {
+
+struct TrajectoryNodeOptions {
+  std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
+  std::string grasps_path;  // default: <models dir>/grasps.txt
+};
+
+int run_trajectory_node(const TrajectoryNodeOptions& options, const std::atomic<bool>& stop);
+
+}  // namespace davil
