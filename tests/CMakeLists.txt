@@ -59,3 +59,10 @@ gtest_discover_tests(test_qp_solver PROPERTIES TIMEOUT 300)
 add_executable(test_episodes test_episodes.cc)
 target_link_libraries(test_episodes PRIVATE davil_episode GTest::gtest_main)
 gtest_discover_tests(test_episodes PROPERTIES TIMEOUT 600)
+
+add_executable(test_process_group test_process_group.cc)
+target_link_libraries(test_process_group PRIVATE davil_episode davil_trajectory_node davil_node GTest::gtest_main)
+target_compile_definitions(test_process_group PRIVATE SIM_SERVER_BIN="$<TARGET_FILE:sim_server>"
+  TRAJECTORY_BIN="$<TARGET_FILE:trajectory>" CONTROLLER_BIN="$<TARGET_FILE:controller>")
+add_dependencies(test_process_group sim_server trajectory controller)
+gtest_discover_tests(test_process_group PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)

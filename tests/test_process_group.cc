@@ -1,0 +1,176 @@
+// The whole process group over LCM (sim_server, trajectory, controller as separate processes,
+// each test on its own port, ttl=0): lockstep reproduces the in-process episode bit for bit;
+// real time at 1 kHz completes an episode; killing the controller makes the sim fall back.
+#include <gtest/gtest.h>
+
+#include <davil/arm_state_t.hpp>
+#include <davil/controller_status_t.hpp>
+#include <davil/health_t.hpp>
+#include <davil/torque_command_t.hpp>
+
+#include <cstring>
+#include <map>
+
+#include "child_process.h"
+#include "controller/episode_runner.h"
+#include "node/bus.h"
+#include "node/stats.h"
+#include "trajectory/plan_msg.h"
+
+namespace davil {
+namespace {
+
+using test::ChildProcess;
+
+struct Group {
+  Group(const std::string& url, bool lockstep, const std::string& object, double mass) {
+    std::vector<std::string> sim{SIM_SERVER_BIN, "--lcm-url", url, "--object", object, "--mass", std::to_string(mass)};
+    if (lockstep) sim.push_back("--lockstep");
+    procs.emplace_back(new ChildProcess(sim));
+    procs.emplace_back(new ChildProcess({TRAJECTORY_BIN, "--lcm-url", url}));
+    controller = new ChildProcess({CONTROLLER_BIN, "--lcm-url", url, "--mode", "qp"});
+    procs.emplace_back(controller);
+  }
+  std::vector<std::unique_ptr<ChildProcess>> procs;
+  ChildProcess* controller;
+};
+
+// Observer and episode client in one: sends the task, records what crosses the bus.
+struct Client {
+  explicit Client(const std::string& url) : lcm(url) {
+    lcm.subscribe(channel::kHealth, &Client::on_health, this);
+    lcm.subscribe(channel::kArmState, &Client::on_state, this);
+    lcm.subscribe(channel::kTorqueCmd, &Client::on_cmd, this);
+    lcm.subscribe(channel::kControllerStatus, &Client::on_status, this);
+  }
+  void on_health(const lcm::ReceiveBuffer*, const std::string&, const health_t* h) {
+    if (h->status == 1) healthy[h->process] = *h;
+  }
+  void on_state(const lcm::ReceiveBuffer*, const std::string&, const arm_state_t* s) {
+    if (s->episode != episode) return;
+    state_us[s->tick] = monotonic_us();
+    last_state = *s;
+    ++states;
+    if (on_state_hook) on_state_hook(*s);
+  }
+  void on_cmd(const lcm::ReceiveBuffer*, const std::string&, const torque_command_t* c) {
+    if (!reset_seen()) return;
+    torques[c->state_tick] = c->tau;
+    last_cmd_tick = std::max(last_cmd_tick, c->state_tick);
+    auto it = state_us.find(c->state_tick);
+    if (it != state_us.end()) latency.add(double(monotonic_us() - it->second));
+  }
+  void on_status(const lcm::ReceiveBuffer*, const std::string&, const controller_status_t* s) {
+    if (s->episode != episode || done) return;
+    status = *s;
+    done = s->stage == kDone;
+  }
+  bool reset_seen() const { return states > 0; }
+  bool wait(std::function<bool()> until, double seconds) {
+    int64_t end = monotonic_us() + int64_t(seconds * 1e6);
+    while (!until() && monotonic_us() < end) lcm.handleTimeout(10);
+    return until();
+  }
+  void send(const Task& task) {
+    episode = task.episode;
+    task_request_t m = to_msg(task);
+    lcm.publish(channel::kTaskRequest, &m);
+  }
+
+  lcm::LCM lcm;
+  std::map<std::string, health_t> healthy;
+  int64_t episode = -1, states = 0, last_cmd_tick = -1;
+  std::map<int64_t, int64_t> state_us;
+  std::map<int64_t, std::vector<double>> torques;
+  arm_state_t last_state{};
+  controller_status_t status{};
+  bool done = false;
+  SampleStats latency{20000};
+  std::function<void(const arm_state_t&)> on_state_hook;
+};
+
+bool all_healthy(const Client& c) {
+  return c.healthy.count("sim_server") && c.healthy.count("trajectory") && c.healthy.count("controller");
+}
+
+TEST(ProcessGroup, LockstepOverLcmReproducesTheInProcessEpisodeExactly) {
+  EpisodeRunner runner;
+  EpisodeConfig cfg;
+  cfg.task = make_task(runner.scene("chair", 1.0), 7, 0, 1);
+  cfg.record_torques = true;
+  FixedStiffness K(default_stiffness());
+  EpisodeResult local = runner.run(cfg, K);
+
+  const std::string url = "udpm://239.255.76.67:7841?ttl=0";
+  Group g(url, true, "chair", 1.0);
+  Client c(url);
+  ASSERT_TRUE(c.wait([&] { return all_healthy(c); }, 20)) << "process group not healthy";
+  c.send(cfg.task);
+  ASSERT_TRUE(c.wait([&] { return c.done; }, 120)) << "episode did not finish over LCM";
+
+  char a[32], b[32];
+  std::snprintf(a, sizeof a, "%.6f", local.metrics.tracking_error());
+  std::snprintf(b, sizeof b, "%.6f", c.status.tracking_error);
+  EXPECT_STREQ(a, b);
+  EXPECT_EQ(local.metrics.tracking_error(), c.status.tracking_error);  // to the last bit
+  EXPECT_EQ(int64_t(local.metrics.torque_digest()), c.status.torque_digest);
+  // Every torque command seen on the bus equals the in-process one for the same tick.
+  int64_t compared = 0, different = 0;
+  for (const auto& [tick, tau] : c.torques) {
+    if (tick >= int64_t(local.torques.size())) continue;
+    ++compared;
+    if (std::memcmp(tau.data(), local.torques[tick].data(), 14 * sizeof(double)) != 0) ++different;
+  }
+  EXPECT_EQ(different, 0);
+  EXPECT_GT(compared, int64_t(local.torques.size()) * 99 / 100);
+  std::printf("tracking error: in-process %s, lockstep LCM %s; %lld of %zu torque commands compared, %lld differ\n", a, b,
+              (long long)compared, local.torques.size(), (long long)different);
+}
+
+TEST(ProcessGroup, RealTimeEpisodeAt1kHzCompletes) {
+  const std::string url = "udpm://239.255.76.67:7842?ttl=0";
+  Group g(url, false, "crate", 1.0);
+  Client c(url);
+  ASSERT_TRUE(c.wait([&] { return all_healthy(c); }, 20));
+  int64_t late0 = c.healthy["sim_server"].late_ticks;
+  c.send(make_task(Scene({default_models_dir(), "crate", 1.0}), 3, 0, 1));
+  int64_t t0 = monotonic_us();
+  ASSERT_TRUE(c.wait([&] { return c.done; }, 60)) << "real-time episode did not finish";
+  double wall = double(monotonic_us() - t0) * 1e-6;
+  c.wait([] { return false; }, 0.3);  // one more health report
+  int64_t late = c.healthy["sim_server"].late_ticks - late0;
+  std::printf("real time: %.2f s wall for %lld ticks, %lld late ticks; state->command latency seen on the bus: "
+              "p50 %.0f us, p99 %.0f us, p99.9 %.0f us, max %.0f us (%zu samples)\n",
+              wall, (long long)c.last_state.tick, (long long)late, c.latency.percentile(0.5), c.latency.percentile(0.99),
+              c.latency.percentile(0.999), c.latency.max(), c.latency.count());
+  EXPECT_GT(c.last_state.tick, 9000);
+  EXPECT_GT(wall, 9.0);  // paced by the clock, not free-running
+  EXPECT_TRUE(c.status.success);
+  EXPECT_GT(double(c.torques.size()), 0.95 * double(c.last_state.tick));
+}
+
+TEST(ProcessGroup, KilledControllerMakesTheSimFallBackWithin25ms) {
+  const std::string url = "udpm://239.255.76.67:7843?ttl=0";
+  Group g(url, false, "stockpot", 1.0);
+  Client c(url);
+  ASSERT_TRUE(c.wait([&] { return all_healthy(c); }, 20));
+  c.send(make_task(Scene({default_models_dir(), "stockpot", 1.0}), 5, 0, 1));
+  // Mid-episode (carrying the object), kill the controller without warning.
+  ASSERT_TRUE(c.wait([&] { return c.last_state.tick > 4500; }, 30));
+  g.controller->kill_now(SIGKILL);
+  int64_t fallback_tick = -1;
+  double max_qd_after = 0;
+  c.on_state_hook = [&](const arm_state_t& s) {
+    if (fallback_tick < 0 && s.fallback) fallback_tick = s.tick;
+    if (fallback_tick >= 0)
+      for (double v : s.qd) max_qd_after = std::max(max_qd_after, std::abs(v));
+  };
+  ASSERT_TRUE(c.wait([&] { return fallback_tick >= 0 && c.last_state.tick > fallback_tick + 2000; }, 10));
+  std::printf("last command for tick %lld, fallback from tick %lld (%lld ms later), max |qd| afterwards %.3f rad/s\n",
+              (long long)c.last_cmd_tick, (long long)fallback_tick, (long long)(fallback_tick - c.last_cmd_tick), max_qd_after);
+  EXPECT_LE(fallback_tick - c.last_cmd_tick, 25);
+  EXPECT_LT(max_qd_after, 0.5);
+}
+
+}  // namespace
+}  // namespace davil
