@@ -41,12 +41,30 @@ list(LENGTH LCM_TYPE_FILES N_LCM_TYPES)
 set_tests_properties(lcm_spy_finds_project_types PROPERTIES
   PASS_REGULAR_EXPRESSION "Found ${N_LCM_TYPES} LCM types" ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 60)
 
-# The README's main command, on its own port.
-add_test(NAME demo_hold_over_lcm
-  COMMAND ${CMAKE_SOURCE_DIR}/tools/demo.sh --lcm-url "udpm://239.255.76.67:7822?ttl=0")
-set_tests_properties(demo_hold_over_lcm PROPERTIES
+# Gravity compensation over LCM holds both arms (drift below 1e-3 rad).
+add_test(NAME hold_over_lcm
+  COMMAND ${CMAKE_SOURCE_DIR}/tools/hold.sh --lcm-url "udpm://239.255.76.67:7822?ttl=0")
+set_tests_properties(hold_over_lcm PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
+  PASS_REGULAR_EXPRESSION "joint drift: [0-9.]+e-0[4-9] rad|joint drift: [0-9.]+e-[1-9][0-9] rad" TIMEOUT 60 RUN_SERIAL TRUE)
+
+# The README's main command, on its own port: a real-time pick-and-place with a tracking error
+# under 5 cm and the chair placed.
+add_test(NAME demo_pick_place_over_lcm
+  COMMAND ${CMAKE_SOURCE_DIR}/tools/demo.sh --lcm-url "udpm://239.255.76.67:7823?ttl=0")
+set_tests_properties(demo_pick_place_over_lcm PROPERTIES
   ENVIRONMENT "DAVIL_SKIP_SETUP=1;DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
-  PASS_REGULAR_EXPRESSION "joint drift: [0-9.]+e-0[4-9] rad|joint drift: [0-9.]+e-[1-9][0-9] rad" TIMEOUT 60)
+  PASS_REGULAR_EXPRESSION "tracking error: 0\\.0[0-4][0-9]+[^\n]*\n[^\n]*: placed" TIMEOUT 120 RUN_SERIAL TRUE)
+
+# The launcher refuses a URL that could leave the host, and a bad object is a clear error.
+add_test(NAME pick_place_rejects_ttl COMMAND ${CMAKE_SOURCE_DIR}/tools/pick_place.sh --lcm-url "udpm://239.255.76.67:7824?ttl=1")
+set_tests_properties(pick_place_rejects_ttl PROPERTIES WILL_FAIL TRUE)
+add_test(NAME episode_rejects_unknown_object COMMAND $<TARGET_FILE:episode> --object sofa)
+set_tests_properties(episode_rejects_unknown_object PROPERTIES PASS_REGULAR_EXPRESSION "unknown object 'sofa': valid objects are")
+
+# Record an episode with lcm-logger, replay it with lcm-logplayer.
+add_test(NAME log_and_replay COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/log_replay.sh)
+set_tests_properties(log_and_replay PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
+  PASS_REGULAR_EXPRESSION "log replay ok" TIMEOUT 120 RUN_SERIAL TRUE)
 
 add_executable(test_trajectory test_trajectory.cc)
 target_link_libraries(test_trajectory PRIVATE davil_trajectory GTest::gtest_main)

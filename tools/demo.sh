@@ -1,31 +1,9 @@
 #!/usr/bin/env bash
-# Main demo (Foundation stage): sim_server in real time and the controller in hold mode over
-# LCM; both arms are held at their start posture by gravity compensation for 5 s and the
-# joint drift is printed. Sets up and builds first.
-# usage: tools/demo.sh [--lcm-url URL] [--object NAME] [--mass KG]
+# Main demo: the chair (1 kg) picked and placed by both arms over LCM - sim_server, trajectory
+# and the QP variable impedance controller as separate processes at 1 kHz in real time, fixed
+# stiffness - and its object tracking error printed. Sets up and builds first.
+# usage: tools/demo.sh [pick_place.sh flags, e.g. --lockstep, --object crate, --mass 5, --log FILE]
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 [ -n "${DAVIL_SKIP_SETUP:-}" ] || "$here/tools/setup.sh" > /dev/null
-bin="${DAVIL_BUILD_DIR:-$here/build}"
-url="udpm://239.255.76.67:7667?ttl=0"
-object=chair
-mass=1
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --lcm-url) url="$2"; shift 2 ;;
-    --object) object="$2"; shift 2 ;;
-    --mass) mass="$2"; shift 2 ;;
-    *) echo "demo.sh: unknown argument $1" >&2; exit 2 ;;
-  esac
-done
-
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done
-  wait 2>/dev/null || true
-}
-trap cleanup EXIT INT TERM
-
-"$bin/sim_server/sim_server" --lcm-url "$url" --object "$object" --mass "$mass" --duration 6 &
-pids+=($!)
-"$bin/controller/controller" --lcm-url "$url" --mode hold --duration 5 --state-timeout-ms 5000
+exec "$here/tools/pick_place.sh" --object chair --mass 1 "$@"

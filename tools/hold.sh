@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Gravity-compensation check over LCM: sim_server in real time and the controller in hold mode;
+# both arms are held at their start posture for 5 s and the joint drift is printed.
+# usage: tools/hold.sh [--lcm-url URL] [--object NAME] [--mass KG]
+set -euo pipefail
+here="$(cd "$(dirname "$0")/.." && pwd)"
+bin="${DAVIL_BUILD_DIR:-$here/build}"
+url="udpm://239.255.76.67:7667?ttl=0" object=chair mass=1
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --lcm-url) url="$2"; shift 2 ;;
+    --object) object="$2"; shift 2 ;;
+    --mass) mass="$2"; shift 2 ;;
+    *) echo "hold.sh: unknown argument $1" >&2; exit 2 ;;
+  esac
+done
+pids=()
+cleanup() { for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done; wait 2>/dev/null || true; }
+trap cleanup EXIT INT TERM
+"$bin/sim_server/sim_server" --lcm-url "$url" --object "$object" --mass "$mass" --duration 6 &
+pids+=($!)
+"$bin/controller/controller" --lcm-url "$url" --mode hold --duration 5 --state-timeout-ms 5000
