@@ -61,6 +61,7 @@ EpisodeResult EpisodeRunner::run(const EpisodeConfig& config, StiffnessSource& s
   while (true) {
     ArmStateView v = view_of(s);
     ctl.step(v, stiffness.at(s.tick), &out);
+    if (config.on_controller) config.on_controller(ctl);
     if (ctl.done()) break;
     if (config.on_command) config.on_command(s.tick, ctl.ref(), out);
     if (config.record_torques) res.torques.push_back(out.tau);

@@ -22,6 +22,7 @@ struct EpisodeConfig {
   std::function<void(int64_t tick, const PlanSample& ref, ControlOutput& cmd)> on_command;
   std::function<void(int64_t tick, const PlanSample& ref, const Scene& scene)> on_tick;
   std::function<void(ControlInput&)> input_hook;  // edit references/K before the law runs
+  std::function<void(TaskController&)> on_controller;  // after each controller tick (benchmarks)
 };
 
 struct EpisodeResult {

@@ -5,6 +5,8 @@
 #include <davil/task_request_t.hpp>
 #include <davil/torque_command_t.hpp>
 
+#include <poll.h>
+
 #include <cmath>
 #include <cstdio>
 
@@ -57,7 +59,11 @@ class SimNode {
     }
     if (m->state_tick == scene_->tick()) answered_ = true;
     int64_t sent = published_us_[m->state_tick & 1023];
-    if (!opt_.lockstep && sent > 0) latency_.add(double(monotonic_us() - sent));
+    if (!opt_.lockstep && sent > 0) {
+      double us = double(monotonic_us() - sent);
+      latency_.add(us);
+      run_latency_.add(us);
+    }
   }
 
   void on_task(const lcm::ReceiveBuffer*, const std::string&, const task_request_t* m) {
@@ -186,14 +192,24 @@ class SimNode {
       publish_state();
       int64_t now = monotonic_us();
       maybe_health(now);
-      clock.wait_next();
+      // Handle commands as they arrive until the next deadline (they are applied at the next
+      // tick either way; this only makes the latency measurement and staleness exact).
+      clock.wait_next([&](int64_t timeout_us) {
+        pollfd p{lcm_.getFileno(), POLLIN, 0};
+        timespec ts{timeout_us / 1000000, (timeout_us % 1000000) * 1000};
+        if (ppoll(&p, 1, &ts, nullptr) > 0) lcm_.handle();
+      });
       late_ticks_ = clock.late_ticks();
       int64_t t = monotonic_us();
       period_.add(double(t - prev));
       prev = t;
     }
-    std::fprintf(stderr, "sim_server: %lld ticks, %lld late, %lld commands rejected\n", (long long)scene_->tick(),
-                 (long long)late_ticks_, (long long)guard_->rejected());
+    std::fprintf(stderr,
+                 "sim_server: %lld ticks, %lld late, %lld commands rejected; state->command latency over %zu commands: "
+                 "p50 %.0f us, p99 %.0f us, p99.9 %.0f us, max %.0f us\n",
+                 (long long)scene_->tick(), (long long)late_ticks_, (long long)guard_->rejected(), run_latency_.count(),
+                 run_latency_.percentile(0.5), run_latency_.percentile(0.99), run_latency_.percentile(0.999),
+                 run_latency_.max());
     return 0;
   }
 
@@ -207,6 +223,7 @@ class SimNode {
   int64_t published_us_[1024]{};
   int64_t last_health_us_ = 0, late_ticks_ = 0;
   SampleStats period_{2000}, latency_{2000};
+  SampleStats run_latency_{2000000};  // whole run (real-time mode), reported at exit
   std::string error_;
 };
 

@@ -45,4 +45,17 @@ bool RtClock::wait_next() {
   return true;
 }
 
+bool RtClock::wait_next(const std::function<void(int64_t)>& idle) {
+  int64_t next = to_ns(next_) + period_ns_;
+  while (true) {
+    timespec now;
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    int64_t left = next - to_ns(now);
+    // Keep the last 200 us for clock_nanosleep: poll-style waits overshoot by the timer slack.
+    if (left <= 200000) break;
+    idle((left - 200000) / 1000);
+  }
+  return wait_next();
+}
+
 }  // namespace davil

@@ -3,6 +3,7 @@
 #pragma once
 #include <cstdint>
 #include <ctime>
+#include <functional>
 
 namespace davil {
 
@@ -17,6 +18,10 @@ class RtClock {
   // Sleeps until the next deadline. Returns false if that deadline had already passed (a late
   // tick); the schedule then restarts from now rather than bursting to catch up.
   bool wait_next();
+  // Like wait_next(), but spends the time until the deadline in `idle(timeout_us)`, which must
+  // return by then (e.g. poll a socket and handle what arrives, so inputs are timestamped when
+  // they arrive rather than at the next tick).
+  bool wait_next(const std::function<void(int64_t timeout_us)>& idle);
   int64_t late_ticks() const { return late_; }
 
  private:

@@ -1,0 +1,107 @@
+// Controller benchmarks, all measured in one run on the same episode (chair, 5 kg, QP controller):
+//  1. controller tick (robot model + QP + command) p50 / p99 / max
+//  2. the fast QP (Goldfarb-Idnani) against NLopt SLSQP on the same recorded problems: medians
+//     and their ratio, and how often the two agree
+//  3. the in-process closed-loop tick (sim + guard + controller) against a bare simulator step
+//     (Scene::step alone on the same scene): ratio, and the real-time factor
+// usage: controller_bench [every-nth-problem-for-slsqp]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+#include "controller/dual_active_set_solver.h"
+#include "controller/episode_runner.h"
+#include "controller/slsqp_solver.h"
+
+using namespace davil;
+using Clock = std::chrono::steady_clock;
+
+static double pct(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  size_t k = std::min(v.size() - 1, size_t(q * double(v.size() - 1) + 0.5));
+  std::nth_element(v.begin(), v.begin() + k, v.end());
+  return v[k];
+}
+
+int main(int argc, char** argv) {
+  int every = argc > 1 ? std::atoi(argv[1]) : 5;
+  EpisodeRunner runner;
+  FixedStiffness K(default_stiffness());
+
+  // 1 + record QPs: time each controller tick from the runner's own loop.
+  std::vector<double> tick_us;
+  std::vector<QpProblem> problems;
+  EpisodeConfig c;
+  c.task = make_task(runner.scene("chair", 5.0), 1);
+  int64_t n = 0;
+  Clock::time_point last;
+  c.input_hook = [&](ControlInput&) { last = Clock::now(); };  // just before the law runs
+  c.on_controller = [&](TaskController& ctl) {
+    tick_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - last).count());
+    if (n++ % every == 0) problems.push_back(static_cast<QpController&>(ctl.law()).last_problem());
+  };
+  EpisodeResult r = runner.run(c, K);
+  std::printf("controller tick (model + QP + command), %zu ticks: p50 %.1f us, p99 %.1f us, max %.1f us (aim p99 <= 100 us)\n",
+              tick_us.size(), pct(tick_us, 0.5), pct(tick_us, 0.99), pct(tick_us, 1.0));
+
+  // 2. Both solvers on the recorded problems.
+  DualActiveSetSolver fast;
+  SlsqpSolver ref;
+  std::vector<double> t_fast, t_ref;
+  int agree = 0, solved = 0;
+  for (const QpProblem& p : problems) {
+    QpResult a, b;
+    auto t0 = Clock::now();
+    QpStatus sa = fast.solve(p, &a);
+    auto t1 = Clock::now();
+    QpStatus sb = ref.solve(p, &b);
+    auto t2 = Clock::now();
+    t_fast.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    t_ref.push_back(std::chrono::duration<double, std::micro>(t2 - t1).count());
+    if (sa == QpStatus::kSolved && sb == QpStatus::kSolved) {
+      ++solved;
+      if ((a.x - b.x).norm() <= 1e-6 * (1 + b.x.norm())) ++agree;
+    }
+  }
+  double mf = pct(t_fast, 0.5), ms = pct(t_ref, 0.5);
+  std::printf("QP on %zu recorded problems: fast p50 %.1f us (p99 %.1f), SLSQP p50 %.1f us (p99 %.1f): %.0fx faster at the median "
+              "(aim >= 10x); %d of %d solved by both agree to 1e-6\n",
+              problems.size(), mf, pct(t_fast, 0.99), ms, pct(t_ref, 0.99), ms / mf, agree, solved);
+
+  // 3. Closed loop without any benchmark hooks, then the bare simulator replaying the same
+  //    applied inputs from the same reset (identical states and contacts, no controller).
+  EpisodeConfig plain;
+  plain.task = c.task;
+  std::vector<SimInput> inputs;
+  plain.on_command = nullptr;
+  EpisodeResult clean = runner.run(plain, K);
+  Scene& sc = runner.scene("chair", 5.0);
+  {
+    // Record what the guard applied, by running the episode once more with a tick hook.
+    EpisodeConfig rec = plain;
+    rec.on_tick = [&](int64_t, const PlanSample&, const Scene& s) {
+      SimInput in;
+      in.tau = s.state().tau;
+      const mjData* d = s.data();
+      for (int a = 0; a < 2; ++a) {
+        in.finger_width[a] = 2 * d->ctrl[s.model()->nu - 4 + 2 * a];
+        in.finger_force[a] = s.model()->actuator_forcerange[2 * (s.model()->nu - 4 + 2 * a) + 1];
+      }
+      inputs.push_back(in);
+    };
+    runner.run(rec, K);
+  }
+  StartState start = sc.standard_start();
+  c.task.start.to7(start.object_pose.data());
+  sc.reset(start);
+  auto t0 = Clock::now();
+  for (const SimInput& in : inputs) sc.step(in);
+  double bare_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / double(inputs.size());
+  double loop_us = clean.wall_s * 1e6 / double(clean.ticks);
+  std::printf("closed-loop tick %.1f us vs bare simulator step %.1f us on the same episode: ratio %.2f (aim <= 2); "
+              "closed loop %.1fx faster than real time\n",
+              loop_us, bare_us, loop_us / bare_us, 1000.0 / loop_us);
+  return 0;
+}
