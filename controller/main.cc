@@ -27,13 +27,7 @@ int main(int argc, char** argv) {
     o.lcm_url = flags.str("lcm-url");
     o.mode = flags.str("mode");
     o.solver = flags.str("solver");
-    if (!flags.str("k").empty()) {
-      auto& k = o.default_k;
-      char extra = 0;
-      if (std::sscanf(flags.str("k").c_str(), "%lf,%lf,%lf,%lf,%lf,%lf%c", &k[0], &k[1], &k[2], &k[3], &k[4], &k[5], &extra) != 6 ||
-          !k.allFinite() || (k.array() < 0).any())
-        throw std::invalid_argument("flag --k: '" + flags.str("k") + "' is not six non-negative numbers");
-    }
+    if (!flags.str("k").empty()) o.default_k = davil::parse_stiffness(flags.str("k"));
     o.duration_s = flags.num("duration");
     o.state_timeout_ms = flags.integer("state-timeout-ms");
     std::signal(SIGINT, on_signal);

@@ -4,6 +4,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <string>
 
 #include "controller/control_law.h"
 
@@ -42,5 +43,10 @@ class UniformStiffness : public StiffnessSource {
 
 // The stiffness used when nothing else is said (controller config default, fixed-K demo).
 Vector6d default_stiffness();
+// "kx,ky,kz,kphi,ktheta,kpsi" -> K; throws std::invalid_argument naming the text unless it is
+// six finite non-negative numbers.
+Vector6d parse_stiffness(const std::string& text);
+// The OIC range: each axis in multiples of 20 from 20 to K_max, K_max = 2 x the default.
+UniformStiffness oic_stiffness();
 
 }  // namespace davil

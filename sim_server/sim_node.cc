@@ -79,6 +79,7 @@ class SimNode {
       scene_->reset(s);
       guard_->reset();
       episode_ = m->episode;
+      error_.clear();
       answered_ = false;
       reset_pending_ = true;
       std::fprintf(stderr, "sim_server: episode %lld: %s at %g kg\n", (long long)episode_, c.object.c_str(), c.mass);

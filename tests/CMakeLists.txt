@@ -84,3 +84,7 @@ target_compile_definitions(test_process_group PRIVATE SIM_SERVER_BIN="$<TARGET_F
   TRAJECTORY_BIN="$<TARGET_FILE:trajectory>" CONTROLLER_BIN="$<TARGET_FILE:controller>")
 add_dependencies(test_process_group sim_server trajectory controller)
 gtest_discover_tests(test_process_group PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+
+add_executable(test_stiffness test_stiffness.cc)
+target_link_libraries(test_stiffness PRIVATE davil_controller GTest::gtest_main)
+gtest_discover_tests(test_stiffness PROPERTIES TIMEOUT 60)

@@ -2,6 +2,7 @@
 // test ends (SIGTERM, then SIGKILL after a grace period), so no test leaves orphans behind.
 #pragma once
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -17,6 +18,7 @@ class ChildProcess {
   explicit ChildProcess(const std::vector<std::string>& argv) {
     pid_ = fork();
     if (pid_ == 0) {
+      prctl(PR_SET_PDEATHSIG, SIGTERM);  // the child goes too if the test dies
       std::vector<char*> args;
       for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
       args.push_back(nullptr);

@@ -6,6 +6,8 @@
 #include <davil/arm_state_t.hpp>
 #include <davil/controller_status_t.hpp>
 #include <davil/health_t.hpp>
+#include <davil/plan_t.hpp>
+#include <davil/stiffness_t.hpp>
 #include <davil/torque_command_t.hpp>
 
 #include <cstring>
@@ -45,6 +47,7 @@ struct Client {
   }
   void on_health(const lcm::ReceiveBuffer*, const std::string&, const health_t* h) {
     if (h->status == 1) healthy[h->process] = *h;
+    latest[h->process] = *h;
   }
   void on_state(const lcm::ReceiveBuffer*, const std::string&, const arm_state_t* s) {
     if (s->episode != episode) return;
@@ -78,7 +81,7 @@ struct Client {
   }
 
   lcm::LCM lcm;
-  std::map<std::string, health_t> healthy;
+  std::map<std::string, health_t> healthy, latest;
   int64_t episode = -1, states = 0, last_cmd_tick = -1;
   std::map<int64_t, int64_t> state_us;
   std::map<int64_t, std::vector<double>> torques;
@@ -136,6 +139,7 @@ TEST(ProcessGroup, RealTimeEpisodeAt1kHzCompletes) {
   c.send(make_task(Scene({default_models_dir(), "crate", 1.0}), 3, 0, 1));
   int64_t t0 = monotonic_us();
   ASSERT_TRUE(c.wait([&] { return c.done; }, 60)) << "real-time episode did not finish";
+  ASSERT_TRUE(c.wait([&] { return c.last_state.tick >= 10000; }, 5));  // 10 s at 1 kHz in all
   double wall = double(monotonic_us() - t0) * 1e-6;
   c.wait([] { return false; }, 0.3);  // one more health report
   int64_t late = c.healthy["sim_server"].late_ticks - late0;
@@ -143,8 +147,8 @@ TEST(ProcessGroup, RealTimeEpisodeAt1kHzCompletes) {
               "p50 %.0f us, p99 %.0f us, p99.9 %.0f us, max %.0f us (%zu samples)\n",
               wall, (long long)c.last_state.tick, (long long)late, c.latency.percentile(0.5), c.latency.percentile(0.99),
               c.latency.percentile(0.999), c.latency.max(), c.latency.count());
-  EXPECT_GT(c.last_state.tick, 9000);
-  EXPECT_GT(wall, 9.0);  // paced by the clock, not free-running
+  EXPECT_GE(c.last_state.tick, 10000);
+  EXPECT_GT(wall, 9.5);  // paced by the clock, not free-running
   EXPECT_TRUE(c.status.success);
   EXPECT_GT(double(c.torques.size()), 0.95 * double(c.last_state.tick));
 }
@@ -170,6 +174,61 @@ TEST(ProcessGroup, KilledControllerMakesTheSimFallBackWithin25ms) {
               (long long)c.last_cmd_tick, (long long)fallback_tick, (long long)(fallback_tick - c.last_cmd_tick), max_qd_after);
   EXPECT_LE(fallback_tick - c.last_cmd_tick, 25);
   EXPECT_LT(max_qd_after, 0.5);
+}
+
+TEST(ProcessGroup, BadMessagesAreRejectedNamedAndSurvived) {
+  const std::string url = "udpm://239.255.76.67:7844?ttl=0";
+  Group g(url, false, "crate", 1.0);
+  Client c(url);
+  ASSERT_TRUE(c.wait([&] { return all_healthy(c); }, 20));
+  auto reports = [&](const std::string& process, const std::string& text) {
+    return c.wait([&] {
+      auto it = c.latest.find(process);
+      return it != c.latest.end() && it->second.status == 2 && it->second.message.find(text) != std::string::npos;
+    }, 3);
+  };
+  // Unknown object: sim_server and trajectory both say so, naming it, and keep running.
+  Task bad = make_task(Scene({default_models_dir(), "crate", 1.0}), 1, 0, 5);
+  bad.object = "sofa";
+  c.send(bad);
+  EXPECT_TRUE(reports("sim_server", "'sofa'"));
+  EXPECT_TRUE(reports("trajectory", "'sofa'"));
+  // A mass that is not a number.
+  Task nan_mass = make_task(Scene({default_models_dir(), "crate", 1.0}), 1, 0, 6);
+  nan_mass.mass = std::nan("");
+  c.send(nan_mass);
+  EXPECT_TRUE(reports("sim_server", "mass"));
+  // A good task clears the error and runs.
+  c.send(make_task(Scene({default_models_dir(), "crate", 1.0}), 1, 0, 7));
+  ASSERT_TRUE(c.wait([&] { return c.status.stage >= kGrasp && c.status.episode == 7 && c.status.tick > 100; }, 10));
+  EXPECT_TRUE(c.wait([&] { return c.latest["sim_server"].status == 1; }, 2));
+  // NaN stiffness is ignored: the controller keeps its K.
+  stiffness_t k{};
+  for (int a = 0; a < 2; ++a)
+    for (int i = 0; i < 6; ++i) k.k[a][i] = i == 2 ? std::nan("") : 500.0;
+  c.lcm.publish(channel::kStiffness, &k);
+  c.wait([] { return false; }, 0.2);
+  EXPECT_EQ(c.status.k[0][0], default_stiffness()[0]);
+  // A malformed plan is rejected and named; the running episode goes on.
+  // (A stage count that disagrees with the array cannot even be encoded by lcm-gen's C++, so
+  // the malformed field is a NaN pose.)
+  plan_t p{};
+  p.episode = 8;
+  p.num_stages = 1;
+  p.stages.resize(1);
+  p.grasp_left[0] = std::nan("");
+  c.lcm.publish(channel::kPlan, &p);
+  EXPECT_TRUE(reports("controller", "plan rejected"));
+  // A NaN torque command is counted by the sim and never applied.
+  torque_command_t cmd{};
+  cmd.state_tick = c.last_state.tick;
+  cmd.num_joints = 14;
+  cmd.tau.assign(14, std::nan(""));
+  c.lcm.publish(channel::kTorqueCmd, &cmd);
+  EXPECT_TRUE(c.wait([&] { return c.last_state.commands_rejected >= 1; }, 2));
+  ASSERT_TRUE(c.wait([&] { return c.done; }, 30)) << "episode did not finish after the bad messages";
+  EXPECT_TRUE(c.status.success);
+  for (auto& p : g.procs) EXPECT_TRUE(p->running());
 }
 
 }  // namespace

@@ -12,7 +12,8 @@ int main(int argc, char** argv) {
   flags.add("mass", "1", "kg: 0.5, 1, 2.5, 5, or 'all'");
   flags.add("law", "qp", "control law: qp | ic");
   flags.add("solver", "dual", "QP solver: dual | slsqp");
-  flags.add("k", "", "stiffness kx,ky,kz,kr,kp,kyaw (default: the controller default)");
+  flags.add("k", "", "fixed stiffness kx,ky,kz,kphi,ktheta,kpsi (default: the controller default)");
+  flags.add("k-source", "fixed", "fixed (--k) or uniform (OIC: each axis drawn per episode from 20..2x default in steps of 20)");
   flags.add("episodes", "1", "episodes per object and mass (goal i from seed + i)");
   flags.add("seed", "1", "first seed");
   flags.add("grasp", "0", "grasp pair");
@@ -23,12 +24,11 @@ int main(int argc, char** argv) {
     std::vector<std::string> objects = flags.str("object") == "all" ? runner.grasps().objects()
                                                                      : std::vector<std::string>{flags.str("object")};
     std::vector<double> masses = flags.str("mass") == "all" ? object_masses() : std::vector<double>{flags.num("mass")};
-    Vector6d k = default_stiffness();
-    if (!flags.str("k").empty()) {
-      if (std::sscanf(flags.str("k").c_str(), "%lf,%lf,%lf,%lf,%lf,%lf", &k[0], &k[1], &k[2], &k[3], &k[4], &k[5]) != 6)
-        throw std::invalid_argument("--k needs six comma-separated numbers");
-    }
-    FixedStiffness K(k);
+    FixedStiffness fixed(flags.str("k").empty() ? default_stiffness() : parse_stiffness(flags.str("k")));
+    UniformStiffness uniform = oic_stiffness();
+    if (flags.str("k-source") != "fixed" && flags.str("k-source") != "uniform")
+      throw std::invalid_argument("--k-source must be fixed or uniform, not '" + flags.str("k-source") + "'");
+    StiffnessSource& K = flags.str("k-source") == "fixed" ? static_cast<StiffnessSource&>(fixed) : uniform;
     for (const auto& o : objects)
       for (double m : masses)
         for (int64_t i = 0; i < flags.integer("episodes"); ++i) {

@@ -2,6 +2,7 @@
 
 #include <davil/arm_state_t.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <optional>
 
@@ -35,7 +36,16 @@ class TrajectoryNode {
  private:
   void on_task(const lcm::ReceiveBuffer*, const std::string&, const task_request_t* m) {
     if (task_ && task_->episode == m->episode) return;  // repeated request
-    task_ = from_msg(*m);
+    Task t = from_msg(*m);
+    try {
+      grasps_.pair(t.object, t.grasp_pair);  // unknown object or pair: say so now
+      if (!std::isfinite(t.mass) || t.mass <= 0) throw std::invalid_argument("mass is not a positive number");
+    } catch (const std::exception& e) {
+      health_.error(std::string("task rejected: ") + e.what());
+      std::fprintf(stderr, "trajectory: task for episode %lld rejected: %s\n", (long long)t.episode, e.what());
+      return;
+    }
+    task_ = t;
     plan_.reset();
   }
 
