@@ -88,3 +88,7 @@ gtest_discover_tests(test_process_group PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 add_executable(test_stiffness test_stiffness.cc)
 target_link_libraries(test_stiffness PRIVATE davil_controller GTest::gtest_main)
 gtest_discover_tests(test_stiffness PROPERTIES TIMEOUT 60)
+
+add_executable(test_plan_msg test_plan_msg.cc)
+target_link_libraries(test_plan_msg PRIVATE davil_trajectory_node GTest::gtest_main)
+gtest_discover_tests(test_plan_msg PROPERTIES TIMEOUT 60)
