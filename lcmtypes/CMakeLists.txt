@@ -30,7 +30,6 @@ add_custom_target(davil_lcmtypes_jar ALL DEPENDS ${TYPES_JAR})
 
 add_library(davil_lcmtypes INTERFACE)
 add_dependencies(davil_lcmtypes davil_lcmtypes_cpp)
-# SYSTEM: lcm-gen's generated code is not ours to keep warning-free (-Wmaybe-uninitialized in decode).
 target_include_directories(davil_lcmtypes SYSTEM INTERFACE ${GEN_DIR})
 target_link_libraries(davil_lcmtypes INTERFACE ${LCM_LIBRARY})
 

@@ -91,4 +91,6 @@ gtest_discover_tests(test_stiffness PROPERTIES TIMEOUT 60)
 
 add_executable(test_plan_msg test_plan_msg.cc)
 target_link_libraries(test_plan_msg PRIVATE davil_trajectory_node GTest::gtest_main)
+# Calling lcm-gen's decode() directly lets GCC inline it and warn about its own msg_hash local.
+target_compile_options(test_plan_msg PRIVATE -Wno-maybe-uninitialized)
 gtest_discover_tests(test_plan_msg PROPERTIES TIMEOUT 60)
