@@ -47,7 +47,7 @@ void QpController::build(const ControlInput& in) {
     }
   }
   if (in.ref.grasped) {
-    Eigen::Vector3d sep = predicted_separation(in, Eigen::VectorXd::Zero(14));
+    Eigen::Vector3d sep = predicted_separation(in, zero_);
     distance_row(in, sep.normalized(), m - 1);
   }
 }
@@ -67,7 +67,7 @@ Eigen::Vector3d QpController::predicted_separation(const ControlInput& in, const
 void QpController::distance_row(const ControlInput& in, const Eigen::Vector3d& n, int row) {
   // n' s(qdd) <= W_G + tol, with s affine in qdd:  -n' (h^2/2)(Jp_L qdd_L - Jp_R qdd_R) >= n' s(0) - W_G - tol
   const double h = cfg_.limit_horizon;
-  Eigen::Vector3d s0 = predicted_separation(in, Eigen::VectorXd::Zero(14));
+  Eigen::Vector3d s0 = predicted_separation(in, zero_);
   problem_.A.row(row).setZero();
   problem_.A.block<1, 7>(row, 0) = -0.5 * h * h * n.transpose() * dyn_[0].J.topRows<3>();
   problem_.A.block<1, 7>(row, 7) = 0.5 * h * h * n.transpose() * dyn_[1].J.topRows<3>();

@@ -41,6 +41,7 @@ class QpController : public ControlLaw {
   void build(const ControlInput& in);
   // Hand-distance cut along unit direction n, written into row `row` of problem_.
   void distance_row(const ControlInput& in, const Eigen::Vector3d& n, int row);
+  // Hand separation predicted one limit horizon ahead for accelerations qdd (zero_ for none).
   Eigen::Vector3d predicted_separation(const ControlInput& in, const Eigen::VectorXd& qdd) const;
 
   const DualArmModel& model_;
@@ -52,6 +53,7 @@ class QpController : public ControlLaw {
   QpProblem problem_, reduced_;
   QpResult result_;
   double grasp_width_ = 0;
+  const Eigen::VectorXd zero_ = Eigen::VectorXd::Zero(14);
 };
 
 }  // namespace davil

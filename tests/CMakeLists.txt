@@ -94,3 +94,7 @@ target_link_libraries(test_plan_msg PRIVATE davil_trajectory_node GTest::gtest_m
 # Calling lcm-gen's decode() directly lets GCC inline it and warn about its own msg_hash local.
 target_compile_options(test_plan_msg PRIVATE -Wno-maybe-uninitialized)
 gtest_discover_tests(test_plan_msg PROPERTIES TIMEOUT 60)
+
+add_executable(test_no_alloc test_no_alloc.cc)
+target_link_libraries(test_no_alloc PRIVATE davil_episode GTest::gtest_main)
+gtest_discover_tests(test_no_alloc PROPERTIES TIMEOUT 120)

@@ -1,0 +1,60 @@
+// The 1 kHz path does not allocate: a controller tick (robot model, impedance task, QP build and
+// solve, command, metrics) replayed over every state of a real 5 kg episode makes no heap
+// allocation, except when the QP gains its hand-distance row at the grasp.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <new>
+
+#include "controller/episode_runner.h"
+
+namespace {
+long g_allocations = 0;
+bool g_counting = false;
+}  // namespace
+
+void* operator new(size_t n) {
+  if (g_counting) ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, size_t) noexcept { std::free(p); }
+
+namespace davil {
+namespace {
+
+TEST(NoAlloc, ControllerTickOverAFiveKgEpisode) {
+  EpisodeRunner runner;
+  EpisodeConfig c;
+  c.task = make_task(runner.scene("chair", 5.0), 2);
+  std::vector<ArmStateView> states;
+  states.reserve(10000);
+  Plan plan;
+  c.on_tick = [&](int64_t, const PlanSample&, const Scene& s) { states.push_back(view_of(s.state())); };
+  FixedStiffness K(default_stiffness());
+  Scene& sc = runner.scene("chair", 5.0);
+  StartState start = sc.standard_start();
+  c.task.start.to7(start.object_pose.data());
+  sc.reset(start);
+  ArmStateView first = view_of(sc.state());
+  plan = make_plan(c.task, runner.grasps(), tool_poses(sc.state()), c.timing);
+  EpisodeResult r = runner.run(c, K);
+  ASSERT_TRUE(r.metrics.success());
+
+  TaskController ctl(runner.model(), TaskControllerConfig{});
+  ctl.start(plan, first);
+  StiffnessPair k{default_stiffness(), default_stiffness()};
+  ControlOutput out;
+  ctl.step(first, k, &out);  // warm up buffers
+  g_allocations = 0;
+  g_counting = true;
+  for (const ArmStateView& v : states) ctl.step(v, k, &out);
+  g_counting = false;
+  std::printf("%zu controller ticks, %ld heap allocations\n", states.size(), g_allocations);
+  EXPECT_LE(g_allocations, 2);
+  EXPECT_GT(states.size(), 9000u);
+}
+
+}  // namespace
+}  // namespace davil
