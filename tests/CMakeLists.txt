@@ -98,3 +98,8 @@ gtest_discover_tests(test_plan_msg PROPERTIES TIMEOUT 60)
 add_executable(test_no_alloc test_no_alloc.cc)
 target_link_libraries(test_no_alloc PRIVATE davil_episode GTest::gtest_main)
 gtest_discover_tests(test_no_alloc PROPERTIES TIMEOUT 120)
+
+# The launcher cleans up on Ctrl-C and when a process of the group dies.
+add_test(NAME launcher_shutdown COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/launcher_shutdown.sh)
+set_tests_properties(launcher_shutdown PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
+  PASS_REGULAR_EXPRESSION "launcher shutdown ok" TIMEOUT 60 RUN_SERIAL TRUE)
