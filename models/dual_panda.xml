@@ -9,6 +9,7 @@
   <option timestep="0.001" integrator="Euler" cone="elliptic" impratio="10"
           noslip_iterations="20" gravity="0 0 -9.81"/>
   <size nconmax="200" njmax="800"/>
+  <visual><global offwidth="1280" offheight="960"/></visual>
   <default>
     <joint limited="true" damping="0" armature="0.1"/>
     <geom contype="1" conaffinity="1" condim="3" friction="0.8 0.005 0.0001" rgba="0.7 0.7 0.7 1"/>

@@ -103,3 +103,10 @@ gtest_discover_tests(test_no_alloc PROPERTIES TIMEOUT 120)
 add_test(NAME launcher_shutdown COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/launcher_shutdown.sh)
 set_tests_properties(launcher_shutdown PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
   PASS_REGULAR_EXPRESSION "launcher shutdown ok" TIMEOUT 60 RUN_SERIAL TRUE)
+
+# Rendered frames decode as real, distinct images.
+add_test(NAME render_frames
+  COMMAND sh -c "rm -rf render_out && mkdir render_out && ${CMAKE_SOURCE_DIR}/tools/render.sh --object crate --ticks 1,4700 --out render_out && python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_png.py render_out/*.png"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(render_frames PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
+  PASS_REGULAR_EXPRESSION "2 PNG files ok" TIMEOUT 120)

@@ -3,3 +3,9 @@ target_link_libraries(run_episodes PRIVATE davil_episode davil_node)
 
 add_executable(episode episode.cc)
 target_link_libraries(episode PRIVATE davil_episode davil_trajectory_node davil_node)
+
+# Frames of an episode (off-screen OpenGL through GLFW).
+find_package(glfw3 REQUIRED)
+find_package(OpenGL REQUIRED)
+add_executable(render_episode render_episode.cc png_writer.cc)
+target_link_libraries(render_episode PRIVATE davil_episode davil_node glfw OpenGL::GL)

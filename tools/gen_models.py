@@ -270,6 +270,7 @@ def write_dual_panda():
          '  <option timestep="0.001" integrator="Euler" cone="elliptic" impratio="10"\n'
          '          noslip_iterations="20" gravity="0 0 -9.81"/>\n',
          '  <size nconmax="200" njmax="800"/>\n',
+         '  <visual><global offwidth="1280" offheight="960"/></visual>\n',
          '  <default>\n',
          f'    <joint limited="true" damping="0" armature="{ARMATURE}"/>\n',
          '    <geom contype="1" conaffinity="1" condim="3" friction="0.8 0.005 0.0001" rgba="0.7 0.7 0.7 1"/>\n',
