@@ -23,7 +23,7 @@ while [ $# -gt 0 ]; do
     --lcm-url) url="$2"; shift 2 ;;
     --log) log="$2"; shift 2 ;;
     --timeout) timeout="$2"; shift 2 ;;
-    -h|--help) sed -n '2,8p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,7p' "$0" | cut -c3-; exit 0 ;;
     *) echo "pick_place.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
