@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 
@@ -67,7 +68,12 @@ Scene::Scene(const SceneConfig& config) : config_(config) {
   }
   std::string path = config.models_dir + "/scene_" + config.object + ".xml";
   char err[1000] = "";
-  model_ = mj_loadXML(path.c_str(), nullptr, err, sizeof(err));
+  {
+    // MuJoCo 2.2's XML parser and compiler keep global state: one load at a time.
+    static std::mutex load_mutex;
+    std::lock_guard<std::mutex> lock(load_mutex);
+    model_ = mj_loadXML(path.c_str(), nullptr, err, sizeof(err));
+  }
   if (!model_) throw std::runtime_error("cannot load model '" + path + "': " + err);
   data_ = mj_makeData(model_);
 

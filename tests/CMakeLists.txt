@@ -110,3 +110,9 @@ add_test(NAME render_frames
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(render_frames PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
   PASS_REGULAR_EXPRESSION "2 PNG files ok" TIMEOUT 120)
+
+# Parallel in-process episodes give exactly the lines of serial ones (timing columns aside).
+add_test(NAME run_episodes_jobs_deterministic
+  COMMAND sh -c "$<TARGET_FILE:run_episodes> --object all --mass 2.5 --jobs 1 | sed 's/, qp .*//' > serial.txt && $<TARGET_FILE:run_episodes> --object all --mass 2.5 --jobs 2 | sed 's/, qp .*//' > parallel.txt && diff serial.txt parallel.txt && grep -c 'success' parallel.txt"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(run_episodes_jobs_deterministic PROPERTIES PASS_REGULAR_EXPRESSION "^6" TIMEOUT 120)

@@ -1,5 +1,6 @@
 add_executable(run_episodes run_episodes.cc)
-target_link_libraries(run_episodes PRIVATE davil_episode davil_node)
+find_package(Threads REQUIRED)
+target_link_libraries(run_episodes PRIVATE davil_episode davil_node Threads::Threads)
 
 add_executable(episode episode.cc)
 target_link_libraries(episode PRIVATE davil_episode davil_trajectory_node davil_node)
