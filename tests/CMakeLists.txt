@@ -81,8 +81,9 @@ gtest_discover_tests(test_episodes PROPERTIES TIMEOUT 600)
 add_executable(test_process_group test_process_group.cc)
 target_link_libraries(test_process_group PRIVATE davil_episode davil_trajectory_node davil_node GTest::gtest_main)
 target_compile_definitions(test_process_group PRIVATE SIM_SERVER_BIN="$<TARGET_FILE:sim_server>"
-  TRAJECTORY_BIN="$<TARGET_FILE:trajectory>" CONTROLLER_BIN="$<TARGET_FILE:controller>")
-add_dependencies(test_process_group sim_server trajectory controller)
+  TRAJECTORY_BIN="$<TARGET_FILE:trajectory>" CONTROLLER_BIN="$<TARGET_FILE:controller>"
+  POLICY_SERVER_BIN="$<TARGET_FILE:policy_server>")
+add_dependencies(test_process_group sim_server trajectory controller policy_server)
 gtest_discover_tests(test_process_group PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 
 add_executable(test_stiffness test_stiffness.cc)

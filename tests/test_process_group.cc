@@ -25,13 +25,14 @@ namespace {
 using test::ChildProcess;
 
 struct Group {
-  Group(const std::string& url, bool lockstep, const std::string& object, double mass) {
+  Group(const std::string& url, bool lockstep, const std::string& object, double mass, const std::string& policy = "") {
     std::vector<std::string> sim{SIM_SERVER_BIN, "--lcm-url", url, "--object", object, "--mass", std::to_string(mass)};
     if (lockstep) sim.push_back("--lockstep");
     procs.emplace_back(new ChildProcess(sim));
     procs.emplace_back(new ChildProcess({TRAJECTORY_BIN, "--lcm-url", url}));
     controller = new ChildProcess({CONTROLLER_BIN, "--lcm-url", url, "--mode", "qp"});
     procs.emplace_back(controller);
+    if (!policy.empty()) procs.emplace_back(new ChildProcess({POLICY_SERVER_BIN, "--lcm-url", url, "--source", policy}));
   }
   std::vector<std::unique_ptr<ChildProcess>> procs;
   ChildProcess* controller;
@@ -174,6 +175,23 @@ TEST(ProcessGroup, KilledControllerMakesTheSimFallBackWithin25ms) {
               (long long)c.last_cmd_tick, (long long)fallback_tick, (long long)(fallback_tick - c.last_cmd_tick), max_qd_after);
   EXPECT_LE(fallback_tick - c.last_cmd_tick, 25);
   EXPECT_LT(max_qd_after, 0.5);
+}
+
+TEST(ProcessGroup, PolicyServerStiffnessReachesBothArms) {
+  const std::string url = "udpm://239.255.76.67:7845?ttl=0";
+  Group g(url, false, "laptop", 1.0, "uniform");
+  Client c(url);
+  ASSERT_TRUE(c.wait([&] { return all_healthy(c) && c.healthy.count("policy_server"); }, 20));
+  Task task = make_task(Scene({default_models_dir(), "laptop", 1.0}), 21, 0, 1);
+  c.send(task);
+  ASSERT_TRUE(c.wait([&] { return c.done; }, 60));
+  UniformStiffness expected = oic_stiffness();
+  expected.reset(uint64_t(task.seed));
+  StiffnessPair k = expected.at(0);
+  for (int a = 0; a < 2; ++a)
+    for (int i = 0; i < 6; ++i) EXPECT_EQ(c.status.k[a][i], k[a][i]) << "arm " << a << " axis " << i;
+  EXPECT_NE(k[0], default_stiffness());  // the draw differs from the controller's default
+  EXPECT_EQ(c.status.stage, kDone);       // (a random K need not place the object: OIC's weakness)
 }
 
 TEST(ProcessGroup, BadMessagesAreRejectedNamedAndSurvived) {

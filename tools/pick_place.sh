@@ -4,12 +4,12 @@
 # process down - also on Ctrl-C, and at once if any process dies.
 # usage: tools/pick_place.sh [--lockstep] [--object chair] [--mass 1] [--seed 1] [--grasp 0]
 #                            [--mode qp|ic] [--solver dual|slsqp] [--k kx,ky,kz,kr,kp,kyaw]
-#                            [--lcm-url URL] [--log FILE] [--timeout S]
+#                            [--policy fixed|uniform] [--lcm-url URL] [--log FILE] [--timeout S]
 set -uo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${DAVIL_BUILD_DIR:-$here/build}"
 url="udpm://239.255.76.67:7667?ttl=0"
-object=chair mass=1 seed=1 grasp=0 mode=qp solver=dual k="" log="" lockstep="" timeout=120
+object=chair mass=1 seed=1 grasp=0 mode=qp solver=dual k="" log="" lockstep="" timeout=120 policy=
 while [ $# -gt 0 ]; do
   case "$1" in
     --lockstep) lockstep=--lockstep; shift ;;
@@ -20,6 +20,7 @@ while [ $# -gt 0 ]; do
     --mode) mode="$2"; shift 2 ;;
     --solver) solver="$2"; shift 2 ;;
     --k) k="$2"; shift 2 ;;
+    --policy) policy="$2"; shift 2 ;;
     --lcm-url) url="$2"; shift 2 ;;
     --log) log="$2"; shift 2 ;;
     --timeout) timeout="$2"; shift 2 ;;
@@ -56,9 +57,14 @@ kflag=()
 start sim_server "$bin/sim_server/sim_server" --lcm-url "$url" --object "$object" --mass "$mass" $lockstep --timeout-ms 30000
 start trajectory "$bin/trajectory/trajectory" --lcm-url "$url"
 start controller "$bin/controller/controller" --lcm-url "$url" --mode "$mode" --solver "$solver" "${kflag[@]}"
+healthy=sim_server,trajectory,controller
+if [ -n "$policy" ]; then
+  start policy_server "$bin/policy_server/policy_server" --lcm-url "$url" --source "$policy" "${kflag[@]}"
+  healthy=$healthy,policy_server
+fi
 
 "$bin/tools/episode" --lcm-url "$url" --object "$object" --mass "$mass" --seed "$seed" --grasp "$grasp" \
-  --timeout "$timeout" &
+  --timeout "$timeout" --wait-healthy "$healthy" &
 client=$!
 # Watchdog: if any process of the group dies before the episode ends, stop everything.
 while kill -0 "$client" 2>/dev/null; do
