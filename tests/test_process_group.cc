@@ -184,10 +184,13 @@ TEST(ProcessGroup, PolicyServerStiffnessReachesBothArms) {
   ASSERT_TRUE(c.wait([&] { return all_healthy(c) && c.healthy.count("policy_server"); }, 20));
   Task task = make_task(Scene({default_models_dir(), "laptop", 1.0}), 21, 0, 1);
   c.send(task);
-  ASSERT_TRUE(c.wait([&] { return c.done; }, 60));
   UniformStiffness expected = oic_stiffness();
   expected.reset(uint64_t(task.seed));
   StiffnessPair k = expected.at(0);
+  // Once the drawn K is in use, stop the policy: a stale K is kept, not reset to the default.
+  ASSERT_TRUE(c.wait([&] { return c.status.episode == 1 && c.status.k[1][3] == k[1][3] && c.status.tick > 500; }, 20));
+  g.procs.back()->kill_now(SIGKILL);
+  ASSERT_TRUE(c.wait([&] { return c.done; }, 60));
   for (int a = 0; a < 2; ++a)
     for (int i = 0; i < 6; ++i) EXPECT_EQ(c.status.k[a][i], k[a][i]) << "arm " << a << " axis " << i;
   EXPECT_NE(k[0], default_stiffness());  // the draw differs from the controller's default
