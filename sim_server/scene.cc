@@ -168,6 +168,8 @@ void Scene::step(const SimInput& in) {
     for (int j = 0; j < kArmDof; ++j) data_->ctrl[arm_act_[a][j]] = in.tau[a * kArmDof + j];
     double half = std::clamp(in.finger_width[a], 0.0, kMaxFingerWidth) / 2;
     double force = std::clamp(in.finger_force[a], 0.0, kMaxGripForce);
+    // Grip force limit = the position servo's force range (per-scene model, so writing it here
+    // is how the hand's "grasp with force F" command is applied).
     for (int k = 0; k < 2; ++k) {
       int act = finger_act_[a][k];
       data_->ctrl[act] = half;
