@@ -190,6 +190,13 @@ Vector14 Scene::bias() const {
   return b;
 }
 
+Vector14 Scene::joint_velocities() const {
+  Vector14 qd;
+  for (int a = 0; a < kNumArms; ++a)
+    for (int j = 0; j < kArmDof; ++j) qd[a * kArmDof + j] = data_->qvel[arm_dof_[a][j]];
+  return qd;
+}
+
 SimState Scene::state() const {
   SimState s;
   s.tick = tick_;

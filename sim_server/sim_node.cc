@@ -90,7 +90,7 @@ class SimNode {
   }
 
   void step() {
-    SimInput in = guard_->input(scene_->tick(), scene_->bias(), scene_->state().qd);
+    SimInput in = guard_->input(scene_->tick(), scene_->bias(), scene_->joint_velocities());
     scene_->step(in);
     answered_ = false;
   }
@@ -146,7 +146,7 @@ class SimNode {
     last_health_us_ = now_us;
   }
 
-  bool done() const { return opt_.duration_s > 0 && scene_->state().time >= opt_.duration_s - 1e-9; }
+  bool done() const { return opt_.duration_s > 0 && scene_->data()->time >= opt_.duration_s - 1e-9; }
 
   int run_lockstep(const std::atomic<bool>& stop) {
     publish_state();
