@@ -12,10 +12,8 @@ void DualArmModel::compute(const Vector14d& q, const Vector14d& qd, const std::a
 }
 
 Vector14d DualArmModel::bias(const Vector14d& q, const Vector14d& qd, const std::array<double, 2>& finger_width) const {
-  std::array<ArmDynamics, 2> d;
-  compute(q, qd, finger_width, &d);
   Vector14d h;
-  h << d[0].h, d[1].h;
+  for (int a = 0; a < 2; ++a) h.segment<7>(7 * a) = arms_[a].bias(q.segment<7>(7 * a), qd.segment<7>(7 * a), finger_width[a]);
   return h;
 }
 

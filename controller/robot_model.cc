@@ -209,6 +209,16 @@ RobotModel::Vector7 RobotModel::gravity(const Vector7& q, double finger_width) c
   return g;
 }
 
+RobotModel::Vector7 RobotModel::bias(const Vector7& q, const Vector7& qd, double finger_width) const {
+  Impl& m = *impl_;
+  m.set_fingers(finger_width);
+  m.load(q, qd);
+  m.rne->CartToJnt(m.q, m.qd, m.qdd, m.wrenches, m.tau);
+  Vector7 h;
+  for (int i = 0; i < 7; ++i) h[i] = m.tau(i);
+  return h;
+}
+
 void RobotModel::compute(const Vector7& q, const Vector7& qd, double finger_width, ArmDynamics* out) const {
   Impl& m = *impl_;
   m.set_fingers(finger_width);

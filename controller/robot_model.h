@@ -46,6 +46,8 @@ class RobotModel {
   // Pose of the frame at the end of joint `n` (1..7) or of any chain link by name.
   Eigen::Isometry3d link_pose(const Vector7& q, const std::string& link) const;
   Vector7 gravity(const Vector7& q, double finger_width) const;
+  // h = C(q, qd) qd + g(q) alone (one Newton-Euler pass), as compute() gives it.
+  Vector7 bias(const Vector7& q, const Vector7& qd, double finger_width) const;
 
   const ArmLimits& limits() const;
   const Eigen::Isometry3d& base() const;
