@@ -1,16 +1,7 @@
 // controller: joint torque commands for both arms from ARM_STATE, over LCM.
-#include <atomic>
-#include <csignal>
-#include <cstdio>
-#include <stdexcept>
-
 #include "controller/controller_node.h"
 #include "node/flags.h"
-
-namespace {
-std::atomic<bool> g_stop{false};
-void on_signal(int) { g_stop = true; }
-}  // namespace
+#include "node/process.h"
 
 int main(int argc, char** argv) {
   davil::Flags flags("controller", "Answers every ARM_STATE with a TORQUE_CMD; reports HEALTH.");
@@ -23,18 +14,13 @@ int main(int argc, char** argv) {
   flags.add("state-timeout-ms", "0", "exit with an error when no ARM_STATE arrives for this long (0: wait)");
   int code = 0;
   if (!flags.parse(argc, argv, &code)) return code;
-  try {
+  return davil::run_process("controller", [&](const std::atomic<bool>& stop) {
     o.lcm_url = flags.str("lcm-url");
     o.mode = flags.str("mode");
     o.solver = flags.str("solver");
     if (!flags.str("k").empty()) o.default_k = davil::parse_stiffness(flags.str("k"));
     o.duration_s = flags.num("duration");
     o.state_timeout_ms = flags.integer("state-timeout-ms");
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
-    return davil::run_controller_node(o, g_stop);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "controller: %s\n", e.what());
-    return 2;
-  }
+    return davil::run_controller_node(o, stop);
+  });
 }

@@ -1,15 +1,8 @@
 // policy_server: the stiffness K for each episode, published on STIFFNESS over LCM.
-#include <atomic>
-#include <csignal>
-#include <cstdio>
 
 #include "node/flags.h"
+#include "node/process.h"
 #include "policy_server/policy_node.h"
-
-namespace {
-std::atomic<bool> g_stop{false};
-void on_signal(int) { g_stop = true; }
-}  // namespace
 
 int main(int argc, char** argv) {
   davil::Flags flags("policy_server", "Publishes STIFFNESS for each episode from a stiffness source.");
@@ -20,16 +13,11 @@ int main(int argc, char** argv) {
   flags.add("rate", "50", "publication rate in Hz of simulated time");
   int code = 0;
   if (!flags.parse(argc, argv, &code)) return code;
-  try {
+  return davil::run_process("policy_server", [&](const std::atomic<bool>& stop) {
     o.lcm_url = flags.str("lcm-url");
     o.source = flags.str("source");
     if (!flags.str("k").empty()) o.fixed_k = davil::parse_stiffness(flags.str("k"));
     o.rate_hz = flags.num("rate");
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
-    return davil::run_policy_node(o, g_stop);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "policy_server: %s\n", e.what());
-    return 2;
-  }
+    return davil::run_policy_node(o, stop);
+  });
 }

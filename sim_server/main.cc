@@ -1,15 +1,8 @@
 // sim_server: MuJoCo physics for the two arms and the object, over LCM.
-#include <atomic>
-#include <csignal>
-#include <cstdio>
 
 #include "node/flags.h"
+#include "node/process.h"
 #include "sim_server/sim_node.h"
-
-namespace {
-std::atomic<bool> g_stop{false};
-void on_signal(int) { g_stop = true; }
-}  // namespace
 
 int main(int argc, char** argv) {
   davil::Flags flags("sim_server",
@@ -26,7 +19,7 @@ int main(int argc, char** argv) {
   flags.add("duration", "0", "stop after this many simulated seconds (0: run until SIGINT/SIGTERM)");
   int code = 0;
   if (!flags.parse(argc, argv, &code)) return code;
-  try {
+  return davil::run_process("sim_server", [&](const std::atomic<bool>& stop) {
     o.lcm_url = flags.str("lcm-url");
     o.scene.object = flags.str("object");
     o.scene.mass = flags.num("mass");
@@ -35,11 +28,6 @@ int main(int argc, char** argv) {
     o.timeout_ms = flags.integer("timeout-ms");
     o.stale_ms = flags.integer("stale-ms");
     o.duration_s = flags.num("duration");
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
-    return davil::run_sim_node(o, g_stop);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "sim_server: %s\n", e.what());
-    return 2;
-  }
+    return davil::run_sim_node(o, stop);
+  });
 }
