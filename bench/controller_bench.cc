@@ -12,7 +12,8 @@
 #include <vector>
 
 #include "controller/dual_active_set_solver.h"
-#include "controller/episode_runner.h"
+#include "env/episode_runner.h"
+#include "env/workspace.h"
 #include "controller/slsqp_solver.h"
 
 using namespace davil;
@@ -34,7 +35,7 @@ int main(int argc, char** argv) {
   std::vector<double> tick_us;
   std::vector<QpProblem> problems;
   EpisodeConfig c;
-  c.task = make_task(runner.scene("chair", 5.0), 1);
+  c.task = make_task("chair", 5.0, 1);
   int64_t n = 0;
   Clock::time_point last;
   c.input_hook = [&](ControlInput&) { last = Clock::now(); };  // just before the law runs

@@ -32,8 +32,8 @@ class ControllerNode {
  public:
   explicit ControllerNode(const ControllerNodeOptions& o) : opt_(o), lcm_(o.lcm_url), health_(lcm_, "controller") {
     require_good(lcm_, o.lcm_url);
-    if (o.mode != "hold" && o.mode != "qp" && o.mode != "ic")
-      throw std::invalid_argument("unknown controller mode '" + o.mode + "': valid modes are qp, ic, hold");
+    if (o.mode != "hold" && o.mode != "qp" && o.mode != "ic" && o.mode != "ic-osc")
+      throw std::invalid_argument("unknown controller mode '" + o.mode + "': valid modes are qp, ic, ic-osc, hold");
     if (o.mode != "hold") {
       TaskControllerConfig c;
       c.law = o.mode;
@@ -123,6 +123,10 @@ class ControllerNode {
     }
     v.finger_width = {s.finger_width[0], s.finger_width[1]};
     v.object = Pose::from7(s.object_pose);
+    for (int a = 0; a < 2; ++a) {
+      v.tool[a] = Pose::from7(s.tool_pose[a]);
+      for (int k = 0; k < 6; ++k) v.wrench[a][k] = s.wrench[a][k];
+    }
     bool new_episode = s.episode != answered_episode_ || !started_;
     answered_episode_ = s.episode;
     answered_tick_ = s.tick;
@@ -167,7 +171,7 @@ class ControllerNode {
     st.state_tick = s.tick;
     st.episode = s.episode;
     st.stage = int8_t(ref.stage);
-    st.controller = opt_.mode == "qp" ? 0 : 1;
+    st.controller = opt_.mode == "qp" ? 0 : opt_.mode == "ic" ? 1 : 3;
     for (int a = 0; a < 2; ++a) {
       ref.ee[a].pose.to7(st.x_ref[a]);
       out.x[a].to7(st.x[a]);
@@ -186,6 +190,9 @@ class ControllerNode {
     st.qp_solve_us = out.qp_solve_us;
     st.tick_us = tick_us;
     st.tracking_error = m.tracking_error();
+    st.carry_error = m.carry_error();
+    st.max_abs_torque = m.max_abs_torque();
+    st.max_internal_force = m.max_internal_force();
     st.max_object_error = m.max_object_error();
     st.infeasible_ticks = m.infeasible_ticks();
     st.dropped = m.dropped();

@@ -1,8 +1,13 @@
-// EpisodeMetrics: the paper's object tracking error (mean over the pick and place stages of
-// |x_ref - x_actual|, position, metres) plus what users of such a system check: end-effector
-// errors, the worst object error, infeasible QP ticks, whether the object was dropped, success
-// (placed within kSuccessDistance of the goal and never dropped) and a digest of every torque
-// sent, so two runs can be compared bit for bit.
+// EpisodeMetrics: what one episode is judged by.
+//  - tracking_error: the paper's metric, the mean over all T ticks of the episode (grasp stage
+//    included, where the object reference is its resting pose) of |p_ref - p_object|, metres;
+//  - carry_error: the same mean over the pick and place ticks only (the carry);
+//  - end-effector position errors over all T, the worst object error after the grasp,
+//    infeasible QP ticks, the largest commanded joint torque, the largest internal force
+//    (squeeze or stretch along the hand-to-hand axis at the wrists while the object is held);
+//  - dropped: the object more than kDropError from its reference at any tick after the grasp;
+//    success: finished, never dropped, and within kSuccessDistance of the goal at the end;
+//  - a digest of every torque sent, so two runs can be compared bit for bit.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -11,21 +16,31 @@
 
 namespace davil {
 
+// Squeeze (> 0) or stretch (< 0) force between the hands along the axis joining them, N: half
+// the difference of the two wrist forces projected on that axis. `wrench` is each wrist's F/T
+// reading in its hand frame (force first), as ARM_STATE carries it.
+double internal_force(const std::array<Pose, 2>& tool, const std::array<Vector6d, 2>& wrench);
+
 class EpisodeMetrics {
  public:
   static constexpr double kDropError = 0.15;        // m: object this far from its reference = dropped
   static constexpr double kSuccessDistance = 0.03;  // m: final object position error for success
 
   void reset();
-  void add(const PlanSample& ref, const Pose& object, const ControlOutput& out);
+  // One tick: the references, the true object pose, the internal force at the wrists and the
+  // command sent.
+  void add(const PlanSample& ref, const Pose& object, double internal_force, const ControlOutput& out);
   void finish(const Pose& object, const Pose& goal);
 
-  double tracking_error() const { return n_track_ ? sum_track_ / double(n_track_) : 0.0; }
-  double ee_error(int arm) const { return n_track_ ? sum_ee_[arm] / double(n_track_) : 0.0; }
+  double tracking_error() const { return ticks_ ? sum_track_ / double(ticks_) : 0.0; }
+  double carry_error() const { return n_carry_ ? sum_carry_ / double(n_carry_) : 0.0; }
+  double ee_error(int arm) const { return ticks_ ? sum_ee_[arm] / double(ticks_) : 0.0; }
   double max_object_error() const { return max_err_; }
+  double max_abs_torque() const { return max_tau_; }
+  double max_internal_force() const { return max_internal_; }
   double final_goal_error() const { return goal_err_; }
   int64_t ticks() const { return ticks_; }
-  int64_t tracked_ticks() const { return n_track_; }
+  int64_t carry_ticks() const { return n_carry_; }
   int64_t infeasible_ticks() const { return infeasible_; }
   bool dropped() const { return dropped_; }
   bool finished() const { return finished_; }
@@ -33,9 +48,9 @@ class EpisodeMetrics {
   uint64_t torque_digest() const { return digest_; }
 
  private:
-  double sum_track_ = 0, max_err_ = 0, goal_err_ = 0;
+  double sum_track_ = 0, sum_carry_ = 0, max_err_ = 0, goal_err_ = 0, max_tau_ = 0, max_internal_ = 0;
   std::array<double, 2> sum_ee_{};
-  int64_t n_track_ = 0, ticks_ = 0, infeasible_ = 0;
+  int64_t ticks_ = 0, n_carry_ = 0, infeasible_ = 0;
   bool dropped_ = false, finished_ = false;
   uint64_t digest_ = 1469598103934665603ULL;  // FNV-1a offset basis
 };

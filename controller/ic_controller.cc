@@ -1,5 +1,7 @@
 #include "controller/ic_controller.h"
 
+#include <cmath>
+
 namespace davil {
 
 void IcController::compute(const ControlInput& in, ControlOutput* out) {
@@ -7,13 +9,21 @@ void IcController::compute(const ControlInput& in, ControlOutput* out) {
   for (int a = 0; a < 2; ++a) {
     const ArmDynamics& d = dyn_[a];
     Vector7d q = in.q.segment<7>(7 * a), qd = in.qd.segment<7>(7 * a);
-    impedance_terms(d, qd, in.ref.ee[a], in.K[a], &terms_);
-    Vector7d posture = cfg_.k_null.cwiseProduct(q_ref_.segment<7>(7 * a) - q) - 2.0 * cfg_.k_null.cwiseSqrt().cwiseProduct(qd);
-    Eigen::Matrix<double, 7, 6> Jbar = terms_.M_inv * d.J.transpose() * terms_.Lambda;
-    Eigen::Matrix<double, 7, 7> N = Eigen::Matrix<double, 7, 7>::Identity() - d.J.transpose() * Jbar.transpose();
-    out->tau.segment<7>(7 * a) = d.J.transpose() * terms_.f + d.h + N * (d.M * posture);
-    out->D[a] = terms_.D;
-    out->ee_error[a] = terms_.e;
+    const Motion& ref = in.ref.ee[a];
+    Vector6d e;
+    e.head<3>() = ref.pose.p - d.tool.translation();
+    e.tail<3>() = rotation_error(ref.pose.q, Eigen::Quaterniond(d.tool.linear()));
+    Vector6d ed = ref.twist - d.J * qd;
+    Vector6d k = in.K[a].cwiseMax(0.0);
+    Vector6d damping = 2.0 * k.cwiseSqrt();
+    Vector6d f = k.cwiseProduct(e) + damping.cwiseProduct(ed);
+    Matrix6d JJt = d.J * d.J.transpose() + cfg_.pinv_damping * cfg_.pinv_damping * Matrix6d::Identity();
+    Eigen::Matrix<double, 7, 6> J_pinv = d.J.transpose() * JJt.ldlt().solve(Matrix6d::Identity());
+    Eigen::Matrix<double, 7, 7> N = Eigen::Matrix<double, 7, 7>::Identity() - d.J.transpose() * J_pinv.transpose();
+    Vector7d posture = cfg_.k_null * (q_ref_.segment<7>(7 * a) - q) - 2.0 * std::sqrt(cfg_.k_null) * qd;
+    out->tau.segment<7>(7 * a) = d.J.transpose() * f + d.h + N * posture;
+    out->D[a] = damping.asDiagonal();
+    out->ee_error[a] = e;
     out->x[a] = Pose::from(d.tool);
   }
   out->finger_width = in.ref.finger_width;

@@ -8,14 +8,18 @@ namespace davil {
 
 namespace {
 constexpr int kBoxRows = 28, kTorqueRows = 28;  // both arms: 2 x 7 lower/upper
+constexpr int kFixedRows = kBoxRows + kTorqueRows;
 }
 
 QpController::QpController(const DualArmModel& model, std::unique_ptr<QpSolver> solver, const QpControllerConfig& config)
     : model_(model), solver_(std::move(solver)), cfg_(config) {}
 
 void QpController::build(const ControlInput& in) {
-  const int m = kBoxRows + kTorqueRows + (in.ref.grasped ? 1 : 0);
-  problem_.resize(14, m);
+  // Room for every cut up front (unused cut rows stay 0 >= -1, never active): the buffers
+  // keep their size from tick to tick, so the 1 kHz path does not allocate.
+  problem_.resize(14, kFixedRows + kMaxCuts);
+  for (int r = kFixedRows; r < kFixedRows + kMaxCuts; ++r) problem_.b[r] = -1.0;
+  cuts_ = 0;
   grasp_width_ = (in.ref.ee[0].pose.p - in.ref.ee[1].pose.p).norm();
   const double h = cfg_.limit_horizon, dt = cfg_.dt;
   for (int a = 0; a < 2; ++a) {
@@ -48,7 +52,7 @@ void QpController::build(const ControlInput& in) {
   }
   if (in.ref.grasped) {
     Eigen::Vector3d sep = predicted_separation(in, zero_);
-    distance_row(in, sep.normalized(), m - 1);
+    distance_row(in, sep.normalized(), kFixedRows + cuts_++);
   }
 }
 
@@ -74,40 +78,56 @@ void QpController::distance_row(const ControlInput& in, const Eigen::Vector3d& n
   problem_.b[row] = n.dot(s0) - grasp_width_ - cfg_.distance_tol;
 }
 
+bool QpController::distance_ok(const ControlInput& in, const Eigen::VectorXd& qdd) const {
+  return predicted_separation(in, qdd).norm() <= grasp_width_ + cfg_.distance_tol + kDistanceSlack;
+}
+
 void QpController::compute(const ControlInput& in, ControlOutput* out) {
   model_.compute(in.q, in.qd, in.finger_width, &dyn_);
   build(in);
   auto t0 = std::chrono::steady_clock::now();
   QpStatus st = solver_->solve(problem_, &result_);
   int iterations = result_.iterations;
+  int status = st == QpStatus::kSolved ? kQpSolved : kQpInfeasible;
   if (st == QpStatus::kSolved && in.ref.grasped) {
-    // Re-cut along the solution's own separation while it still stretches the grasp.
-    for (int k = 0; k < 3; ++k) {
-      Eigen::Vector3d s = predicted_separation(in, result_.x);
-      if (s.norm() <= grasp_width_ + cfg_.distance_tol + 1e-9) break;
-      distance_row(in, s.normalized(), problem_.m() - 1);
+    // Cutting planes for |s(qdd)| <= W_G + tol: each cut along the last solution's own
+    // separation is implied by the true constraint, so the cuts are kept (an outer polytope
+    // that tightens) and an infeasible cut set proves the true problem infeasible. On such a
+    // failure the last feasible cut's solution is kept: it meets every other constraint.
+    while (!distance_ok(in, result_.x) && cuts_ < kMaxCuts) {
+      best_ = result_.x;
+      distance_row(in, predicted_separation(in, result_.x).normalized(), kFixedRows + cuts_++);
       st = solver_->solve(problem_, &result_);
       iterations += result_.iterations;
-      if (st != QpStatus::kSolved) break;
+      if (st != QpStatus::kSolved) {
+        result_.x = best_;
+        st = QpStatus::kSolved;
+        break;
+      }
     }
+    // Checked against the true distance, not the cuts: a stretch left after the last cut (or
+    // kept from the last feasible cut) is reported, never passed off as solved.
+    if (!distance_ok(in, result_.x)) status = kQpDistanceExceeded;
   }
-  bool infeasible = st != QpStatus::kSolved;
-  if (infeasible) {
-    // Fallback: first without the distance cut, then with torque limits only, then free.
-    const int keep[3] = {kBoxRows + kTorqueRows, kTorqueRows, 0};
+  if (st != QpStatus::kSolved) {
+    // Fallback ladder: without the distance cuts, then with torque limits only, then free.
+    const int keep[3] = {kFixedRows, kTorqueRows, 0};
     for (int level = 0; level < 3 && st != QpStatus::kSolved; ++level) {
       int m = keep[level];
       reduced_.H = problem_.H;
       reduced_.g = problem_.g;
-      reduced_.A = problem_.A.middleRows(kBoxRows + kTorqueRows - m, m);
-      reduced_.b = problem_.b.segment(kBoxRows + kTorqueRows - m, m);
+      reduced_.A = problem_.A.middleRows(kFixedRows - m, m);
+      reduced_.b = problem_.b.segment(kFixedRows - m, m);
       st = solver_->solve(reduced_, &result_);
       iterations += result_.iterations;
+      fallback_level_ = level + 1;
     }
+  } else {
+    fallback_level_ = 0;
   }
   out->qp_solve_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
   out->qp_iterations = iterations;
-  out->qp_status = infeasible ? 1 : 0;
+  out->qp_status = status;
   for (int a = 0; a < 2; ++a) {
     const ArmDynamics& d = dyn_[a];
     Vector7d qdd = st == QpStatus::kSolved ? Vector7d(result_.x.segment<7>(7 * a)) : Vector7d::Zero();

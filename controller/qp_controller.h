@@ -5,10 +5,13 @@
 //        -qd_max <= qd + qdd dt <= qd_max
 //        tau_min <= M qdd + h_bias <= tau_max
 //        |p_L(t+h) - p_R(t+h)| <= W_G + tol               (while the object is held)
-// and commands tau = M qdd* + h_bias. The distance constraint enters as a linear cut along the
-// predicted hand separation, re-cut (up to 3 times) if the solution still violates it.
-// Infeasible QPs run a defined fallback - drop the distance cut, then the joint position and
-// velocity rows, then every constraint - and the tick is reported infeasible.
+// and commands tau = M qdd* + h_bias. The distance constraint enters as cutting planes along the
+// predicted hand separation: a first cut at qdd = 0, then up to kMaxCuts - 1 more along each
+// solution's own separation while it still stretches the grasp (all cuts kept). The final
+// solution is checked against the true distance (status kQpDistanceExceeded when it still
+// stretches). A failed re-cut keeps the last feasible cut's solution; an infeasible first QP
+// runs the fallback ladder - drop the distance cuts, then the joint position and velocity rows,
+// then every constraint - and the tick is reported infeasible.
 #pragma once
 #include <memory>
 
@@ -17,6 +20,9 @@
 #include "controller/qp_solver.h"
 
 namespace davil {
+
+// ControlOutput::qp_status values of this controller.
+constexpr int kQpSolved = 0, kQpInfeasible = 1, kQpDistanceExceeded = 2;
 
 struct QpControllerConfig {
   double w_imp = 10.0, w_pos = 0.01;
@@ -33,8 +39,15 @@ class QpController : public ControlLaw {
   void set_posture(const Vector14d& q_ref) override { q_ref_ = q_ref; }
   void compute(const ControlInput& in, ControlOutput* out) override;
 
-  // The QP of the last tick as built (before any fallback): for tests and benchmarks.
+  static constexpr int kMaxCuts = 4;
+  static constexpr double kDistanceSlack = 1e-6;  // m: numerical slack of the final distance check
+
+  // The QP of the last tick with its cuts (before any fallback): for tests and benchmarks.
   const QpProblem& last_problem() const { return problem_; }
+  int last_cuts() const { return cuts_; }
+  // 0: the full QP (with its cuts) solved; 1..3: the fallback rung that produced the command.
+  int last_fallback_level() const { return fallback_level_; }
+  const Eigen::VectorXd& last_qdd() const { return result_.x; }
   QpSolver& solver() { return *solver_; }
 
  private:
@@ -43,6 +56,7 @@ class QpController : public ControlLaw {
   void distance_row(const ControlInput& in, const Eigen::Vector3d& n, int row);
   // Hand separation predicted one limit horizon ahead for accelerations qdd (zero_ for none).
   Eigen::Vector3d predicted_separation(const ControlInput& in, const Eigen::VectorXd& qdd) const;
+  bool distance_ok(const ControlInput& in, const Eigen::VectorXd& qdd) const;
 
   const DualArmModel& model_;
   std::unique_ptr<QpSolver> solver_;
@@ -52,6 +66,8 @@ class QpController : public ControlLaw {
   std::array<ImpedanceTerms, 2> terms_;
   QpProblem problem_, reduced_;
   QpResult result_;
+  Eigen::VectorXd best_ = Eigen::VectorXd::Zero(14);
+  int cuts_ = 0, fallback_level_ = 0;
   double grasp_width_ = 0;
   const Eigen::VectorXd zero_ = Eigen::VectorXd::Zero(14);
 };

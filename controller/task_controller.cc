@@ -9,7 +9,8 @@ namespace davil {
 
 std::unique_ptr<ControlLaw> make_control_law(const DualArmModel& model, const TaskControllerConfig& c) {
   if (c.law == "ic") return std::make_unique<IcController>(model, c.ic);
-  if (c.law != "qp") throw std::invalid_argument("unknown control law '" + c.law + "': valid laws are qp, ic");
+  if (c.law == "ic-osc") return std::make_unique<OscIcController>(model, c.ic_osc);
+  if (c.law != "qp") throw std::invalid_argument("unknown control law '" + c.law + "': valid laws are qp, ic, ic-osc");
   std::unique_ptr<QpSolver> solver;
   if (c.solver == "dual") solver = std::make_unique<DualActiveSetSolver>();
   else if (c.solver == "slsqp") solver = std::make_unique<SlsqpSolver>();
@@ -40,7 +41,7 @@ void TaskController::step(const ArmStateView& s, const std::array<Vector6d, 2>& 
   }
   if (hook_) hook_(in_);
   law_->compute(in_, out);
-  metrics_.add(in_.ref, s.object, *out);
+  if (!in_.ref.done) metrics_.add(in_.ref, s.object, internal_force(s.tool, s.wrench), *out);
   if (in_.ref.done && !metrics_.finished()) metrics_.finish(s.object, plan_.phases.back().end);
 }
 

@@ -9,6 +9,7 @@
 
 #include "controller/episode_metrics.h"
 #include "controller/ic_controller.h"
+#include "controller/osc_ic_controller.h"
 #include "controller/qp_controller.h"
 
 namespace davil {
@@ -17,14 +18,17 @@ struct ArmStateView {
   int64_t tick = 0;
   Vector14d q = Vector14d::Zero(), qd = Vector14d::Zero();
   std::array<double, 2> finger_width{};
-  Pose object;
+  Pose object;                      // true object pose (metrics only; the laws never read it)
+  std::array<Pose, 2> tool;         // tool poses as the driver reports them
+  std::array<Vector6d, 2> wrench{};  // wrist F/T per hand, hand frame, force first
 };
 
 struct TaskControllerConfig {
-  std::string law = "qp";        // qp | ic
+  std::string law = "qp";        // qp | ic (conventional impedance) | ic-osc (operational-space IC)
   std::string solver = "dual";   // qp only: dual (Goldfarb-Idnani) | slsqp (NLopt reference)
   QpControllerConfig qp;
   IcControllerConfig ic;
+  OscIcControllerConfig ic_osc;
   double dt = 0.001;
 };
 

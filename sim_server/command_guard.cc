@@ -34,11 +34,11 @@ GuardLimits GuardLimits::for_scene(const Scene& scene) {
 CommandGuard::CommandGuard(const GuardLimits& limits) : limits_(limits) {}
 
 void CommandGuard::reset() {
-  has_cmd_ = false;
+  cmd_ = prev_cmd_ = Held();
   has_prev_ = false;
   fallback_ = true;
-  cmd_width_ = {kMaxFingerWidth, kMaxFingerWidth};
-  cmd_force_ = {kMaxGripForce, kMaxGripForce};
+  last_width_ = {kMaxFingerWidth, kMaxFingerWidth};
+  last_force_ = {kMaxGripForce, kMaxGripForce};
 }
 
 Verdict CommandGuard::submit(const TorqueCommand& cmd, int64_t current_tick) {
@@ -62,28 +62,36 @@ Verdict CommandGuard::submit(const TorqueCommand& cmd, int64_t current_tick) {
     return v;
   }
   // An older command than the one held (reordered packets) is valid but not newer: keep ours.
-  if (!has_cmd_ || cmd.state_tick >= cmd_state_tick_) {
-    has_cmd_ = true;
-    cmd_state_tick_ = cmd.state_tick;
-    for (int i = 0; i < kDof; ++i) cmd_tau_[i] = cmd.tau[i];
-    cmd_width_ = cmd.finger_width;
-    cmd_force_ = cmd.finger_force;
+  if (!cmd_.valid || cmd.state_tick >= cmd_.state_tick) {
+    if (cmd_.valid && cmd.state_tick > cmd_.state_tick) prev_cmd_ = cmd_;
+    cmd_.valid = true;
+    cmd_.state_tick = cmd.state_tick;
+    for (int i = 0; i < kDof; ++i) cmd_.tau[i] = cmd.tau[i];
+    cmd_.width = cmd.finger_width;
+    cmd_.force = cmd.finger_force;
   }
   return v;
 }
 
 SimInput CommandGuard::input(int64_t tick, const Vector14& bias, const Vector14& qd) {
   SimInput in;
-  fallback_ = !has_cmd_ || tick - cmd_state_tick_ > limits_.stale_ticks;
+  // The command in effect: the newest one answering a state at least delay_ticks old.
+  const int64_t newest = tick - limits_.delay_ticks;
+  const Held* c = cmd_.valid && cmd_.state_tick <= newest         ? &cmd_
+                  : prev_cmd_.valid && prev_cmd_.state_tick <= newest ? &prev_cmd_
+                                                                      : nullptr;
+  fallback_ = c == nullptr || tick - c->state_tick > limits_.stale_ticks;
   Vector14 want;
   if (fallback_) {
     want = bias - limits_.fallback_damping.cwiseProduct(qd);
   } else {
-    want = cmd_tau_;
+    want = c->tau;
+    last_width_ = c->width;
+    last_force_ = c->force;
     ++applied_;
   }
-  in.finger_width = cmd_width_;
-  in.finger_force = cmd_force_;
+  in.finger_width = last_width_;
+  in.finger_force = last_force_;
   bool clamped = false;
   double step = limits_.tau_rate_max * limits_.dt;
   for (int i = 0; i < kDof; ++i) {

@@ -4,7 +4,9 @@
 //    range, or a state tick from the future: they are never applied;
 //  - clamps torques to the joint torque limits and to the torque rate limit (1000 Nm/s);
 //  - falls back to gravity compensation plus joint damping when the newest accepted command
-//    answers a state more than `stale_ticks` old (or no command has arrived yet).
+//    answers a state more than `stale_ticks` old (or no command has arrived yet);
+//  - with `delay_ticks` = 1 (the real condition) applies at tick t the newest command that
+//    answers a state no later than t - 1: one tick of actuation delay, as on a real arm.
 // sim_server's process and the in-process runner both put it in front of Scene, so the two
 // apply bit-identical torques.
 #pragma once
@@ -32,6 +34,7 @@ struct GuardLimits {
   double dt = 0.001;                             // s per tick
   int64_t stale_ticks = 20;                      // Franka stops after 20 lost 1 ms packets
   Vector14 fallback_damping = Vector14::Zero();  // Nm s/rad
+  int delay_ticks = 0;                           // 0 or 1
   static GuardLimits for_scene(const Scene& scene);
 };
 
@@ -55,11 +58,17 @@ class CommandGuard {
 
  private:
   GuardLimits limits_;
-  bool has_cmd_ = false;
-  int64_t cmd_state_tick_ = 0;
-  Vector14 cmd_tau_ = Vector14::Zero();
-  std::array<double, 2> cmd_width_{kMaxFingerWidth, kMaxFingerWidth};
-  std::array<double, 2> cmd_force_{kMaxGripForce, kMaxGripForce};
+  struct Held {
+    bool valid = false;
+    int64_t state_tick = 0;
+    Vector14 tau = Vector14::Zero();
+    std::array<double, 2> width{kMaxFingerWidth, kMaxFingerWidth};
+    std::array<double, 2> force{kMaxGripForce, kMaxGripForce};
+  };
+  // The newest accepted command and the one before it (what a one-tick delay still applies).
+  Held cmd_, prev_cmd_;
+  std::array<double, 2> last_width_{kMaxFingerWidth, kMaxFingerWidth};
+  std::array<double, 2> last_force_{kMaxGripForce, kMaxGripForce};
   bool has_prev_ = false;
   Vector14 prev_tau_ = Vector14::Zero();
   bool fallback_ = true;

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   flags.add("object", o.scene.object, "object in the scene: chair, crate, laptop, monitor, stockpot, stool");
   flags.add("mass", "1", "object mass in kg: 0.5, 1, 2.5 or 5");
   flags.add("models-dir", o.scene.models_dir, "directory holding scene_<object>.xml");
+  flags.add("condition", "ideal", "ideal (the paper's simulation) or real (joint friction, state noise, one tick of actuation delay)");
   flags.add_bool("lockstep", "step only when the command answering the last state arrives");
   flags.add("timeout-ms", "10000", "lockstep: exit with an error after this long without a valid command");
   flags.add("stale-ms", "20", "real-time: fall back to gravity compensation + damping after this command age");
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
     o.scene.object = flags.str("object");
     o.scene.mass = flags.num("mass");
     o.scene.models_dir = flags.str("models-dir");
+    o.condition = davil::ArmCondition::by_name(flags.str("condition"));
     o.lockstep = flags.on("lockstep");
     o.timeout_ms = flags.integer("timeout-ms");
     o.stale_ms = flags.integer("stale-ms");

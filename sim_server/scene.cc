@@ -1,5 +1,7 @@
 #include "sim_server/scene.h"
 
+#include "sim_server/arm_condition.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -147,6 +149,7 @@ void Scene::reset(const StartState& start) {
   data_->qpos[object_qpos_ + 6] = oq.z();
   tick_ = 0;
   last_tau_.setZero();
+  friction_.setZero();
   mj_forward(model_, data_);
 }
 
@@ -175,6 +178,17 @@ void Scene::step(const SimInput& in) {
       data_->ctrl[act] = half;
       model_->actuator_forcerange[2 * act] = -force;
       model_->actuator_forcerange[2 * act + 1] = force;
+    }
+  }
+  if (config_.joint_friction) {
+    for (int a = 0; a < kNumArms; ++a) {
+      Vector7 qd;
+      for (int j = 0; j < kArmDof; ++j) qd[j] = data_->qvel[arm_dof_[a][j]];
+      Vector7 f = gaz_friction(qd);
+      for (int j = 0; j < kArmDof; ++j) {
+        friction_[a * kArmDof + j] = -f[j];
+        data_->qfrc_applied[arm_dof_[a][j]] = -f[j];
+      }
     }
   }
   last_tau_ = in.tau;

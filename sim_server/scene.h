@@ -35,6 +35,8 @@ struct SceneConfig {
   std::string models_dir = default_models_dir();
   std::string object = "chair";
   double mass = 1.0;  // kg, one of object_masses()
+  // Gaz et al. 2019 joint friction in the simulated arms (the real condition; see arm_condition.h).
+  bool joint_friction = false;
 };
 
 // What the simulator applies for one tick.
@@ -78,7 +80,8 @@ class Scene {
   void reset();  // to standard_start()
   void reset(const StartState& start);
   // Applies `in` for one timestep (1 ms) and advances. Inputs are applied as given: safety
-  // (validation, clamping, staleness) is CommandGuard's job, in front of this.
+  // (validation, clamping, staleness) is CommandGuard's job, in front of this. With joint
+  // friction on, each arm joint also feels -gaz_friction(qd) at the velocity of this tick.
   void step(const SimInput& in);
   SimState state() const;
 
@@ -104,6 +107,8 @@ class Scene {
   int object_qpos() const { return object_qpos_; }
   int object_body() const { return object_body_; }
   int tcp_site(int a) const { return tcp_site_[a]; }
+  // Friction torque on the arm joints during the last step (zero without joint friction).
+  const Vector14& friction() const { return friction_; }
   // Writes q, qd and finger widths directly and recomputes derived quantities (mj_forward).
   void set_arm_state(const Vector14& q, const Vector14& qd, const std::array<double, 2>& finger_width);
 
@@ -115,6 +120,7 @@ class Scene {
   mjData* data_ = nullptr;
   int64_t tick_ = 0;
   Vector14 last_tau_ = Vector14::Zero();
+  Vector14 friction_ = Vector14::Zero();
   int arm_qpos_[2][7]{}, arm_dof_[2][7]{}, arm_act_[2][7]{};
   int finger_qpos_[2][2]{}, finger_act_[2][2]{};
   int object_qpos_ = 0, object_dof_ = 0, object_body_ = 0;

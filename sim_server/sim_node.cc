@@ -19,9 +19,10 @@ namespace {
 
 class SimNode {
  public:
-  SimNode(const SimNodeOptions& o) : opt_(o), lcm_(o.lcm_url) {
+  SimNode(const SimNodeOptions& o) : opt_(o), lcm_(o.lcm_url), noise_(o.condition) {
     require_good(lcm_, o.lcm_url);
     load(o.scene);
+    measure();
     lcm_.subscribe(channel::kTorqueCmd, &SimNode::on_command, this);
     lcm_.subscribe(channel::kTaskRequest, &SimNode::on_task, this);
     state_msg_.num_joints = kDof;
@@ -33,10 +34,12 @@ class SimNode {
   int run(const std::atomic<bool>& stop) { return opt_.lockstep ? run_lockstep(stop) : run_realtime(stop); }
 
  private:
-  void load(const SceneConfig& c) {
+  void load(SceneConfig c) {
+    c.joint_friction = opt_.condition.joint_friction;
     scene_ = std::make_unique<Scene>(c);
     GuardLimits l = GuardLimits::for_scene(*scene_);
     l.stale_ticks = opt_.stale_ms;
+    l.delay_ticks = opt_.condition.delay_ticks;
     guard_ = std::make_unique<CommandGuard>(l);
   }
 
@@ -78,6 +81,8 @@ class SimNode {
         throw std::invalid_argument("task request start_pose is not a finite pose with a unit quaternion");
       scene_->reset(s);
       guard_->reset();
+      noise_.reset(uint64_t(m->seed));
+      measure();
       episode_ = m->episode;
       error_.clear();
       answered_ = false;
@@ -93,10 +98,18 @@ class SimNode {
     SimInput in = guard_->input(scene_->tick(), scene_->bias(), scene_->joint_velocities());
     scene_->step(in);
     answered_ = false;
+    measure();
+  }
+
+  // The state as the driver reports it for this tick (noise drawn once per tick, so a
+  // republished state is the same message).
+  void measure() {
+    measured_ = scene_->state();
+    noise_.apply(&measured_);
   }
 
   void publish_state() {
-    SimState s = scene_->state();
+    const SimState& s = measured_;
     arm_state_t& m = state_msg_;
     m.utime = wall_us();
     m.tick = s.tick;
@@ -218,6 +231,8 @@ class SimNode {
   lcm::LCM lcm_;
   std::unique_ptr<Scene> scene_;
   std::unique_ptr<CommandGuard> guard_;
+  MeasurementNoise noise_;
+  SimState measured_;
   arm_state_t state_msg_{};
   int64_t episode_ = 0;
   bool answered_ = false, reset_pending_ = false, rejected_since_publish_ = false;

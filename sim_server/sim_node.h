@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include "sim_server/arm_condition.h"
 #include "sim_server/command_guard.h"
 #include "sim_server/scene.h"
 
@@ -18,6 +19,7 @@ namespace davil {
 struct SimNodeOptions {
   std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
   SceneConfig scene;
+  ArmCondition condition;  // ideal | real: friction, state noise, one tick of actuation delay
   bool lockstep = false;
   int64_t timeout_ms = 10000;  // lockstep: longest wait for a command
   int64_t stale_ms = 20;       // real-time: command age that triggers the fallback

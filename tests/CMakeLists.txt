@@ -20,7 +20,7 @@ gtest_discover_tests(test_sim_server_lcm PROPERTIES TIMEOUT 120)
 
 # The committed model files are exactly what the generator writes from DESIGN.md's facts.
 add_test(NAME models_match_generator
-  COMMAND sh -c "rm -rf gen_models_out && python3 ${CMAKE_SOURCE_DIR}/tools/gen_models.py --out gen_models_out && diff -r gen_models_out ${CMAKE_SOURCE_DIR}/models"
+  COMMAND sh -c "rm -rf gen_models_out && python3 ${CMAKE_SOURCE_DIR}/tools/gen_models.py --out gen_models_out && diff -r -x workspace.txt gen_models_out ${CMAKE_SOURCE_DIR}/models"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # MuJoCo's own model check (load, save, reload, compare) on every scene.
@@ -75,11 +75,11 @@ target_link_libraries(test_qp_solver PRIVATE davil_controller GTest::gtest_main)
 gtest_discover_tests(test_qp_solver PROPERTIES TIMEOUT 300)
 
 add_executable(test_episodes test_episodes.cc)
-target_link_libraries(test_episodes PRIVATE davil_episode GTest::gtest_main)
+target_link_libraries(test_episodes PRIVATE davil_env GTest::gtest_main)
 gtest_discover_tests(test_episodes PROPERTIES TIMEOUT 600)
 
 add_executable(test_process_group test_process_group.cc)
-target_link_libraries(test_process_group PRIVATE davil_episode davil_trajectory_node davil_node GTest::gtest_main)
+target_link_libraries(test_process_group PRIVATE davil_env davil_trajectory_node davil_node GTest::gtest_main)
 target_compile_definitions(test_process_group PRIVATE SIM_SERVER_BIN="$<TARGET_FILE:sim_server>"
   TRAJECTORY_BIN="$<TARGET_FILE:trajectory>" CONTROLLER_BIN="$<TARGET_FILE:controller>"
   POLICY_SERVER_BIN="$<TARGET_FILE:policy_server>")
@@ -97,7 +97,7 @@ target_compile_options(test_plan_msg PRIVATE -Wno-maybe-uninitialized)
 gtest_discover_tests(test_plan_msg PROPERTIES TIMEOUT 60)
 
 add_executable(test_no_alloc test_no_alloc.cc)
-target_link_libraries(test_no_alloc PRIVATE davil_episode GTest::gtest_main)
+target_link_libraries(test_no_alloc PRIVATE davil_env GTest::gtest_main)
 gtest_discover_tests(test_no_alloc PROPERTIES TIMEOUT 120)
 
 # The launcher cleans up on Ctrl-C and when a process of the group dies.

@@ -3,7 +3,8 @@
 // with one hand open; each arm's reference and stiffness reach that arm only.
 #include <gtest/gtest.h>
 
-#include "controller/episode_runner.h"
+#include "env/episode_runner.h"
+#include "env/workspace.h"
 
 namespace davil {
 namespace {
@@ -14,7 +15,7 @@ class Episodes : public ::testing::Test {
   static void TearDownTestSuite() { delete runner_; }
   EpisodeConfig config(const std::string& object, double mass, const std::string& law = "qp", int64_t seed = 1) {
     EpisodeConfig c;
-    c.task = make_task(runner_->scene(object, mass), seed);
+    c.task = make_task(object, mass, seed);
     c.controller.law = law;
     return c;
   }
@@ -33,7 +34,7 @@ TEST_F(Episodes, QpControllerCarriesEveryObjectAtOneAndFiveKg) {
       EXPECT_LT(m.tracking_error(), 0.05) << object << " " << mass;
       EXPECT_FALSE(m.dropped()) << object << " " << mass;
       EXPECT_TRUE(m.success()) << object << " " << mass;
-      EXPECT_GT(m.tracked_ticks(), 5000);
+      EXPECT_GT(m.carry_ticks(), 5000);
     }
 }
 

@@ -6,7 +6,8 @@
 #include <cstdlib>
 #include <new>
 
-#include "controller/episode_runner.h"
+#include "env/episode_runner.h"
+#include "env/workspace.h"
 
 namespace {
 long g_allocations = 0;
@@ -27,7 +28,7 @@ namespace {
 TEST(NoAlloc, ControllerTickOverAFiveKgEpisode) {
   EpisodeRunner runner;
   EpisodeConfig c;
-  c.task = make_task(runner.scene("chair", 5.0), 2);
+  c.task = make_task("chair", 5.0, 2);
   std::vector<ArmStateView> states;
   states.reserve(10000);
   Plan plan;

@@ -14,7 +14,8 @@
 #include <map>
 
 #include "child_process.h"
-#include "controller/episode_runner.h"
+#include "env/episode_runner.h"
+#include "env/workspace.h"
 #include "node/bus.h"
 #include "node/stats.h"
 #include "trajectory/plan_msg.h"
@@ -100,7 +101,7 @@ bool all_healthy(const Client& c) {
 TEST(ProcessGroup, LockstepOverLcmReproducesTheInProcessEpisodeExactly) {
   EpisodeRunner runner;
   EpisodeConfig cfg;
-  cfg.task = make_task(runner.scene("chair", 1.0), 7, 0, 1);
+  cfg.task = make_task("chair", 1.0, 7, 0, 1);
   cfg.record_torques = true;
   FixedStiffness K(default_stiffness());
   EpisodeResult local = runner.run(cfg, K);
@@ -137,7 +138,7 @@ TEST(ProcessGroup, RealTimeEpisodeAt1kHzCompletes) {
   Client c(url);
   ASSERT_TRUE(c.wait([&] { return all_healthy(c); }, 20));
   int64_t late0 = c.healthy["sim_server"].late_ticks;
-  c.send(make_task(Scene({default_models_dir(), "crate", 1.0}), 3, 0, 1));
+  c.send(make_task("crate", 1.0, 3, 0, 1));
   int64_t t0 = monotonic_us();
   ASSERT_TRUE(c.wait([&] { return c.done; }, 60)) << "real-time episode did not finish";
   ASSERT_TRUE(c.wait([&] { return c.last_state.tick >= 10000; }, 5));  // 10 s at 1 kHz in all
@@ -159,7 +160,7 @@ TEST(ProcessGroup, KilledControllerMakesTheSimFallBackWithin25ms) {
   Group g(url, false, "stockpot", 1.0);
   Client c(url);
   ASSERT_TRUE(c.wait([&] { return all_healthy(c); }, 20));
-  c.send(make_task(Scene({default_models_dir(), "stockpot", 1.0}), 5, 0, 1));
+  c.send(make_task("stockpot", 1.0, 5, 0, 1));
   // Mid-episode (carrying the object), kill the controller without warning.
   ASSERT_TRUE(c.wait([&] { return c.last_state.tick > 4500; }, 30));
   g.controller->kill_now(SIGKILL);
@@ -182,7 +183,7 @@ TEST(ProcessGroup, PolicyServerStiffnessReachesBothArms) {
   Group g(url, false, "laptop", 1.0, "uniform");
   Client c(url);
   ASSERT_TRUE(c.wait([&] { return all_healthy(c) && c.healthy.count("policy_server"); }, 20));
-  Task task = make_task(Scene({default_models_dir(), "laptop", 1.0}), 21, 0, 1);
+  Task task = make_task("laptop", 1.0, 21, 0, 1);
   c.send(task);
   UniformStiffness expected = oic_stiffness();
   expected.reset(uint64_t(task.seed));
@@ -209,18 +210,18 @@ TEST(ProcessGroup, BadMessagesAreRejectedNamedAndSurvived) {
     }, 3);
   };
   // Unknown object: sim_server and trajectory both say so, naming it, and keep running.
-  Task bad = make_task(Scene({default_models_dir(), "crate", 1.0}), 1, 0, 5);
+  Task bad = make_task("crate", 1.0, 1, 0, 5);
   bad.object = "sofa";
   c.send(bad);
   EXPECT_TRUE(reports("sim_server", "'sofa'"));
   EXPECT_TRUE(reports("trajectory", "'sofa'"));
   // A mass that is not a number.
-  Task nan_mass = make_task(Scene({default_models_dir(), "crate", 1.0}), 1, 0, 6);
+  Task nan_mass = make_task("crate", 1.0, 1, 0, 6);
   nan_mass.mass = std::nan("");
   c.send(nan_mass);
   EXPECT_TRUE(reports("sim_server", "mass"));
   // A good task clears the error and runs.
-  c.send(make_task(Scene({default_models_dir(), "crate", 1.0}), 1, 0, 7));
+  c.send(make_task("crate", 1.0, 1, 0, 7));
   ASSERT_TRUE(c.wait([&] { return c.status.stage >= kGrasp && c.status.episode == 7 && c.status.tick > 100; }, 10));
   EXPECT_TRUE(c.wait([&] { return c.latest["sim_server"].status == 1; }, 2));
   // NaN stiffness is ignored: the controller keeps its K.

@@ -1,12 +1,15 @@
 add_executable(run_episodes run_episodes.cc)
 find_package(Threads REQUIRED)
-target_link_libraries(run_episodes PRIVATE davil_episode davil_node Threads::Threads)
+target_link_libraries(run_episodes PRIVATE davil_env davil_node Threads::Threads)
 
 add_executable(episode episode.cc)
-target_link_libraries(episode PRIVATE davil_episode davil_trajectory_node davil_node)
+target_link_libraries(episode PRIVATE davil_env davil_trajectory_node davil_node)
 
 # Frames of an episode (off-screen OpenGL through GLFW).
 find_package(glfw3 REQUIRED)
 find_package(OpenGL REQUIRED)
 add_executable(render_episode render_episode.cc png_writer.cc)
-target_link_libraries(render_episode PRIVATE davil_episode davil_node glfw OpenGL::GL)
+target_link_libraries(render_episode PRIVATE davil_env davil_node glfw OpenGL::GL)
+
+add_executable(measure_workspace measure_workspace.cc)
+target_link_libraries(measure_workspace PRIVATE davil_env davil_node)

@@ -10,7 +10,8 @@
 #include <set>
 #include <sstream>
 
-#include "controller/episode_runner.h"
+#include "env/episode_runner.h"
+#include "env/workspace.h"
 #include "node/bus.h"
 #include "node/flags.h"
 #include "trajectory/plan_msg.h"
@@ -54,7 +55,7 @@ int main(int argc, char** argv) {
   if (!flags.parse(argc, argv, &code)) return code;
   try {
     Scene scene({default_models_dir(), flags.str("object"), flags.num("mass")});
-    Task task = make_task(scene, flags.integer("seed"), int(flags.integer("grasp")), flags.integer("episode"));
+    Task task = make_task(flags.str("object"), flags.num("mass"), flags.integer("seed"), int(flags.integer("grasp")), flags.integer("episode"));
     GraspTable::load(GraspTable::default_path()).pair(task.object, task.grasp_pair);  // clear error now
     std::string url = flags.str("lcm-url");
     lcm::LCM lcm(url);

@@ -8,7 +8,8 @@
 #include <set>
 #include <sstream>
 
-#include "controller/episode_runner.h"
+#include "env/episode_runner.h"
+#include "env/workspace.h"
 #include "node/flags.h"
 #include "png_writer.h"
 
@@ -66,7 +67,7 @@ int main(int argc, char** argv) {
     std::vector<unsigned char> rgb(size_t(viewport.width) * viewport.height * 3), flipped(rgb.size());
 
     EpisodeConfig c;
-    c.task = make_task(scene, flags.integer("seed"), int(flags.integer("grasp")));
+    c.task = make_task(scene.config().object, scene.config().mass, flags.integer("seed"), int(flags.integer("grasp")));
     c.controller.law = flags.str("law");
     int written = 0;
     c.on_tick = [&](int64_t tick, const PlanSample& ref, const Scene& s) {

@@ -1,13 +1,21 @@
 // run_episodes: in-process pick-and-place episodes (no LCM), one line per episode, in order,
-// then a summary. --jobs N runs N episodes at a time, each worker with its own scene and model
-// (episodes are independent and deterministic, so the lines do not depend on N).
+// then a summary; --csv appends one row per episode (env/episode_csv.h) and --resume skips the
+// episodes a CSV already holds, so a killed sweep continues where it stopped. --jobs N runs N
+// episodes at a time, each worker with its own scene and model (episodes are independent and
+// deterministic, so the lines and rows do not depend on N).
 #include <atomic>
+#include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <memory>
 #include <mutex>
+#include <set>
+#include <sstream>
 #include <thread>
 
-#include "controller/episode_runner.h"
+#include "env/episode_csv.h"
+#include "env/episode_runner.h"
+#include "env/workspace.h"
 #include "node/flags.h"
 
 using namespace davil;
@@ -18,37 +26,99 @@ struct Job {
   double mass;
   int64_t seed;
 };
+
+std::vector<double> parse_masses(const std::string& text) {
+  if (text == "all") return object_masses();
+  std::vector<double> out;
+  std::stringstream ss(text);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) {
+    char* end = nullptr;
+    double v = std::strtod(cell.c_str(), &end);
+    if (cell.empty() || *end != '\0') throw std::invalid_argument("--mass: '" + cell + "' is not a number");
+    out.push_back(v);
+  }
+  return out;
+}
+
+double yaw_of(const Pose& start, const Pose& p) {
+  Eigen::Quaterniond rel = p.q * start.q.conjugate();
+  double y = 2.0 * std::atan2(rel.z(), rel.w());
+  return y > M_PI ? y - 2 * M_PI : y < -M_PI ? y + 2 * M_PI : y;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
   Flags flags("run_episodes", "Runs pick-and-place episodes in one process and prints their metrics.");
   flags.add("object", "chair", "object, or 'all'");
-  flags.add("mass", "1", "kg: 0.5, 1, 2.5, 5, or 'all'");
-  flags.add("law", "qp", "control law: qp | ic");
+  flags.add("mass", "1", "kg: 0.5, 1, 2.5, 5, a comma list, or 'all'");
+  flags.add("law", "qp", "control law: qp | ic (conventional impedance) | ic-osc (impedance with operational-space damping)");
   flags.add("solver", "dual", "QP solver: dual | slsqp");
+  flags.add("condition", "ideal", "ideal (the paper's simulation) | real (friction, state noise, one tick of delay)");
   flags.add("k", "", "fixed stiffness kx,ky,kz,kphi,ktheta,kpsi (default: the controller default)");
-  flags.add("k-source", "fixed", "fixed (--k) or uniform (OIC: each axis drawn per episode from 20..2x default in steps of 20)");
+  flags.add("k-source", "fixed", "fixed (--k) or uniform (OIC: each axis drawn per episode from the policy's bins)");
   flags.add("episodes", "1", "episodes per object and mass (goal i from seed + i)");
   flags.add("seed", "1", "first seed");
   flags.add("grasp", "0", "grasp pair");
   flags.add("jobs", "1", "episodes run at the same time (threads)");
+  flags.add("csv", "", "append one row per episode to this CSV (header written when new)");
+  flags.add_bool("resume", "skip the episodes the --csv file already holds");
+  flags.add("method", "", "method column of the CSV (default: qp, oic, ic or ic-osc)");
+  flags.add("workspace", default_workspace_path(), "measured goal workspace (build/tools/measure_workspace)");
   int code = 0;
   if (!flags.parse(argc, argv, &code)) return code;
   try {
-    const std::string ksrc = flags.str("k-source");
+    const std::string ksrc = flags.str("k-source"), law = flags.str("law");
     if (ksrc != "fixed" && ksrc != "uniform") throw std::invalid_argument("--k-source must be fixed or uniform, not '" + ksrc + "'");
     const Vector6d k = flags.str("k").empty() ? default_stiffness() : parse_stiffness(flags.str("k"));
+    const ArmCondition condition = ArmCondition::by_name(flags.str("condition"));
     const int jobs = int(std::max<int64_t>(1, flags.integer("jobs")));
+    const std::string method = !flags.str("method").empty() ? flags.str("method") : ksrc == "uniform" ? "oic" : law;
+    const auto boxes = load_workspace(flags.str("workspace"));
     std::vector<std::string> objects = flags.str("object") == "all" ? GraspTable::load(GraspTable::default_path()).objects()
                                                                      : std::vector<std::string>{flags.str("object")};
-    std::vector<double> masses = flags.str("mass") == "all" ? object_masses() : std::vector<double>{flags.num("mass")};
-    Scene({default_models_dir(), objects.front(), masses.front()});  // bad object or mass: fail before any thread
+    std::vector<double> masses = parse_masses(flags.str("mass"));
+    for (const auto& o : objects) {
+      if (!boxes.count(o)) throw std::invalid_argument("object '" + o + "' has no workspace in " + flags.str("workspace"));
+      for (double m : masses) Scene({default_models_dir(), o, m});  // bad object or mass: fail before any thread
+    }
+    {
+      TaskControllerConfig probe;
+      probe.law = law;
+      probe.solver = flags.str("solver");
+      DualArmModel model;
+      make_control_law(model, probe);  // bad law or solver: fail now
+    }
+    const std::string csv = flags.str("csv");
+    std::set<std::string> done;
+    if (flags.on("resume") && !csv.empty())
+      for (const auto& r : read_episode_csv(csv)) done.insert(r.key());
     std::vector<Job> list;
+    size_t skipped = 0;
     for (const auto& o : objects)
       for (double m : masses)
-        for (int64_t i = 0; i < flags.integer("episodes"); ++i) list.push_back({o, m, flags.integer("seed") + i});
+        for (int64_t i = 0; i < flags.integer("episodes"); ++i) {
+          EpisodeRow key;
+          key.method = method;
+          key.object = o;
+          key.mass = m;
+          key.condition = condition.name;
+          key.seed = flags.integer("seed") + i;
+          key.grasp = int(flags.integer("grasp"));
+          if (done.count(key.key())) ++skipped;
+          else list.push_back({o, m, flags.integer("seed") + i});
+        }
+    std::FILE* out = nullptr;
+    if (!csv.empty()) {
+      bool fresh = read_episode_csv(csv).empty() && !std::ifstream(csv).good();
+      out = std::fopen(csv.c_str(), "a");
+      if (!out) throw std::runtime_error("cannot open --csv '" + csv + "' for appending");
+      if (fresh) std::fprintf(out, "%s\n", episode_csv_header().c_str());
+      std::fflush(out);
+    }
+    if (skipped) std::printf("resume: %zu episodes already in %s\n", skipped, csv.c_str());
 
-    std::vector<std::string> lines(list.size());
+    std::vector<std::string> lines(list.size()), rows(list.size());
     std::vector<EpisodeMetrics> results(list.size());
     std::vector<char> ready(list.size(), 0);
     std::atomic<size_t> next{0};
@@ -58,30 +128,63 @@ int main(int argc, char** argv) {
     auto worker = [&] {
       try {
         EpisodeRunner runner;
+        Workspace ws;
         FixedStiffness fixed(k);
         UniformStiffness uniform = oic_stiffness();
         StiffnessSource& K = ksrc == "fixed" ? static_cast<StiffnessSource&>(fixed) : uniform;
         for (size_t j = next++; j < list.size(); j = next++) {
           EpisodeConfig c;
-          c.task = make_task(runner.scene(list[j].object, list[j].mass), list[j].seed, int(flags.integer("grasp")));
-          c.controller.law = flags.str("law");
+          const Job& job = list[j];
+          c.task = make_task(ws, boxes.at(job.object), job.object, job.mass, job.seed, int(flags.integer("grasp")));
+          c.condition = condition;
+          c.controller.law = law;
           c.controller.solver = flags.str("solver");
           EpisodeResult r = runner.run(c, K);
-          char line[400];
+          const EpisodeMetrics& m = r.metrics;
+          char line[500];
           std::snprintf(line, sizeof line,
-                        "%-8s %3.1f kg seed %3lld: tracking %.4f m, ee %.4f/%.4f m, max %.4f m, goal %.4f m, %s%s, "
-                        "infeasible %lld, qp %.1f/%.1f us, %.2f s wall\n",
-                        c.task.object.c_str(), c.task.mass, (long long)c.task.seed, r.metrics.tracking_error(),
-                        r.metrics.ee_error(0), r.metrics.ee_error(1), r.metrics.max_object_error(),
-                        r.metrics.final_goal_error(), r.metrics.success() ? "success" : "FAIL",
-                        r.metrics.dropped() ? " dropped" : "", (long long)r.metrics.infeasible_ticks(),
-                        r.qp_solve_us_mean, r.qp_solve_us_max, r.wall_s);
+                        "%-8s %3.1f kg seed %3lld: tracking %.4f m, carry %.4f m, ee %.4f/%.4f m, max %.4f m, goal %.4f m, "
+                        "%s%s, infeasible %lld, internal %.1f N, qp %.1f/%.1f us, %.2f s wall\n",
+                        c.task.object.c_str(), c.task.mass, (long long)c.task.seed, m.tracking_error(), m.carry_error(),
+                        m.ee_error(0), m.ee_error(1), m.max_object_error(), m.final_goal_error(),
+                        m.success() ? "success" : "FAIL", m.dropped() ? " dropped" : "", (long long)m.infeasible_ticks(),
+                        m.max_internal_force(), r.qp_solve_us_mean, r.qp_solve_us_max, r.wall_s);
+          EpisodeRow row;
+          row.method = method;
+          row.object = c.task.object;
+          row.mass = c.task.mass;
+          row.condition = condition.name;
+          row.seed = c.task.seed;
+          row.grasp = c.task.grasp_pair;
+          row.goal_x = c.task.goal.p.x();
+          row.goal_y = c.task.goal.p.y();
+          row.goal_z = c.task.goal.p.z();
+          row.goal_yaw = yaw_of(c.task.start, c.task.goal);
+          row.waypoint_z = c.task.waypoint_z;
+          row.tracking_error = m.tracking_error();
+          row.carry_error = m.carry_error();
+          row.ee_error_l = m.ee_error(0);
+          row.ee_error_r = m.ee_error(1);
+          row.max_object_error = m.max_object_error();
+          row.success = m.success();
+          row.dropped = m.dropped();
+          row.infeasible_ticks = m.infeasible_ticks();
+          row.max_abs_torque = m.max_abs_torque();
+          row.max_internal_force = m.max_internal_force();
+          row.wall_s = r.wall_s;
+          for (int i = 0; i < 6; ++i) row.k[i] = r.mean_k[i];
           std::lock_guard<std::mutex> lock(mu);
           lines[j] = line;
-          results[j] = r.metrics;
+          rows[j] = to_csv(row);
+          results[j] = m;
           ready[j] = 1;
-          while (printed < list.size() && ready[printed]) std::fputs(lines[printed++].c_str(), stdout);
+          while (printed < list.size() && ready[printed]) {
+            std::fputs(lines[printed].c_str(), stdout);
+            if (out) std::fprintf(out, "%s\n", rows[printed].c_str());
+            ++printed;
+          }
           std::fflush(stdout);
+          if (out) std::fflush(out);
         }
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(mu);
@@ -92,15 +195,19 @@ int main(int argc, char** argv) {
     std::vector<std::thread> threads;
     for (int t = 0; t < jobs; ++t) threads.emplace_back(worker);
     for (auto& t : threads) t.join();
+    if (out) std::fclose(out);
     if (!error.empty()) throw std::runtime_error(error);
-    double sum = 0;
-    int placed = 0;
+    double sum = 0, carry = 0;
+    int placed = 0, dropped = 0;
     for (const auto& m : results) {
       sum += m.tracking_error();
+      carry += m.carry_error();
       placed += m.success();
+      dropped += m.dropped();
     }
-    std::printf("summary: %zu episodes, mean tracking error %.4f m, %d placed\n", results.size(),
-                results.empty() ? 0.0 : sum / double(results.size()), placed);
+    double n = results.empty() ? 1.0 : double(results.size());
+    std::printf("summary: %zu episodes, mean tracking error %.4f m (carry %.4f m), %d placed, %d dropped\n",
+                results.size(), sum / n, carry / n, placed, dropped);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "run_episodes: %s\n", e.what());
     return 2;

@@ -35,6 +35,8 @@ Plan make_plan(const Task& task, const GraspTable& grasps, const std::array<Pose
                const PlanTiming& timing) {
   if (!finite(task.start) || !finite(task.goal)) throw std::invalid_argument("task start or goal pose is not finite");
   if (!(task.mass > 0)) throw std::invalid_argument("task mass must be positive");
+  if (std::isinf(task.waypoint_z) || std::abs(task.waypoint_z - task.start.p.z()) > 2.0)
+    throw std::invalid_argument("task waypoint_z must be NaN (drawn) or within 2 m of the start height");
   Plan plan;
   plan.episode = task.episode;
   plan.object = task.object;
@@ -44,11 +46,14 @@ Plan make_plan(const Task& task, const GraspTable& grasps, const std::array<Pose
   plan.start_tool = start_tool;
   plan.pregrasp_offset = timing.pregrasp_offset;
 
-  std::mt19937_64 rng(uint64_t(task.seed));
-  double rise = std::uniform_real_distribution<double>(timing.waypoint_rise_min, timing.waypoint_rise_max)(rng);
   Pose waypoint;
   waypoint.p = 0.5 * (task.start.p + task.goal.p);
-  waypoint.p.z() = task.start.p.z() + rise;
+  if (std::isfinite(task.waypoint_z)) {
+    waypoint.p.z() = task.waypoint_z;
+  } else {
+    std::mt19937_64 rng(uint64_t(task.seed));
+    waypoint.p.z() = task.start.p.z() + std::uniform_real_distribution<double>(timing.waypoint_rise_min, timing.waypoint_rise_max)(rng);
+  }
   waypoint.q = task.start.q.slerp(0.5, task.goal.q).normalized();
 
   std::array<double, 2> open{timing.open_width, timing.open_width}, closed{0.0, 0.0};

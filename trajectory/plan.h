@@ -8,6 +8,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,9 @@ struct Task {
   Pose start, goal;  // object frame in the world
   int grasp_pair = 0;
   int64_t seed = 0;
+  // Absolute height of the pick stage's waypoint (drawn from the workspace with the goal); NaN:
+  // drawn from the seed within PlanTiming's rise range above the start.
+  double waypoint_z = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct PlanTiming {
@@ -74,8 +78,9 @@ struct Plan {
 Plan make_plan(const Task& task, const GraspTable& grasps, const std::array<Pose, 2>& start_tool,
                const PlanTiming& timing = PlanTiming());
 
-// The region goals are drawn from (object frame on the table): x in [0.40, 0.60] m,
-// y in [-0.12, 0.12] m, yaw in [-15, 15] degrees about the start orientation.
+// A goal near the start (object on the table): x in [0.40, 0.60] m, y in [-0.12, 0.12] m, yaw in
+// [-15, 15] degrees about the start orientation. The Control stage's goals; episodes now draw
+// theirs from the measured workspace (env/workspace.h).
 Pose sample_goal(const Pose& start, uint64_t seed);
 
 }  // namespace davil

@@ -90,6 +90,7 @@ task_request_t to_msg(const Task& t) {
   t.goal.to7(m.goal_pose);
   m.grasp_pair = t.grasp_pair;
   m.seed = t.seed;
+  m.waypoint_z = t.waypoint_z;
   return m;
 }
 
@@ -102,6 +103,7 @@ Task from_msg(const task_request_t& m) {
   t.goal = Pose::raw7(m.goal_pose);
   t.grasp_pair = m.grasp_pair;
   t.seed = m.seed;
+  t.waypoint_z = m.waypoint_z;
   return t;
 }
 

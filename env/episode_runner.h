@@ -1,6 +1,8 @@
 // EpisodeRunner: one pick-and-place episode in one process, no LCM: Scene + CommandGuard (the
 // same driver safety layer as sim_server) + TaskController + a StiffnessSource, stepped in
-// lockstep exactly as sim_server --lockstep and the controller process step over LCM.
+// lockstep exactly as sim_server --lockstep and the controller process step over LCM. The
+// condition (ideal | real, arm_condition.h) adds friction, measurement noise and a tick of
+// delay on the driver side exactly as sim_server --condition does.
 #pragma once
 #include <functional>
 #include <memory>
@@ -8,6 +10,7 @@
 
 #include "controller/stiffness_source.h"
 #include "controller/task_controller.h"
+#include "sim_server/arm_condition.h"
 #include "sim_server/command_guard.h"
 #include "sim_server/scene.h"
 
@@ -15,6 +18,7 @@ namespace davil {
 
 struct EpisodeConfig {
   Task task;
+  ArmCondition condition;  // ideal by default
   TaskControllerConfig controller;
   PlanTiming timing;
   bool record_torques = false;
@@ -28,6 +32,7 @@ struct EpisodeConfig {
 struct EpisodeResult {
   EpisodeMetrics metrics;
   std::vector<Vector14d> torques;  // commanded, one per tick, when recorded
+  Vector6d mean_k = Vector6d::Zero();  // left arm's K averaged over the episode's ticks
   int64_t ticks = 0;
   double wall_s = 0;
   double qp_solve_us_mean = 0, qp_solve_us_max = 0;
@@ -39,7 +44,8 @@ class EpisodeRunner {
   EpisodeResult run(const EpisodeConfig& config, StiffnessSource& stiffness);
   const GraspTable& grasps() const { return grasps_; }
   const DualArmModel& model() const { return model_; }
-  Scene& scene(const std::string& object, double mass);  // loaded on demand, kept for reuse
+  // Loaded on demand and kept for reuse while object, mass and friction stay the same.
+  Scene& scene(const std::string& object, double mass, bool joint_friction = false);
 
  private:
   std::string models_dir_;
@@ -48,11 +54,7 @@ class EpisodeRunner {
   std::unique_ptr<Scene> scene_;
 };
 
-// The standard task for a scene: the object at its start pose (the scene's "start" keyframe),
-// the goal drawn by sample_goal from the seed. Used in-process and by the LCM episode client.
-Task make_task(const Scene& scene, int64_t seed, int grasp_pair = 0, int64_t episode = 0);
-
-// Start state view and tool poses as a driver reports them (shared with the LCM nodes).
+// What the controller sees of a (possibly noised) driver state (shared with the LCM nodes).
 ArmStateView view_of(const SimState& s);
 std::array<Pose, 2> tool_poses(const SimState& s);
 

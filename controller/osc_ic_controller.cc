@@ -1,0 +1,26 @@
+#include "controller/osc_ic_controller.h"
+
+namespace davil {
+
+void OscIcController::compute(const ControlInput& in, ControlOutput* out) {
+  model_.compute(in.q, in.qd, in.finger_width, &dyn_);
+  for (int a = 0; a < 2; ++a) {
+    const ArmDynamics& d = dyn_[a];
+    Vector7d q = in.q.segment<7>(7 * a), qd = in.qd.segment<7>(7 * a);
+    impedance_terms(d, qd, in.ref.ee[a], in.K[a], &terms_);
+    Vector7d posture = cfg_.k_null.cwiseProduct(q_ref_.segment<7>(7 * a) - q) - 2.0 * cfg_.k_null.cwiseSqrt().cwiseProduct(qd);
+    Eigen::Matrix<double, 7, 6> Jbar = terms_.M_inv * d.J.transpose() * terms_.Lambda;
+    Eigen::Matrix<double, 7, 7> N = Eigen::Matrix<double, 7, 7>::Identity() - d.J.transpose() * Jbar.transpose();
+    out->tau.segment<7>(7 * a) = d.J.transpose() * terms_.f + d.h + N * (d.M * posture);
+    out->D[a] = terms_.D;
+    out->ee_error[a] = terms_.e;
+    out->x[a] = Pose::from(d.tool);
+  }
+  out->finger_width = in.ref.finger_width;
+  out->finger_force = in.ref.finger_force;
+  out->qp_status = -1;
+  out->qp_iterations = 0;
+  out->qp_solve_us = 0;
+}
+
+}  // namespace davil

@@ -1,0 +1,96 @@
+#include "env/episode_csv.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace davil {
+
+const std::string& episode_csv_header() {
+  static const std::string h =
+      "method,object,mass,condition,seed,grasp,goal_x,goal_y,goal_z,goal_yaw,waypoint_z,tracking_error,carry_error,"
+      "ee_error_l,ee_error_r,max_object_error,success,dropped,infeasible_ticks,max_abs_torque,max_internal_force,"
+      "wall_s,k_x,k_y,k_z,k_phi,k_theta,k_psi";
+  return h;
+}
+
+std::string EpisodeRow::key() const {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "%s|%s|%g|%s|%lld|%d", method.c_str(), object.c_str(), mass, condition.c_str(), seed, grasp);
+  return buf;
+}
+
+std::string to_csv(const EpisodeRow& r) {
+  char buf[1024];
+  std::snprintf(buf, sizeof buf,
+                "%s,%s,%g,%s,%lld,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.7f,%.7f,%.7f,%.7f,%.7f,%d,%d,%lld,%.4f,%.4f,%.3f,"
+                "%g,%g,%g,%g,%g,%g",
+                r.method.c_str(), r.object.c_str(), r.mass, r.condition.c_str(), r.seed, r.grasp, r.goal_x, r.goal_y,
+                r.goal_z, r.goal_yaw, r.waypoint_z, r.tracking_error, r.carry_error, r.ee_error_l, r.ee_error_r,
+                r.max_object_error, r.success, r.dropped, r.infeasible_ticks, r.max_abs_torque, r.max_internal_force,
+                r.wall_s, r.k[0], r.k[1], r.k[2], r.k[3], r.k[4], r.k[5]);
+  return buf;
+}
+
+EpisodeRow parse_csv_row(const std::string& line, int n) {
+  std::vector<std::string> f;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) f.push_back(cell);
+  if (!line.empty() && line.back() == ',') f.push_back("");
+  const size_t want = 28;
+  auto where = [&](size_t c) { return "episode CSV line " + std::to_string(n) + " column " + std::to_string(c + 1); };
+  if (f.size() != want)
+    throw std::runtime_error("episode CSV line " + std::to_string(n) + ": " + std::to_string(f.size()) + " columns, expected " + std::to_string(want));
+  auto num = [&](size_t c) {
+    char* end = nullptr;
+    double v = std::strtod(f[c].c_str(), &end);
+    if (f[c].empty() || *end != '\0' || std::isnan(v)) throw std::runtime_error(where(c) + ": not a number: '" + f[c] + "'");
+    return v;
+  };
+  EpisodeRow r;
+  r.method = f[0];
+  r.object = f[1];
+  r.mass = num(2);
+  r.condition = f[3];
+  r.seed = (long long)num(4);
+  r.grasp = int(num(5));
+  double* dst[] = {&r.goal_x, &r.goal_y, &r.goal_z, &r.goal_yaw, &r.waypoint_z, &r.tracking_error, &r.carry_error,
+                   &r.ee_error_l, &r.ee_error_r, &r.max_object_error};
+  for (size_t i = 0; i < 10; ++i) *dst[i] = num(6 + i);
+  r.success = int(num(16));
+  r.dropped = int(num(17));
+  r.infeasible_ticks = (long long)num(18);
+  r.max_abs_torque = num(19);
+  r.max_internal_force = num(20);
+  r.wall_s = num(21);
+  for (int k = 0; k < 6; ++k) r.k[k] = num(22 + k);
+  return r;
+}
+
+std::vector<EpisodeRow> read_episode_csv(const std::string& path) {
+  std::vector<EpisodeRow> rows;
+  std::ifstream in(path);
+  if (!in) return rows;
+  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  bool complete_last = !content.empty() && content.back() == '\n';
+  std::stringstream ss(content);
+  std::string line;
+  int n = 0;
+  std::vector<std::string> lines;
+  while (std::getline(ss, line)) lines.push_back(line);
+  if (!complete_last && !lines.empty()) lines.pop_back();  // cut off mid-write
+  for (const auto& l : lines) {
+    ++n;
+    if (n == 1) {
+      if (l != episode_csv_header()) throw std::runtime_error("'" + path + "' is not an episode CSV of this version (header differs)");
+      continue;
+    }
+    if (!l.empty()) rows.push_back(parse_csv_row(l, n));
+  }
+  return rows;
+}
+
+}  // namespace davil

@@ -1,0 +1,66 @@
+// measure_workspace: measures each object's goal workspace (env/workspace.h) and writes it to
+// models/workspace.txt; with --points DIR also writes, per object, the reachable candidates and
+// 100 goals sampled from the new box (CSV: kind,x,y,z,yaw_deg) for tools/plot_workspace.py.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "env/workspace.h"
+#include "node/flags.h"
+
+using namespace davil;
+
+int main(int argc, char** argv) {
+  Flags flags("measure_workspace", "Measures the region of reachable object goal poses per object.");
+  flags.add("object", "all", "object, or 'all'");
+  flags.add("samples", "6000", "candidate poses per object");
+  flags.add("seed", "1", "candidate draw seed");
+  flags.add("out", default_workspace_path(), "workspace file to write");
+  flags.add("points", "", "directory for per-object point CSVs (reachable candidates, 100 sampled goals)");
+  int code = 0;
+  if (!flags.parse(argc, argv, &code)) return code;
+  try {
+    Workspace ws;
+    std::vector<std::string> objects =
+        flags.str("object") == "all" ? ws.grasps().objects() : std::vector<std::string>{flags.str("object")};
+    std::map<std::string, WorkspaceBox> boxes;
+    // Measuring one object keeps the others' lines of an existing file.
+    if (flags.str("object") != "all" && std::ifstream(flags.str("out")).good()) boxes = load_workspace(flags.str("out"));
+    for (const auto& o : objects) {
+      std::vector<Pose> hits;
+      WorkspaceBox b = ws.measure(o, int(flags.integer("samples")), uint64_t(flags.integer("seed")), &hits);
+      boxes[o] = b;
+      std::printf("%-8s x [%.3f, %.3f] y [%.3f, %.3f] rise [%.3f, %.3f] m, yaw [%.1f, %.1f] deg: %zu of %lld reachable\n",
+                  o.c_str(), b.x[0], b.x[1], b.y[0], b.y[1], b.z[0], b.z[1], b.yaw[0] * 180 / M_PI, b.yaw[1] * 180 / M_PI,
+                  hits.size(), (long long)flags.integer("samples"));
+      std::fflush(stdout);
+      if (!flags.str("points").empty()) {
+        std::string path = flags.str("points") + "/workspace_" + o + ".csv";
+        std::ofstream f(path);
+        if (!f) throw std::runtime_error("cannot write '" + path + "'");
+        f << "kind,x,y,z,yaw_deg\n";
+        Pose start = ws.start(o);
+        auto yaw = [&](const Pose& p) {
+          Eigen::Quaterniond rel = p.q * start.q.conjugate();
+          return 2.0 * std::atan2(rel.z(), rel.w()) * 180 / M_PI;
+        };
+        for (const Pose& p : hits) f << "reachable," << p.p.x() << "," << p.p.y() << "," << p.p.z() - start.p.z() << "," << yaw(p) << "\n";
+        for (int i = 0; i < 100; ++i) {
+          GoalDraw d = ws.sample(o, 0, b, uint64_t(1000 + i));
+          f << "goal," << d.goal.p.x() << "," << d.goal.p.y() << "," << d.goal.p.z() - start.p.z() << "," << yaw(d.goal) << "\n";
+        }
+      }
+    }
+    char header[300];
+    std::snprintf(header, sizeof header,
+                  "# Goal workspace per object, measured by build/tools/measure_workspace --samples %lld --seed %lld\n"
+                  "# (IK within %.2f rad of every joint limit, no arm/hand collision, object not below its rest height).\n",
+                  (long long)flags.integer("samples"), (long long)flags.integer("seed"), Workspace::kJointMargin);
+    save_workspace(flags.str("out"), boxes, header);
+    std::printf("wrote %s\n", flags.str("out").c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "measure_workspace: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
