@@ -134,7 +134,7 @@ bool Workspace::ik(int arm, const Pose& target, Vector7d* q) const {
   const Vector7d lo = lim.q_min.array() + kJointMargin, hi = lim.q_max.array() - kJointMargin;
   Vector7d x = q->cwiseMax(lo).cwiseMin(hi);
   ArmDynamics d;
-  for (int it = 0; it < 200; ++it) {
+  for (int it = 0; it < 60; ++it) {  // DLS from a nearby seed converges in ~10-20 steps
     rm.compute(x, Vector7d::Zero(), 0.04, &d);
     Vector6d e;
     e.head<3>() = target.p - d.tool.translation();
@@ -277,7 +277,8 @@ GoalDraw Workspace::sample(const std::string& object, int pair, const WorkspaceB
     d.goal.p = Eigen::Vector3d(x, y, os.start.p.z() + z);
     d.goal.q = (Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())) * os.start.q).normalized();
     d.waypoint_z = os.start.p.z() + wz;
-    if (path_reachable(object, pair, d.goal, d.waypoint_z).ok) return d;
+    // The goal alone first: most candidates fail there, and cheaply.
+    if (reachable(object, pair, d.goal).ok && path_reachable(object, pair, d.goal, d.waypoint_z).ok) return d;
   }
   throw std::runtime_error("no reachable goal for " + object + " grasp pair " + std::to_string(pair) +
                            " after 20000 candidates: is models/workspace.txt measured for this model?");

@@ -1,6 +1,6 @@
 // The 1 kHz path does not allocate: a controller tick (robot model, impedance task, QP build and
 // solve, command, metrics) replayed over every state of a real 5 kg episode makes no heap
-// allocation, except when the QP gains its hand-distance row at the grasp.
+// allocation (the QP's cut rows are sized up front).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -41,7 +41,7 @@ TEST(NoAlloc, ControllerTickOverAFiveKgEpisode) {
   ArmStateView first = view_of(sc.state());
   plan = make_plan(c.task, runner.grasps(), tool_poses(sc.state()), c.timing);
   EpisodeResult r = runner.run(c, K);
-  ASSERT_TRUE(r.metrics.success());
+  ASSERT_FALSE(r.metrics.dropped());  // a real 5 kg carry (the far goal need not end within 3 cm)
 
   TaskController ctl(runner.model(), TaskControllerConfig{});
   ctl.start(plan, first);
@@ -53,7 +53,7 @@ TEST(NoAlloc, ControllerTickOverAFiveKgEpisode) {
   for (const ArmStateView& v : states) ctl.step(v, k, &out);
   g_counting = false;
   std::printf("%zu controller ticks, %ld heap allocations\n", states.size(), g_allocations);
-  EXPECT_LE(g_allocations, 2);
+  EXPECT_EQ(g_allocations, 0);  // the QP's cut rows are allocated up front
   EXPECT_GT(states.size(), 9000u);
 }
 
