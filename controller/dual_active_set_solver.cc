@@ -26,7 +26,9 @@ bool DualActiveSetSolver::add_constraint(int n) {
       J_(k, j) = -s * x + c * y;
     }
   }
-  if (std::abs(d_[iq_]) <= kEps * (1.0 + d_.head(iq_ + 1).norm())) return false;
+  // Relative test: d = J' a scales with H^-1/2, so an absolute floor would call a constraint
+  // dependent just because H is large.
+  if (std::abs(d_[iq_]) <= kEps * d_.head(iq_ + 1).norm()) return false;
   R_.col(iq_).head(iq_ + 1) = d_.head(iq_ + 1);
   ++iq_;
   return true;
@@ -100,9 +102,10 @@ QpStatus DualActiveSetSolver::solve(const QpProblem& p, QpResult* r) {
     // Most violated inactive constraint.
     slack_.noalias() = An_ * r->x - bn_;
     int pick = -1;
-    double worst = -tol * (1.0 + r->x.cwiseAbs().maxCoeff());
+    double worst = 0.0;
+    const double xmax = r->x.cwiseAbs().maxCoeff();
     for (int i = 0; i < m; ++i)
-      if (!is_active_[i] && slack_[i] < worst) {
+      if (!is_active_[i] && slack_[i] < -tol * (std::max(xmax, std::abs(bn_[i])) + 1e-300) && slack_[i] < worst) {
         worst = slack_[i];
         pick = i;
       }
@@ -124,10 +127,18 @@ QpStatus DualActiveSetSolver::solve(const QpProblem& p, QpResult* r) {
           drop = j;
         }
       double za = z_.dot(a), s_pick = a.dot(r->x) - bn_[pick];
-      double t2 = z_.norm() > kEps ? -s_pick / za : kInf;
+      // a is dependent on the active normals when d has (relatively) nothing left beyond them.
+      bool dependent = d_.tail(n - iq_).norm() <= kEps * d_.norm();
+      double t2 = dependent ? kInf : -s_pick / za;
       double t = std::min(t1, t2);
       if (t == kInf) {
-        // No primal step and no constraint to release: the constraints cannot all hold.
+        // No primal step and no constraint to release. A picked row violated only by rounding
+        // (an active row's twin of an equality pair after drift) is no proof of infeasibility:
+        // set it aside and let the final check judge it after the refinement.
+        if (-s_pick <= kAsideTol * row_scale(pick, r->x)) {
+          is_active_[pick] = 2;
+          break;
+        }
         return r->status = QpStatus::kInfeasible;
       }
       if (t2 == kInf) {  // step in the dual space only, then release a constraint
@@ -150,8 +161,46 @@ QpStatus DualActiveSetSolver::solve(const QpProblem& p, QpResult* r) {
     }
   }
   for (int j = 0; j < iq_; ++j) r->lambda[active_[j]] = u_[j] / scale_[active_[j]];
+  refine(p, r);
+  // Final check over every row, active ones included, relative to the row's own scale.
+  for (int i = 0; i < m; ++i)
+    if (An_.row(i).dot(r->x) - bn_[i] < -kFinalTol * row_scale(i, r->x)) return r->status = QpStatus::kInfeasible;
   r->objective = 0.5 * r->x.dot(p.H * r->x) + p.g.dot(r->x);
   return r->status = QpStatus::kSolved;
+}
+
+double DualActiveSetSolver::row_scale(int i, const Eigen::VectorXd& x) const {
+  return std::max(x.cwiseAbs().maxCoeff(), std::abs(bn_[i])) + 1e-300;
+}
+
+// Newton steps on the KKT system of the final active set, [H -N; N' 0] [dx; du] = -[Hx + g -
+// N u; N'x - b], while the active rows are off equality: drift that ill-conditioned H leaves
+// behind. Fixed-capacity buffers (no allocation); skipped beyond kMaxKkt unknowns.
+void DualActiveSetSolver::refine(const QpProblem& p, QpResult* r) {
+  const int n = p.n(), k = iq_;
+  double off = 0;
+  for (int j = 0; j < k; ++j) {
+    int i = active_[j];
+    off = std::max(off, std::abs(An_.row(i).dot(r->x) - bn_[i]) / row_scale(i, r->x));
+  }
+  if (off <= 1e-13 || n + k > kMaxKkt) return;
+  for (int pass = 0; pass < 2; ++pass) {
+    kkt_.setZero(n + k, n + k);
+    rhs_.setZero(n + k);
+    kkt_.topLeftCorner(n, n) = p.H;
+    rhs_.head(n) = -(p.H * r->x + p.g);
+    for (int j = 0; j < k; ++j) {
+      int i = active_[j];
+      kkt_.block(0, n + j, n, 1) = -An_.row(i).transpose();
+      kkt_.block(n + j, 0, 1, n) = An_.row(i);
+      rhs_.head(n) += An_.row(i).transpose() * (r->lambda[i] * scale_[i]);
+      rhs_[n + j] = bn_[i] - An_.row(i).dot(r->x);
+    }
+    lu_.compute(kkt_);
+    sol_ = lu_.solve(rhs_);
+    r->x += sol_.head(n);
+    for (int j = 0; j < k; ++j) r->lambda[active_[j]] = std::max(0.0, r->lambda[active_[j]] + sol_[n + j] / scale_[active_[j]]);
+  }
 }
 
 }  // namespace davil

@@ -3,7 +3,10 @@
 // unconstrained minimum and adds the most violated constraint at a time, keeping the factors
 // J = L^-T Q and R (Q'L^-1 N = [R; 0] for the active normals N) up to date with Givens
 // rotations, so each step costs O(n^2). Rows are normalised internally for conditioning.
-// Buffers are kept between calls: no allocation once sizes are stable.
+// Tolerances are relative (rows normalised, violations against max(|x|, |b_i|)), so the method
+// does not depend on the problem's scale; active rows that drift off equality when H is
+// ill-conditioned are refined by Newton steps on the final KKT system, and the final check covers
+// every row. Buffers are kept between calls: no allocation once sizes are stable.
 #pragma once
 #include <vector>
 
@@ -17,8 +20,20 @@ class DualActiveSetSolver : public QpSolver {
   QpStatus solve(const QpProblem& p, QpResult* r) override;
 
  private:
+  static constexpr double kFinalTol = 1e-10;  // relative row violation accepted at the end
+  static constexpr double kAsideTol = 1e-7;   // a dependent row violated less than this is rounding
+  static constexpr int kMaxKkt = 64;          // refinement capacity: n + active rows
+
   bool add_constraint(int n);
   void drop_constraint(int n, int position);
+  void refine(const QpProblem& p, QpResult* r);
+  double row_scale(int i, const Eigen::VectorXd& x) const;
+
+  using KktMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxKkt, kMaxKkt>;
+  using KktVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxKkt, 1>;
+  KktMatrix kkt_;
+  KktVector rhs_, sol_;
+  Eigen::FullPivLU<KktMatrix> lu_;
 
   Eigen::LLT<Eigen::MatrixXd> llt_;
   Eigen::MatrixXd J_, R_, An_;

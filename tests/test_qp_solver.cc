@@ -3,6 +3,7 @@
 // optimum within 1e-6, or both infeasible; and the KKT conditions hold at the fast solution.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "controller/dual_active_set_solver.h"
@@ -103,6 +104,143 @@ TEST(QpSolver, DualActiveSetMatchesSlsqpOnControllerProblems) {
   EXPECT_GT(both_solved, kProblems / 2);
   EXPECT_GT(both_infeasible, 0);
   EXPECT_GT(active_rows, both_solved / 10);  // constraints actually bite in these problems
+}
+
+// Certified adversarial problems: built from a known KKT point (x*, lambda* >= 0), so x* is the
+// unique optimum, or around a Farkas certificate (y >= 0, A'y = 0, b'y > 0), so no x is
+// feasible. Ill-conditioned H (to 1e10), degenerate vertices (active rows with zero multiplier,
+// more rows through x* than unknowns), equality pairs (a'x >= b and -a'x >= -b), and scales of
+// H, A, b and x from 1e-6 to 1e6.
+struct Certified {
+  QpProblem p;
+  Eigen::VectorXd x;
+  bool feasible = true;
+};
+
+Certified make_certified(std::mt19937& rng, bool feasible) {
+  std::uniform_real_distribution<double> u(-1, 1), u01(0, 1);
+  auto pow10 = [&](double lo, double hi) { return std::pow(10.0, lo + (hi - lo) * u01(rng)); };
+  const int n = 2 + int(u01(rng) * 13);  // 2..14
+  Certified c;
+  c.feasible = feasible;
+  Eigen::MatrixXd Q = Eigen::MatrixXd::NullaryExpr(n, n, [&] { return u(rng); }).householderQr().householderQ();
+  double cond = pow10(0, 10), sh = pow10(-6, 6), sa = pow10(-6, 6), sx = pow10(-6, 6);
+  Eigen::VectorXd sig(n);
+  for (int i = 0; i < n; ++i) sig[i] = std::pow(cond, n > 1 ? double(i) / (n - 1) : 0.0);
+  Eigen::MatrixXd H = sh * Q * sig.asDiagonal() * Q.transpose();
+  H = 0.5 * (H + H.transpose()).eval();
+  Eigen::VectorXd x = Eigen::VectorXd::NullaryExpr(n, [&] { return sx * u(rng); });
+  std::vector<Eigen::VectorXd> rows;
+  std::vector<double> b, lambda;
+  auto row = [&] { return Eigen::VectorXd(Eigen::VectorXd::NullaryExpr(n, [&] { return u(rng); }) * sa * pow10(-1, 1)); };
+  if (feasible) {
+    int k = int(u01(rng) * n);  // independent active rows
+    Eigen::VectorXd g = -H * x;
+    for (int i = 0; i < k; ++i) {
+      Eigen::VectorXd a = row();
+      double l = u01(rng) < 0.25 ? 0.0 : sh * sx * sa * pow10(-1, 1);  // zero: weakly active
+      rows.push_back(a), b.push_back(a.dot(x)), lambda.push_back(l);
+      g += l * a;
+      if (u01(rng) < 0.3) rows.push_back(-a), b.push_back(-a.dot(x)), lambda.push_back(0.0);  // equality pair
+    }
+    // Degenerate vertex: extra rows through x* that are combinations of the active ones.
+    if (k >= 2 && u01(rng) < 0.3) {
+      Eigen::VectorXd a = u01(rng) * rows[0] + u01(rng) * rows[1];
+      rows.push_back(a), b.push_back(a.dot(x)), lambda.push_back(0.0);
+    }
+    int inactive = int(u01(rng) * 3 * n);
+    for (int i = 0; i < inactive; ++i) {
+      Eigen::VectorXd a = row();
+      rows.push_back(a), b.push_back(a.dot(x) - a.norm() * (sx + 1e-300) * pow10(-2, 0)), lambda.push_back(0.0);
+    }
+    c.p.resize(n, int(rows.size()));
+    c.p.H = H;
+    c.p.g = g;
+  } else {
+    int k = 1 + int(u01(rng) * n);
+    Eigen::VectorXd sum = Eigen::VectorXd::Zero(n);
+    for (int i = 0; i < k; ++i) {
+      Eigen::VectorXd a = row();
+      double ci = pow10(-1, 1);
+      sum += ci * a;
+      rows.push_back(a), b.push_back(a.dot(x));
+    }
+    Eigen::VectorXd a = -sum;  // y = (c, 1): A'y = 0
+    double gap = (a.norm() * sx + 1e-300) * pow10(-3, 0);  // b'y = gap > 0
+    rows.push_back(a), b.push_back(a.dot(x) + gap);
+    c.p.resize(n, int(rows.size()));
+    c.p.H = H;
+    c.p.g = Eigen::VectorXd::NullaryExpr(n, [&] { return sh * sx * u(rng); });
+  }
+  for (size_t i = 0; i < rows.size(); ++i) {
+    c.p.A.row(int(i)) = rows[i].transpose();
+    c.p.b[int(i)] = b[i];
+  }
+  c.x = x;
+  return c;
+}
+
+TEST(QpSolver, ScaleInvariantOnOneRow) {
+  // H = [1e12], A = [1], b = [1]: x = 1 (absolute tolerances used to call this infeasible).
+  QpProblem p;
+  p.resize(1, 1);
+  p.H(0, 0) = 1e12;
+  p.A(0, 0) = 1;
+  p.b[0] = 1;
+  DualActiveSetSolver s;
+  QpResult r;
+  ASSERT_EQ(s.solve(p, &r), QpStatus::kSolved);
+  EXPECT_NEAR(r.x[0], 1.0, 1e-12);
+  EXPECT_NEAR(r.lambda[0], 1e12, 1e0);
+}
+
+// Open (issue 6): today 175 of 3000 certified-feasible problems come back infeasible - active
+// sets that turn rank-deficient and a refinement that can push x off a near-active inactive row.
+// Enabled once the solver passes it (run with --gtest_also_run_disabled_tests).
+TEST(QpSolver, DISABLED_CertifiedAdversarialSuite) {
+  std::mt19937 rng(2024);
+  DualActiveSetSolver s;
+  int feasible = 0, infeasible = 0, false_infeasible = 0, false_solved = 0;
+  double worst_violation = 0, worst_objective = 0;
+  for (int k = 0; k < 4000; ++k) {
+    Certified c = make_certified(rng, k % 4 != 3);
+    QpResult r;
+    QpStatus st = s.solve(c.p, &r);
+    if (!c.feasible) {
+      ++infeasible;
+      if (st == QpStatus::kSolved) {
+        ++false_solved;
+        ADD_FAILURE() << "problem " << k << " has a Farkas certificate but came back solved";
+      }
+      continue;
+    }
+    ++feasible;
+    if (st != QpStatus::kSolved) {
+      ++false_infeasible;
+      if (false_infeasible < 5) {
+        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> e(c.p.H);
+        ADD_FAILURE() << "problem " << k << " (n " << c.p.n() << ", m " << c.p.m() << ", cond(H) "
+                      << e.eigenvalues().maxCoeff() / e.eigenvalues().minCoeff() << "): " << to_string(st);
+      }
+      continue;
+    }
+    double xmax = std::max(r.x.cwiseAbs().maxCoeff(), c.x.cwiseAbs().maxCoeff());
+    for (int i = 0; i < c.p.m(); ++i) {
+      double scale = c.p.A.row(i).norm() * xmax + std::abs(c.p.b[i]) + 1e-300;
+      worst_violation = std::max(worst_violation, (c.p.b[i] - c.p.A.row(i).dot(r.x)) / scale);
+    }
+    auto f = [&](const Eigen::VectorXd& x) { return 0.5 * x.dot(c.p.H * x) + c.p.g.dot(x); };
+    double fs = f(c.x), fr = f(r.x);
+    double fscale = std::abs(fs) + 0.5 * std::abs(c.x.dot(c.p.H * c.x)) + std::abs(c.p.g.dot(c.x)) + 1e-300;
+    worst_objective = std::max(worst_objective, std::abs(fr - fs) / fscale);
+  }
+  std::printf("%d feasible (%d called infeasible), %d infeasible (%d called solved); worst relative row violation "
+              "%.2e, worst relative objective gap %.2e\n",
+              feasible, false_infeasible, infeasible, false_solved, worst_violation, worst_objective);
+  EXPECT_EQ(false_infeasible, 0);
+  EXPECT_EQ(false_solved, 0);
+  EXPECT_LT(worst_violation, 1e-9);
+  EXPECT_LT(worst_objective, 1e-6);
 }
 
 }  // namespace

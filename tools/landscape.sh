@@ -41,4 +41,4 @@ for cond in "${conditions[@]}"; do
     done
   done
 done
-python3 "$here/tools/plot_landscape.py" "$csv" --out "$out"
+/usr/bin/python3 "$here/tools/plot_landscape.py" "$csv" --out "$out"

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Figures and summary of the stiffness landscape (tools/landscape.sh).
 
 Reads the episode CSV; per condition draws, against the translational stiffness of the
