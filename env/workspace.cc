@@ -114,7 +114,7 @@ Workspace::ObjectScene& Workspace::scene(const std::string& object) {
     const GraspPair& gp = grasps_.pair(object, int(p));
     for (int a = 0; a < 2 && ok; ++a) {
       Vector7d qa = q.segment<7>(7 * a);
-      ok = ik(a, os->start * (a == 0 ? gp.left : gp.right), &qa);
+      ok = ik(a, os->start * (a == 0 ? gp.left : gp.right), &qa, 300);  // from the ready posture: far
       q.segment<7>(7 * a) = qa;
     }
     os->grasp_posture.push_back(q);
@@ -128,13 +128,13 @@ Pose Workspace::start(const std::string& object) { return scene(object).start; }
 // Damped least squares from the seed (which keeps the solution near it: no posture pull, whose
 // residual would fight convergence); joint limits less the margin are enforced by clamping
 // each step. True when within 0.5 mm and 0.005 rad.
-bool Workspace::ik(int arm, const Pose& target, Vector7d* q) const {
+bool Workspace::ik(int arm, const Pose& target, Vector7d* q, int max_steps) const {
   const RobotModel& rm = model_.arm(arm);
   const ArmLimits& lim = rm.limits();
   const Vector7d lo = lim.q_min.array() + kJointMargin, hi = lim.q_max.array() - kJointMargin;
   Vector7d x = q->cwiseMax(lo).cwiseMin(hi);
   ArmDynamics d;
-  for (int it = 0; it < 60; ++it) {  // DLS from a nearby seed converges in ~10-20 steps
+  for (int it = 0; it < max_steps; ++it) {
     rm.compute(x, Vector7d::Zero(), 0.04, &d);
     Vector6d e;
     e.head<3>() = target.p - d.tool.translation();

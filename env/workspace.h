@@ -69,7 +69,8 @@ class Workspace {
  private:
   struct ObjectScene;
   ObjectScene& scene(const std::string& object);
-  bool ik(int arm, const Pose& target, Vector7d* q) const;
+  // DLS from a nearby seed converges in ~10-20 steps; the start grasp from the ready posture needs more.
+  bool ik(int arm, const Pose& target, Vector7d* q, int max_steps = 60) const;
   std::string collision(ObjectScene& os, const Pose& pose, const Vector14d& q) const;
 
   std::string models_dir_;

@@ -7,6 +7,10 @@ foreach(t test_robot_model test_model_agreement test_gravity_hold test_objects)
   gtest_discover_tests(${t} PROPERTIES TIMEOUT 300)
 endforeach()
 
+add_executable(test_task_fidelity test_task_fidelity.cc)
+target_link_libraries(test_task_fidelity PRIVATE davil_env GTest::gtest_main)
+gtest_discover_tests(test_task_fidelity PROPERTIES TIMEOUT 300)
+
 add_executable(test_command_guard test_command_guard.cc)
 target_link_libraries(test_command_guard PRIVATE davil_sim GTest::gtest_main)
 gtest_discover_tests(test_command_guard PROPERTIES TIMEOUT 60)

@@ -1,0 +1,205 @@
+// Task fidelity pieces on their own: the all-T and carry metrics and the drop/success rules on
+// synthetic ticks, the real condition's delay, friction and noise, the episode CSV, and the
+// workspace sampler's goals.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "controller/episode_metrics.h"
+#include "env/episode_csv.h"
+#include "env/workspace.h"
+#include "sim_server/arm_condition.h"
+#include "sim_server/command_guard.h"
+
+namespace davil {
+namespace {
+
+PlanSample at_stage(int stage, double ref_x) {
+  PlanSample r;
+  r.stage = stage;
+  r.object.pose.p = Eigen::Vector3d(ref_x, 0, 0);
+  return r;
+}
+
+Pose at(double x) {
+  Pose p;
+  p.p = Eigen::Vector3d(x, 0, 0);
+  return p;
+}
+
+TEST(TaskFidelity, MetricsOverAllTicksAndOverTheCarry) {
+  EpisodeMetrics m;
+  ControlOutput out;
+  // 2 grasp ticks (error 0.01), 2 pick (0.02), 1 place (0.04), 1 settle (0.10).
+  m.add(at_stage(kGrasp, 0), at(0.01), 0, out);
+  m.add(at_stage(kGrasp, 0), at(0.01), 0, out);
+  m.add(at_stage(kPick, 0), at(0.02), 3.0, out);
+  m.add(at_stage(kPick, 0), at(-0.02), -7.0, out);
+  out.qp_status = 1;
+  m.add(at_stage(kPlace, 0), at(0.04), 2.0, out);
+  out.qp_status = 2;
+  out.tau[3] = -50;
+  m.add(at_stage(kSettle, 0), at(0.10), 1.0, out);
+  EXPECT_EQ(m.ticks(), 6);
+  EXPECT_EQ(m.carry_ticks(), 3);
+  EXPECT_NEAR(m.tracking_error(), (0.01 + 0.01 + 0.02 + 0.02 + 0.04 + 0.10) / 6, 1e-15);
+  EXPECT_NEAR(m.carry_error(), (0.02 + 0.02 + 0.04) / 3, 1e-15);
+  EXPECT_EQ(m.infeasible_ticks(), 2);
+  EXPECT_EQ(m.max_internal_force(), 7.0);
+  EXPECT_EQ(m.max_abs_torque(), 50.0);
+  EXPECT_FALSE(m.dropped());
+  m.finish(at(0.02), at(0.0));
+  EXPECT_TRUE(m.success());  // 2 cm from the goal, never dropped
+  m.finish(at(0.031), at(0.0));
+  EXPECT_FALSE(m.success());  // 3.1 cm: not placed
+  // A grasp-stage error never counts as a drop; a carry error above 15 cm does.
+  EpisodeMetrics d;
+  d.add(at_stage(kGrasp, 0), at(0.5), 0, out);
+  EXPECT_FALSE(d.dropped());
+  d.add(at_stage(kPick, 0), at(0.151), 0, out);
+  EXPECT_TRUE(d.dropped());
+  d.finish(at(0.0), at(0.0));
+  EXPECT_FALSE(d.success());
+}
+
+TEST(TaskFidelity, InternalForceSignsSqueezeAndStretch) {
+  std::array<Pose, 2> tool{at(0.0), at(0.4)};  // left hand at x = 0, right at x = 0.4
+  std::array<Vector6d, 2> w{Vector6d::Zero(), Vector6d::Zero()};
+  w[0][0] = -10;  // the left hand presses back on its wrist along -axis: squeezing
+  w[1][0] = 10;
+  EXPECT_NEAR(internal_force(tool, w), 10.0, 1e-12);
+  w[0][0] = 10, w[1][0] = -10;
+  EXPECT_NEAR(internal_force(tool, w), -10.0, 1e-12);
+  w[0][0] = 5, w[1][0] = 5;  // both pulled the same way: a net load, no internal force
+  EXPECT_NEAR(internal_force(tool, w), 0.0, 1e-12);
+}
+
+TEST(TaskFidelity, RealConditionDelaysCommandsByOneTick) {
+  GuardLimits l;
+  l.delay_ticks = 1;
+  CommandGuard g(l);
+  Vector14 zero = Vector14::Zero();
+  std::array<Vector14, 3> tau;
+  for (int t = 0; t < 3; ++t) tau[t] = Vector14::Constant(0.5 * (t + 1));
+  TorqueCommand c;
+  c.num_joints = kDof;
+  c.finger_width = {0.08, 0.08};
+  c.finger_force = {70, 70};
+  c.state_tick = 0;
+  c.tau = tau[0].data();
+  ASSERT_EQ(g.submit(c, 0), Verdict::kAccepted);
+  g.input(0, zero, zero);
+  EXPECT_TRUE(g.fallback());  // nothing answers a state at least one tick old yet
+  c.state_tick = 1;
+  c.tau = tau[1].data();
+  g.submit(c, 1);
+  SimInput in = g.input(1, zero, zero);
+  EXPECT_FALSE(g.fallback());
+  EXPECT_EQ(in.tau[0], 0.5);  // the command answering tick 0 acts at tick 1
+  c.state_tick = 2;
+  c.tau = tau[2].data();
+  g.submit(c, 2);
+  EXPECT_EQ(g.input(2, zero, zero).tau[0], 1.0);
+  l.delay_ticks = 0;
+  CommandGuard now(l);
+  c.state_tick = 0;
+  c.tau = tau[0].data();
+  now.submit(c, 0);
+  EXPECT_EQ(now.input(0, zero, zero).tau[0], 0.5);  // ideal: at once
+}
+
+TEST(TaskFidelity, FrictionOpposesMotionAndOnlyInTheRealScene) {
+  Vector7 still = Vector7::Zero();
+  EXPECT_LT(gaz_friction(still).cwiseAbs().maxCoeff(), 1e-12);  // zero at rest by construction
+  Vector7 moving = Vector7::Constant(0.5);
+  Vector7 f = gaz_friction(moving);
+  for (int j = 0; j < 7; ++j) EXPECT_GT(f[j], 0.05) << j;  // the motor spends torque on it
+  for (bool on : {false, true}) {
+    Scene sc({default_models_dir(), "crate", 1.0, on});
+    Vector14 qd = Vector14::Constant(0.3);
+    sc.set_arm_state(sc.standard_start().q, qd, {0.08, 0.08});
+    SimInput in;
+    in.tau = sc.bias();
+    sc.step(in);
+    if (!on) {
+      EXPECT_EQ(sc.friction().cwiseAbs().maxCoeff(), 0.0);
+    } else {
+      Vector7 expect = -gaz_friction(qd.head<7>());
+      EXPECT_LT((sc.friction().head<7>() - expect).cwiseAbs().maxCoeff(), 1e-12);
+    }
+  }
+}
+
+TEST(TaskFidelity, NoiseIsSeededAndOnlyInTheRealCondition) {
+  SimState s0;
+  s0.q.setConstant(0.3);
+  for (int a = 0; a < 2; ++a) s0.tool_pose[a].setZero(), s0.wrench[a].setZero();
+  auto draw = [&](const std::string& cond, uint64_t seed) {
+    MeasurementNoise n(ArmCondition::by_name(cond));
+    n.reset(seed);
+    SimState s = s0;
+    n.apply(&s);
+    return s;
+  };
+  EXPECT_EQ(draw("ideal", 1).q, s0.q);
+  SimState a = draw("real", 1), b = draw("real", 1), c = draw("real", 2);
+  EXPECT_EQ(a.q, b.q);
+  EXPECT_EQ(a.qd, b.qd);
+  EXPECT_NE(a.q, c.q);
+  double dq = (a.q - s0.q).cwiseAbs().maxCoeff();
+  EXPECT_GT(dq, 1e-6);
+  EXPECT_LT(dq, 1e-3);  // ~1e-4 rad
+  EXPECT_THROW(ArmCondition::by_name("lab"), std::invalid_argument);
+}
+
+TEST(TaskFidelity, CsvRoundTripAndColumnOrder) {
+  const std::string want =
+      "method,object,mass,condition,seed,grasp,goal_x,goal_y,goal_z,goal_yaw,waypoint_z,tracking_error,carry_error,"
+      "ee_error_l,ee_error_r,max_object_error,success,dropped,infeasible_ticks,max_abs_torque,max_internal_force,wall_s";
+  EXPECT_EQ(episode_csv_header().rfind(want, 0), 0u);
+  EpisodeRow r;
+  r.method = "qp";
+  r.object = "stool";
+  r.mass = 2.5;
+  r.condition = "real";
+  r.seed = 42;
+  r.tracking_error = 0.0123456;
+  r.success = 1;
+  r.k[2] = 1600;
+  EpisodeRow back = parse_csv_row(to_csv(r), 2);
+  EXPECT_EQ(back.key(), r.key());
+  EXPECT_NEAR(back.tracking_error, r.tracking_error, 1e-7);
+  EXPECT_EQ(back.k[2], 1600);
+  EXPECT_THROW(parse_csv_row("qp,stool,2.5", 3), std::runtime_error);
+  std::string bad = to_csv(r);
+  bad.replace(bad.find(",42,"), 4, ",x,");
+  EXPECT_THROW(parse_csv_row(bad, 4), std::runtime_error);
+}
+
+TEST(TaskFidelity, SampledGoalsLieInTheMeasuredWorkspace) {
+  Workspace ws;
+  auto boxes = load_workspace(default_workspace_path());
+  for (const auto& [object, box] : boxes) {
+    Pose start = ws.start(object);
+    int pair = ws.reachable(object, 0, start).ok ? 0 : 1;
+    EXPECT_TRUE(ws.reachable(object, pair, start).ok) << object;  // every object starts graspable
+    Pose far = start;
+    far.p.x() = 2.0;
+    Reach r = ws.reachable(object, 0, far);
+    EXPECT_FALSE(r.ok) << object;
+    EXPECT_NE(r.why.find("out of reach"), std::string::npos) << r.why;
+    Pose low = start;
+    low.p.z() -= 0.01;
+    EXPECT_FALSE(ws.reachable(object, pair, low).ok) << object;  // below its resting height
+    for (int i = 0; i < 50; ++i) {
+      GoalDraw d = ws.sample(object, pair, box, uint64_t(i));
+      ASSERT_TRUE(box.contains(start, d.goal)) << object << " goal " << i;
+      ASSERT_TRUE(ws.path_reachable(object, pair, d.goal, d.waypoint_z).ok) << object << " goal " << i;
+      ASSERT_GE(d.waypoint_z, start.p.z() + Workspace::kMinWaypointRise - 1e-12);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace davil
