@@ -30,6 +30,15 @@ struct ControlOutput {
   double qp_solve_us = 0;
 };
 
+// The gripper command from the plan and "no QP" figures: the tail of every law without a QP.
+inline void command_gripper_without_qp(const ControlInput& in, ControlOutput* out) {
+  out->finger_width = in.ref.finger_width;
+  out->finger_force = in.ref.finger_force;
+  out->qp_status = -1;
+  out->qp_iterations = 0;
+  out->qp_solve_us = 0;
+}
+
 class ControlLaw {
  public:
   virtual ~ControlLaw() = default;

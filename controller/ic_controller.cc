@@ -26,11 +26,7 @@ void IcController::compute(const ControlInput& in, ControlOutput* out) {
     out->ee_error[a] = e;
     out->x[a] = Pose::from(d.tool);
   }
-  out->finger_width = in.ref.finger_width;
-  out->finger_force = in.ref.finger_force;
-  out->qp_status = -1;
-  out->qp_iterations = 0;
-  out->qp_solve_us = 0;
+  command_gripper_without_qp(in, out);
 }
 
 }  // namespace davil

@@ -19,12 +19,15 @@ enum Part : char { kOther = 0, kTable, kObject, kArmLeft, kArmRight, kFingerLeft
 const WorkspaceBox kSearch{{-0.3, 1.0}, {-0.8, 0.8}, {0.0, 0.9}, {-150 * kDeg, 150 * kDeg}};
 }  // namespace
 
+double yaw_about(const Pose& start, const Pose& pose) {
+  Eigen::Quaterniond rel = pose.q * start.q.conjugate();
+  double y = 2.0 * std::atan2(rel.z(), rel.w());
+  return y > M_PI ? y - 2 * M_PI : y <= -M_PI ? y + 2 * M_PI : y;
+}
+
 bool WorkspaceBox::contains(const Pose& start, const Pose& pose, double tol) const {
   double rise = pose.p.z() - start.p.z();
-  Eigen::Quaterniond rel = pose.q * start.q.conjugate();
-  double yaw_v = 2.0 * std::atan2(rel.z(), rel.w());
-  if (yaw_v > M_PI) yaw_v -= 2 * M_PI;
-  if (yaw_v < -M_PI) yaw_v += 2 * M_PI;
+  double yaw_v = yaw_about(start, pose);
   auto in = [tol](double v, const std::array<double, 2>& r) { return v >= r[0] - tol && v <= r[1] + tol; };
   return in(pose.p.x(), x) && in(pose.p.y(), y) && in(rise, z) && in(yaw_v, yaw);
 }
@@ -158,7 +161,6 @@ bool Workspace::ik(int arm, const Pose& target, Vector7d* q, int max_steps) cons
 std::string Workspace::collision(ObjectScene& os, const Pose& pose, const Vector14d& q) const {
   Scene& sc = *os.scene;
   mjData* d = sc.data();
-  const mjModel* m = sc.model();
   std::array<double, 2> open{kMaxFingerWidth, kMaxFingerWidth};
   double* oq = d->qpos + sc.object_qpos();
   pose.to7(oq);
@@ -180,7 +182,6 @@ std::string Workspace::collision(ObjectScene& os, const Pose& pose, const Vector
     bool la = a == kArmLeft || a == kFingerLeft, lb = b == kArmLeft || b == kFingerLeft;
     bool ra = a == kArmRight || a == kFingerRight, rb = b == kArmRight || b == kFingerRight;
     if ((la && rb) || (ra && lb)) return "the arms touch each other";
-    (void)m;
   }
   return "";
 }

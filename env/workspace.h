@@ -20,6 +20,9 @@
 
 namespace davil {
 
+// Yaw of `pose` about the vertical relative to `start`, rad in (-pi, pi].
+double yaw_about(const Pose& start, const Pose& pose);
+
 struct WorkspaceBox {
   std::array<double, 2> x{}, y{}, z{}, yaw{};  // m, m, m of rise above the resting height, rad
   bool contains(const Pose& start, const Pose& pose, double tol = 1e-9) const;

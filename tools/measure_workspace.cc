@@ -40,10 +40,7 @@ int main(int argc, char** argv) {
         if (!f) throw std::runtime_error("cannot write '" + path + "'");
         f << "kind,x,y,z,yaw_deg\n";
         Pose start = ws.start(o);
-        auto yaw = [&](const Pose& p) {
-          Eigen::Quaterniond rel = p.q * start.q.conjugate();
-          return 2.0 * std::atan2(rel.z(), rel.w()) * 180 / M_PI;
-        };
+        auto yaw = [&](const Pose& p) { return yaw_about(start, p) * 180 / M_PI; };
         for (const Pose& p : hits) f << "reachable," << p.p.x() << "," << p.p.y() << "," << p.p.z() - start.p.z() << "," << yaw(p) << "\n";
         for (int i = 0; i < 100; ++i) {
           GoalDraw d = ws.sample(o, 0, b, uint64_t(1000 + i));

@@ -40,12 +40,6 @@ std::vector<double> parse_masses(const std::string& text) {
   }
   return out;
 }
-
-double yaw_of(const Pose& start, const Pose& p) {
-  Eigen::Quaterniond rel = p.q * start.q.conjugate();
-  double y = 2.0 * std::atan2(rel.z(), rel.w());
-  return y > M_PI ? y - 2 * M_PI : y < -M_PI ? y + 2 * M_PI : y;
-}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -90,9 +84,13 @@ int main(int argc, char** argv) {
       make_control_law(model, probe);  // bad law or solver: fail now
     }
     const std::string csv = flags.str("csv");
+    // An existing file must be an episode CSV of this version (read_episode_csv throws
+    // otherwise), whether or not it is resumed from.
+    const bool fresh = csv.empty() || !std::ifstream(csv).good();
     std::set<std::string> done;
-    if (flags.on("resume") && !csv.empty())
-      for (const auto& r : read_episode_csv(csv)) done.insert(r.key());
+    if (!fresh)
+      for (const auto& r : read_episode_csv(csv))
+        if (flags.on("resume")) done.insert(r.key());
     std::vector<Job> list;
     size_t skipped = 0;
     for (const auto& o : objects)
@@ -110,7 +108,6 @@ int main(int argc, char** argv) {
         }
     std::FILE* out = nullptr;
     if (!csv.empty()) {
-      bool fresh = read_episode_csv(csv).empty() && !std::ifstream(csv).good();
       out = std::fopen(csv.c_str(), "a");
       if (!out) throw std::runtime_error("cannot open --csv '" + csv + "' for appending");
       if (fresh) std::fprintf(out, "%s\n", episode_csv_header().c_str());
@@ -159,7 +156,7 @@ int main(int argc, char** argv) {
           row.goal_x = c.task.goal.p.x();
           row.goal_y = c.task.goal.p.y();
           row.goal_z = c.task.goal.p.z();
-          row.goal_yaw = yaw_of(c.task.start, c.task.goal);
+          row.goal_yaw = yaw_about(c.task.start, c.task.goal);
           row.waypoint_z = c.task.waypoint_z;
           row.tracking_error = m.tracking_error();
           row.carry_error = m.carry_error();
