@@ -95,6 +95,8 @@ QpStatus DualActiveSetSolver::solve(const QpProblem& p, QpResult* r) {
   active_.assign(n, -1);
   is_active_.assign(m, 0);
   iq_ = 0;
+  refinements_ = 0;
+  x_ref_ = r;
   const double tol = 1e-10;
   const int max_iter = 10 * (n + m) + 10;
 
@@ -109,7 +111,12 @@ QpStatus DualActiveSetSolver::solve(const QpProblem& p, QpResult* r) {
         worst = slack_[i];
         pick = i;
       }
-    if (pick < 0) break;  // every constraint holds: optimal
+    if (pick < 0) {
+      // Every inactive row holds. Put drifted active rows back on equality; if that moved x,
+      // look again (a near-active row may now be violated), else this is the optimum.
+      if (refine()) continue;
+      break;
+    }
     double u_pick = 0.0;
 
     while (true) {
@@ -132,9 +139,11 @@ QpStatus DualActiveSetSolver::solve(const QpProblem& p, QpResult* r) {
       double t2 = dependent ? kInf : -s_pick / za;
       double t = std::min(t1, t2);
       if (t == kInf) {
-        // No primal step and no constraint to release. A picked row violated only by rounding
-        // (an active row's twin of an equality pair after drift) is no proof of infeasibility:
-        // set it aside and let the final check judge it after the refinement.
+        // No primal step and no constraint to release. That proves infeasibility only if the
+        // active rows hold exactly: a large unconstrained minimum leaves x with cancellation
+        // error that makes an active row's twin (an equality pair) look violated. Refine and
+        // look again; a violation still within rounding is set aside for the final check.
+        if (refine()) break;
         if (-s_pick <= kAsideTol * row_scale(pick, r->x)) {
           is_active_[pick] = 2;
           break;
@@ -161,7 +170,6 @@ QpStatus DualActiveSetSolver::solve(const QpProblem& p, QpResult* r) {
     }
   }
   for (int j = 0; j < iq_; ++j) r->lambda[active_[j]] = u_[j] / scale_[active_[j]];
-  refine(p, r);
   // Final check over every row, active ones included, relative to the row's own scale.
   for (int i = 0; i < m; ++i)
     if (An_.row(i).dot(r->x) - bn_[i] < -kFinalTol * row_scale(i, r->x)) return r->status = QpStatus::kInfeasible;
@@ -173,34 +181,27 @@ double DualActiveSetSolver::row_scale(int i, const Eigen::VectorXd& x) const {
   return std::max(x.cwiseAbs().maxCoeff(), std::abs(bn_[i])) + 1e-300;
 }
 
-// Newton steps on the KKT system of the final active set, [H -N; N' 0] [dx; du] = -[Hx + g -
-// N u; N'x - b], while the active rows are off equality: drift that ill-conditioned H leaves
-// behind. Fixed-capacity buffers (no allocation); skipped beyond kMaxKkt unknowns.
-void DualActiveSetSolver::refine(const QpProblem& p, QpResult* r) {
-  const int n = p.n(), k = iq_;
+// One correction of the active rows' drift with the solver's own factors: with J = L^-T Q and
+// J' N = [R; 0] (N the active normals), the H-smallest step that puts every active row back on
+// equality is dx = J1 R^-T res and keeps stationarity (Hx + g = N u) with du = R^-1 R^-T res,
+// res = b_act - N'x. Runs when an active row is off by more than 1e-13 of its scale (cond(H)
+// far beyond the controller's ~1e3); true if it moved x.
+bool DualActiveSetSolver::refine() {
+  const int k = iq_;
+  if (k == 0) return false;
   double off = 0;
   for (int j = 0; j < k; ++j) {
     int i = active_[j];
-    off = std::max(off, std::abs(An_.row(i).dot(r->x) - bn_[i]) / row_scale(i, r->x));
+    rr_[j] = bn_[i] - An_.row(i).dot(x_ref_->x);
+    off = std::max(off, std::abs(rr_[j]) / row_scale(i, x_ref_->x));
   }
-  if (off <= 1e-13 || n + k > kMaxKkt) return;
-  for (int pass = 0; pass < 2; ++pass) {
-    kkt_.setZero(n + k, n + k);
-    rhs_.setZero(n + k);
-    kkt_.topLeftCorner(n, n) = p.H;
-    rhs_.head(n) = -(p.H * r->x + p.g);
-    for (int j = 0; j < k; ++j) {
-      int i = active_[j];
-      kkt_.block(0, n + j, n, 1) = -An_.row(i).transpose();
-      kkt_.block(n + j, 0, 1, n) = An_.row(i);
-      rhs_.head(n) += An_.row(i).transpose() * (r->lambda[i] * scale_[i]);
-      rhs_[n + j] = bn_[i] - An_.row(i).dot(r->x);
-    }
-    lu_.compute(kkt_);
-    sol_ = lu_.solve(rhs_);
-    r->x += sol_.head(n);
-    for (int j = 0; j < k; ++j) r->lambda[active_[j]] = std::max(0.0, r->lambda[active_[j]] + sol_[n + j] / scale_[active_[j]]);
-  }
+  if (off <= 1e-13 || ++refinements_ > kMaxRefinements) return false;
+  auto R = R_.topLeftCorner(k, k).triangularView<Eigen::Upper>();
+  d_.head(k) = R.transpose().solve(rr_.head(k));       // w = R^-T res
+  x_ref_->x.noalias() += J_.leftCols(k) * d_.head(k);  // dx = J1 w
+  rr_.head(k) = R.solve(d_.head(k));                   // du = R^-1 w
+  for (int j = 0; j < k; ++j) u_[j] = std::max(0.0, u_[j] + rr_[j]);
+  return true;
 }
 
 }  // namespace davil

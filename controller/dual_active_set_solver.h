@@ -5,8 +5,8 @@
 // rotations, so each step costs O(n^2). Rows are normalised internally for conditioning.
 // Tolerances are relative (rows normalised, violations against max(|x|, |b_i|)), so the method
 // does not depend on the problem's scale; active rows that drift off equality when H is
-// ill-conditioned are refined by Newton steps on the final KKT system, and the final check covers
-// every row. Buffers are kept between calls: no allocation once sizes are stable.
+// ill-conditioned are refined with the solver's own factors (and the search resumed if that
+// uncovers a violated row), and the final check covers every row. Buffers are kept between calls: no allocation once sizes are stable.
 #pragma once
 #include <vector>
 
@@ -22,18 +22,15 @@ class DualActiveSetSolver : public QpSolver {
  private:
   static constexpr double kFinalTol = 1e-10;  // relative row violation accepted at the end
   static constexpr double kAsideTol = 1e-7;   // a dependent row violated less than this is rounding
-  static constexpr int kMaxKkt = 64;          // refinement capacity: n + active rows
+  static constexpr int kMaxRefinements = 20;  // per solve
 
   bool add_constraint(int n);
   void drop_constraint(int n, int position);
-  void refine(const QpProblem& p, QpResult* r);
+  bool refine();
   double row_scale(int i, const Eigen::VectorXd& x) const;
 
-  using KktMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxKkt, kMaxKkt>;
-  using KktVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxKkt, 1>;
-  KktMatrix kkt_;
-  KktVector rhs_, sol_;
-  Eigen::FullPivLU<KktMatrix> lu_;
+  QpResult* x_ref_ = nullptr;  // the solve in progress (refine() corrects its x)
+  int refinements_ = 0;
 
   Eigen::LLT<Eigen::MatrixXd> llt_;
   Eigen::MatrixXd J_, R_, An_;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <random>
 
 #include "controller/dual_active_set_solver.h"
@@ -194,11 +195,9 @@ TEST(QpSolver, ScaleInvariantOnOneRow) {
   EXPECT_NEAR(r.lambda[0], 1e12, 1e0);
 }
 
-// Open (issue 6): today 175 of 3000 certified-feasible problems come back infeasible - active
-// sets that turn rank-deficient and a refinement that can push x off a near-active inactive row.
-// Enabled once the solver passes it (run with --gtest_also_run_disabled_tests).
-TEST(QpSolver, DISABLED_CertifiedAdversarialSuite) {
-  std::mt19937 rng(2024);
+TEST(QpSolver, CertifiedAdversarialSuite) {
+  const char* seed = std::getenv("DAVIL_QP_SUITE_SEED");  // other draws: DAVIL_QP_SUITE_SEED=N
+  std::mt19937 rng(seed ? unsigned(std::atoi(seed)) : 2024u);
   DualActiveSetSolver s;
   int feasible = 0, infeasible = 0, false_infeasible = 0, false_solved = 0;
   double worst_violation = 0, worst_objective = 0;
