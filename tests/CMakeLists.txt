@@ -11,6 +11,10 @@ add_executable(test_task_fidelity test_task_fidelity.cc)
 target_link_libraries(test_task_fidelity PRIVATE davil_env GTest::gtest_main)
 gtest_discover_tests(test_task_fidelity PROPERTIES TIMEOUT 300)
 
+add_executable(test_control_laws test_control_laws.cc)
+target_link_libraries(test_control_laws PRIVATE davil_env GTest::gtest_main)
+gtest_discover_tests(test_control_laws PROPERTIES TIMEOUT 300)
+
 add_executable(test_command_guard test_command_guard.cc)
 target_link_libraries(test_command_guard PRIVATE davil_sim GTest::gtest_main)
 gtest_discover_tests(test_command_guard PROPERTIES TIMEOUT 60)

@@ -1,0 +1,325 @@
+// The control laws against hand computations, and the QP controller's constraints and fallback
+// ladder against independent checks: the impedance terms (Lambda, D, f), the conventional IC's
+// torque, every solved QP of a recorded stiff 5 kg episode and of random states against the
+// joint, velocity, torque and hand-distance limits recomputed from the model, the cutting-plane
+// loop, and each rung of the fallback ladder driven by a solver that fails on purpose.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "controller/dual_active_set_solver.h"
+#include "controller/ic_controller.h"
+#include "controller/impedance_task.h"
+#include "controller/qp_controller.h"
+#include "env/episode_runner.h"
+#include "env/workspace.h"
+#include "trajectory/motion.h"
+
+namespace davil {
+namespace {
+
+// A random but plausible controller input: joints inside their limits, moderate velocities, a
+// reference a few cm and a few degrees from the current tool pose, K on the policy's bins.
+ControlInput random_input(const DualArmModel& model, std::mt19937& rng, double speed = 0.5) {
+  std::uniform_real_distribution<double> u01(0, 1), u(-1, 1);
+  ControlInput in;
+  for (int a = 0; a < 2; ++a) {
+    const ArmLimits& l = model.arm(a).limits();
+    for (int j = 0; j < 7; ++j) {
+      in.q[7 * a + j] = l.q_min[j] + (0.05 + 0.9 * u01(rng)) * (l.q_max[j] - l.q_min[j]);
+      in.qd[7 * a + j] = speed * l.qd_max[j] * u(rng);
+    }
+    in.finger_width[a] = 0.08 * u01(rng);
+  }
+  std::array<ArmDynamics, 2> dyn;
+  model.compute(in.q, in.qd, in.finger_width, &dyn);
+  for (int a = 0; a < 2; ++a) {
+    Pose x = Pose::from(dyn[a].tool);
+    in.ref.ee[a].pose.p = x.p + 0.05 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    in.ref.ee[a].pose.q = (x.q * Eigen::Quaterniond(Eigen::AngleAxisd(0.2 * u(rng), Eigen::Vector3d(u(rng), u(rng), 1).normalized()))).normalized();
+    for (int i = 0; i < 6; ++i) {
+      in.ref.ee[a].twist[i] = 0.2 * u(rng);
+      in.K[a][i] = 20 * std::floor(1 + 300 * u01(rng));
+    }
+  }
+  return in;
+}
+
+TEST(ControlLaws, ImpedanceTermsMatchHandComputation) {
+  DualArmModel model;
+  std::mt19937 rng(5);
+  for (int k = 0; k < 50; ++k) {
+    ControlInput in = random_input(model, rng);
+    std::array<ArmDynamics, 2> dyn;
+    model.compute(in.q, in.qd, in.finger_width, &dyn);
+    const ArmDynamics& d = dyn[0];
+    Vector7d qd = in.qd.head<7>();
+    ImpedanceTerms t;
+    impedance_terms(d, qd, in.ref.ee[0], in.K[0], &t);
+    // Lambda = (J M^-1 J')^-1 by plain inverses.
+    Matrix6d Lambda = (d.J * d.M.inverse() * d.J.transpose()).inverse();
+    EXPECT_LT((t.Lambda - Lambda).norm(), 1e-8 * Lambda.norm()) << k;
+    // D = sqrt(Lambda) sqrt(K) + sqrt(K) sqrt(Lambda) with Eigen's own operator square root.
+    Matrix6d sL = Eigen::SelfAdjointEigenSolver<Matrix6d>(Lambda).operatorSqrt();
+    Matrix6d sK = in.K[0].cwiseSqrt().asDiagonal();
+    Matrix6d D = sL * sK + sK * sL;
+    EXPECT_LT((t.D - D).norm(), 1e-8 * D.norm()) << k;
+    // Error and wrench: position difference, rotation vector of q_r q^-1, f = D ed + K e.
+    Eigen::Quaterniond q(d.tool.linear());
+    Eigen::AngleAxisd aa((in.ref.ee[0].pose.q * q.conjugate()).normalized());
+    Eigen::Vector3d rotvec = aa.angle() <= M_PI ? Eigen::Vector3d(aa.angle() * aa.axis()) : Eigen::Vector3d((aa.angle() - 2 * M_PI) * aa.axis());
+    Vector6d e;
+    e << in.ref.ee[0].pose.p - d.tool.translation(), rotvec;
+    EXPECT_LT((t.e - e).norm(), 1e-9) << k;
+    Vector6d ed = in.ref.ee[0].twist - d.J * qd;
+    EXPECT_LT((t.f - (D * ed + in.K[0].asDiagonal() * e)).norm(), 1e-7 * (1 + t.f.norm())) << k;
+  }
+  // A point mass: Lambda = m I gives D = 2 sqrt(m K), the critically damped value per axis.
+  ArmDynamics d;
+  d.J.setZero();
+  d.J.leftCols<6>().setIdentity();
+  d.M.setIdentity();
+  d.M *= 4.0;
+  d.M(6, 6) = 1.0;
+  ImpedanceTerms t;
+  Motion ref;
+  Vector6d K;
+  K << 100, 400, 900, 1, 4, 9;
+  impedance_terms(d, Vector7d::Zero(), ref, K, &t);
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(t.D(i, i), 2 * std::sqrt(4.0 * K[i]), 1e-9) << i;
+}
+
+TEST(ControlLaws, ConventionalIcTorqueMatchesItsFormula) {
+  DualArmModel model;
+  IcControllerConfig cfg;
+  IcController ic(model, cfg);
+  std::mt19937 rng(8);
+  for (int k = 0; k < 100; ++k) {
+    ControlInput in = random_input(model, rng);
+    Vector14d posture = in.q + 0.2 * Vector14d::Random();
+    ic.set_posture(posture);
+    ControlOutput out;
+    ic.compute(in, &out);
+    std::array<ArmDynamics, 2> dyn;
+    model.compute(in.q, in.qd, in.finger_width, &dyn);
+    for (int a = 0; a < 2; ++a) {
+      const ArmDynamics& d = dyn[a];
+      Vector7d q = in.q.segment<7>(7 * a), qd = in.qd.segment<7>(7 * a);
+      Vector6d e;
+      e << in.ref.ee[a].pose.p - d.tool.translation(), rotation_error(in.ref.ee[a].pose.q, Eigen::Quaterniond(d.tool.linear()));
+      Vector6d f = in.K[a].cwiseProduct(e) + 2 * in.K[a].cwiseSqrt().cwiseProduct(in.ref.ee[a].twist - d.J * qd);
+      // Damped pseudo-inverse from the SVD: V diag(s / (s^2 + lambda^2)) U'.
+      Eigen::JacobiSVD<Eigen::Matrix<double, 6, 7>> svd(d.J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+      Eigen::Matrix<double, 7, 6> pinv = Eigen::Matrix<double, 7, 6>::Zero();
+      for (int i = 0; i < 6; ++i) {
+        double s = svd.singularValues()[i];
+        pinv += s / (s * s + cfg.pinv_damping * cfg.pinv_damping) * svd.matrixV().col(i) * svd.matrixU().col(i).transpose();
+      }
+      Eigen::Matrix<double, 7, 7> N = Eigen::Matrix<double, 7, 7>::Identity() - d.J.transpose() * pinv.transpose();
+      Vector7d tau = d.J.transpose() * f + d.h +
+                     N * (cfg.k_null * (posture.segment<7>(7 * a) - q) - 2 * std::sqrt(cfg.k_null) * qd);
+      EXPECT_LT((out.tau.segment<7>(7 * a) - tau).cwiseAbs().maxCoeff(), 1e-8 * (1 + tau.norm())) << k << " arm " << a;
+      EXPECT_EQ(out.D[a], Matrix6d(Vector6d(2 * in.K[a].cwiseSqrt()).asDiagonal()));
+    }
+    EXPECT_EQ(out.qp_status, -1);
+  }
+}
+
+// Independent checks of one solved QP tick against the limits it was built with.
+struct LimitCheck {
+  double worst = -1e9;  // largest violation (positive = violated), in units of `scale`
+  int near = 0;         // constraints within 1 % of `scale` of their bound (the check bites)
+  void add(double value, double bound, double scale) {
+    double v = (value - bound) / scale;
+    worst = std::max(worst, v);
+    if (v > -0.01) ++near;
+  }
+};
+
+void check_limits(const DualArmModel& model, const ControlInput& in, const Eigen::VectorXd& qdd, const QpControllerConfig& cfg,
+                  LimitCheck* joints, LimitCheck* torque, LimitCheck* distance) {
+  std::array<ArmDynamics, 2> dyn;
+  model.compute(in.q, in.qd, in.finger_width, &dyn);
+  const double h = cfg.limit_horizon, dt = cfg.dt;
+  Eigen::Vector3d sep = Eigen::Vector3d::Zero();
+  for (int a = 0; a < 2; ++a) {
+    const ArmLimits& l = model.arm(a).limits();
+    const ArmDynamics& d = dyn[a];
+    Vector7d q = in.q.segment<7>(7 * a), qd = in.qd.segment<7>(7 * a), a7 = qdd.segment<7>(7 * a);
+    Vector7d tau = d.M * a7 + d.h;
+    for (int j = 0; j < 7; ++j) {
+      double qh = q[j] + qd[j] * h + 0.5 * a7[j] * h * h;
+      joints->add(qh, l.q_max[j], 1.0);  // rad
+      joints->add(-qh, -l.q_min[j], 1.0);
+      joints->add(std::abs(qd[j] + a7[j] * dt), l.qd_max[j], l.qd_max[j]);
+      torque->add(std::abs(tau[j]), l.tau_max[j], l.tau_max[j]);
+    }
+    Eigen::Vector3d p = d.tool.translation() + h * d.J.topRows<3>() * qd + 0.5 * h * h * d.J.topRows<3>() * a7;
+    sep += a == 0 ? p : Eigen::Vector3d(-p);
+  }
+  if (in.ref.grasped) {
+    double w = (in.ref.ee[0].pose.p - in.ref.ee[1].pose.p).norm() + cfg.distance_tol;
+    distance->add(sep.norm(), w, 1.0);  // m
+  }
+}
+
+TEST(ControlLaws, EverySolvedQpOfAStiffFiveKgEpisodeMeetsItsLimits) {
+  EpisodeRunner runner;
+  EpisodeConfig c;
+  c.task = make_task("stool", 5.0, 4);
+  ControlInput last;
+  LimitCheck joints, torque, distance;
+  int solved = 0;
+  c.input_hook = [&](ControlInput& in) { last = in; };
+  c.on_controller = [&](TaskController& ctl) {
+    auto& qp = static_cast<QpController&>(ctl.law());
+    if (qp.last_fallback_level() != 0) return;
+    ++solved;
+    check_limits(runner.model(), last, qp.last_qdd(), QpControllerConfig{}, &joints, &torque, &distance);
+  };
+  Vector6d K;
+  K << 12800, 12800, 12800, 1280, 1280, 1280;
+  FixedStiffness stiff(K);
+  EpisodeResult r = runner.run(c, stiff);
+  std::printf("%d solved ticks: worst scaled violation joints %.2e, torque %.2e, distance %.2e; near a bound: %d, %d, %d\n",
+              solved, joints.worst, torque.worst, distance.worst, joints.near, torque.near, distance.near);
+  EXPECT_GT(solved, 9000);
+  EXPECT_LT(joints.worst, 1e-7);
+  EXPECT_LT(torque.worst, 1e-7);
+  EXPECT_LT(distance.worst, QpController::kDistanceSlack + 1e-12);
+  EXPECT_FALSE(r.metrics.dropped());
+  // This carry keeps well inside every limit (near-bound counts are printed); the random states
+  // below are where the rows bite.
+}
+
+TEST(ControlLaws, RandomQpSolutionsMeetTheirLimitsAndTheLimitsBite) {
+  DualArmModel model;
+  QpControllerConfig cfg;
+  QpController ctl(model, std::make_unique<DualActiveSetSolver>(), cfg);
+  std::mt19937 rng(17);
+  LimitCheck joints, torque, distance;
+  int solved = 0, exceeded = 0;
+  for (int k = 0; k < 600; ++k) {
+    ControlInput in = random_input(model, rng, k % 3 == 0 ? 1.0 : 0.5);
+    in.ref.grasped = k % 2 == 0;
+    ctl.set_posture(in.q);
+    ControlOutput out;
+    ctl.compute(in, &out);
+    if (out.qp_status == kQpDistanceExceeded) ++exceeded;
+    if (out.qp_status != kQpSolved) continue;
+    ++solved;
+    check_limits(model, in, ctl.last_qdd(), cfg, &joints, &torque, &distance);
+  }
+  std::printf("%d of 600 solved (%d with the distance exceeded); worst scaled violation joints %.2e, torque %.2e, "
+              "distance %.2e; near a bound: %d, %d, %d\n",
+              solved, exceeded, joints.worst, torque.worst, distance.worst, joints.near, torque.near, distance.near);
+  EXPECT_GT(solved, 300);
+  EXPECT_LT(joints.worst, 1e-7);
+  EXPECT_LT(torque.worst, 1e-7);
+  EXPECT_LT(distance.worst, QpController::kDistanceSlack + 1e-12);
+  // The rows act in these problems: a sign error in any of them would show as a violation.
+  EXPECT_GT(joints.near, 50);
+  EXPECT_GT(torque.near, 50);
+  EXPECT_GT(distance.near, 10);
+  // Right cuts meet the distance on most grasped ticks (23 of 300 exceed it after the cuts, at
+  // these speeds); a wrong-signed cut leaves it to the final check far more often (~140).
+  EXPECT_LT(exceeded, 60);
+}
+
+// Delegates to the real solver but answers "infeasible" to the calls listed in `fail`, and
+// records the row count of every call.
+class FailingSolver : public QpSolver {
+ public:
+  explicit FailingSolver(std::vector<int> fail) : fail_(std::move(fail)) {}
+  const char* name() const override { return "failing on purpose"; }
+  QpStatus solve(const QpProblem& p, QpResult* r) override {
+    int call = int(rows.size());
+    rows.push_back(p.m());
+    QpStatus s = real_.solve(p, r);
+    if (std::find(fail_.begin(), fail_.end(), call) != fail_.end()) return r->status = QpStatus::kInfeasible;
+    return s;
+  }
+  std::vector<int> rows;
+
+ private:
+  std::vector<int> fail_;
+  DualActiveSetSolver real_;
+};
+
+TEST(ControlLaws, EachRungOfTheFallbackLadder) {
+  DualArmModel model;
+  std::mt19937 rng(3);
+  ControlInput in = random_input(model, rng);
+  in.ref.grasped = true;
+  const int full = 56 + QpController::kMaxCuts;
+  // Rung n is reached when the full QP and the n - 1 rungs before it fail.
+  const std::vector<std::vector<int>> expect_rows{{full, 56}, {full, 56, 28}, {full, 56, 28, 0}};
+  for (int rung = 1; rung <= 3; ++rung) {
+    std::vector<int> fail;
+    for (int c = 0; c < rung; ++c) fail.push_back(c);
+    auto solver = std::make_unique<FailingSolver>(fail);
+    FailingSolver* s = solver.get();
+    QpController ctl(model, std::move(solver));
+    ctl.set_posture(in.q);
+    ControlOutput out;
+    ctl.compute(in, &out);
+    EXPECT_EQ(ctl.last_fallback_level(), rung);
+    EXPECT_EQ(out.qp_status, kQpInfeasible);
+    EXPECT_EQ(s->rows, expect_rows[rung - 1]) << "rung " << rung;
+  }
+  // Everything fails: the command is h alone (zero acceleration), still reported infeasible.
+  auto solver = std::make_unique<FailingSolver>(std::vector<int>{0, 1, 2, 3});
+  QpController ctl(model, std::move(solver));
+  ctl.set_posture(in.q);
+  ControlOutput out;
+  ctl.compute(in, &out);
+  std::array<ArmDynamics, 2> dyn;
+  model.compute(in.q, in.qd, in.finger_width, &dyn);
+  EXPECT_LT((out.tau.head<7>() - dyn[0].h).norm(), 1e-9);
+  EXPECT_EQ(out.qp_status, kQpInfeasible);
+}
+
+TEST(ControlLaws, CuttingPlanesAreKeptCheckedAndTheLastFeasibleCutSurvivesAFailure) {
+  DualArmModel model;
+  QpControllerConfig cfg;
+  std::mt19937 rng(23);
+  int recut = 0, kept = 0;
+  for (int k = 0; k < 400 && kept < 5; ++k) {
+    ControlInput in = random_input(model, rng, 1.0);
+    in.ref.grasped = true;
+    QpController ctl(model, std::make_unique<DualActiveSetSolver>(), cfg);
+    ctl.set_posture(in.q);
+    ControlOutput out;
+    ctl.compute(in, &out);
+    if (ctl.last_fallback_level() != 0 || ctl.last_cuts() < 2) continue;
+    ++recut;
+    // Every cut so far is still in the problem, and the answer is judged by the true distance.
+    const QpProblem& p = ctl.last_problem();
+    for (int c = 0; c < ctl.last_cuts(); ++c) EXPECT_GT(p.A.row(56 + c).norm(), 0) << "cut " << c;
+    LimitCheck j, t, d;
+    check_limits(model, in, ctl.last_qdd(), cfg, &j, &t, &d);
+    if (out.qp_status == kQpSolved) EXPECT_LT(d.worst, QpController::kDistanceSlack + 1e-12);
+    else EXPECT_EQ(out.qp_status, kQpDistanceExceeded);
+    // The same tick with the first re-cut failing keeps the first cut's solution.
+    auto failing = std::make_unique<FailingSolver>(std::vector<int>{1});
+    QpController broken(model, std::move(failing), cfg);
+    broken.set_posture(in.q);
+    ControlOutput o2;
+    broken.compute(in, &o2);
+    EXPECT_EQ(broken.last_fallback_level(), 0);
+    EXPECT_EQ(o2.qp_status, kQpDistanceExceeded);
+    DualActiveSetSolver plain;
+    QpResult r1;
+    QpProblem one = broken.last_problem();
+    for (int c = 1; c < QpController::kMaxCuts; ++c) one.A.row(56 + c).setZero(), one.b[56 + c] = -1;
+    ASSERT_EQ(plain.solve(one, &r1), QpStatus::kSolved);
+    EXPECT_LT((broken.last_qdd() - r1.x).norm(), 1e-9 * (1 + r1.x.norm()));
+    ++kept;
+  }
+  std::printf("%d ticks re-cut, %d checked with a failing re-cut\n", recut, kept);
+  EXPECT_GE(recut, 5);
+  EXPECT_GE(kept, 5);
+}
+
+}  // namespace
+}  // namespace davil
