@@ -125,3 +125,7 @@ add_test(NAME run_episodes_jobs_deterministic
   COMMAND sh -c "$<TARGET_FILE:run_episodes> --object all --mass 2.5 --jobs 1 | sed 's/, qp .*//' > serial.txt && $<TARGET_FILE:run_episodes> --object all --mass 2.5 --jobs 2 | sed 's/, qp .*//' > parallel.txt && diff serial.txt parallel.txt && grep -c 'success' parallel.txt"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(run_episodes_jobs_deterministic PROPERTIES PASS_REGULAR_EXPRESSION "^6" TIMEOUT 120)
+
+# run_episodes --csv: the columns in order, one row per episode, parses, --resume skips.
+add_test(NAME run_episodes_csv COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_episode_csv.sh $<TARGET_FILE:run_episodes>)
+set_tests_properties(run_episodes_csv PROPERTIES PASS_REGULAR_EXPRESSION "episode csv ok: 5 rows" TIMEOUT 120)

@@ -3,6 +3,8 @@
 // with one hand open; each arm's reference and stiffness reach that arm only.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "env/episode_runner.h"
 #include "env/workspace.h"
 
@@ -23,6 +25,19 @@ class Episodes : public ::testing::Test {
 };
 EpisodeRunner* Episodes::runner_ = nullptr;
 
+// Measured tracking errors (all-T metric, seed 1, default K) of the QP and IC runs below; the
+// tests hold each episode within 25 % of them, so a change that moves tracking shows.
+const std::map<std::string, std::array<double, 4>> kMeasured{
+    // object      QP 1 kg  QP 5 kg  IC 1 kg  IC 5 kg
+    {"chair", {0.0088, 0.0180, 0.0090, 0.0184}},    {"crate", {0.0024, 0.0099, 0.0041, 0.0112}},
+    {"laptop", {0.0025, 0.0105, 0.0026, 0.0107}},   {"monitor", {0.0018, 0.0100, 0.0025, 0.0106}},
+    {"stockpot", {0.0054, 0.0131, 0.0053, 0.0131}}, {"stool", {0.0083, 0.0177, 0.0089, 0.0184}}};
+
+void expect_near_measured(double value, double measured, const std::string& what) {
+  EXPECT_GT(value, 0.75 * measured) << what;
+  EXPECT_LT(value, 1.25 * measured) << what;
+}
+
 TEST_F(Episodes, QpControllerCarriesEveryObjectAtOneAndFiveKg) {
   FixedStiffness K(default_stiffness());
   for (const auto& object : runner_->grasps().objects())
@@ -31,7 +46,10 @@ TEST_F(Episodes, QpControllerCarriesEveryObjectAtOneAndFiveKg) {
       const EpisodeMetrics& m = r.metrics;
       std::printf("%-8s %.1f kg: tracking %.4f m, max %.4f m, goal %.4f m, infeasible %lld\n", object.c_str(), mass,
                   m.tracking_error(), m.max_object_error(), m.final_goal_error(), (long long)m.infeasible_ticks());
-      EXPECT_LT(m.tracking_error(), 0.05) << object << " " << mass;
+      expect_near_measured(m.tracking_error(), kMeasured.at(object)[mass > 1 ? 1 : 0], object + " QP " + std::to_string(mass));
+      EXPECT_EQ(m.infeasible_ticks(), 0) << object << " " << mass;
+      EXPECT_LT(m.carry_error(), 1.8 * m.tracking_error()) << object;  // the carry is the harder part, not all of it
+      EXPECT_GT(m.carry_error(), m.tracking_error()) << object;
       EXPECT_FALSE(m.dropped()) << object << " " << mass;
       EXPECT_TRUE(m.success()) << object << " " << mass;
       EXPECT_GT(m.carry_ticks(), 5000);
@@ -47,7 +65,8 @@ TEST_F(Episodes, IcBaselineRunsEveryEpisodeToItsEnd) {
       std::printf("IC %-8s %.1f kg: tracking %.4f m, %s\n", object.c_str(), mass, r.metrics.tracking_error(),
                   r.metrics.dropped() ? "dropped" : (r.metrics.success() ? "placed" : "not placed"));
       EXPECT_TRUE(r.metrics.finished());
-      EXPECT_TRUE(std::isfinite(r.metrics.tracking_error()));
+      expect_near_measured(r.metrics.tracking_error(), kMeasured.at(object)[mass > 1 ? 3 : 2], object + " IC " + std::to_string(mass));
+      EXPECT_EQ(r.metrics.infeasible_ticks(), 0);  // no QP: never infeasible
       EXPECT_EQ(r.ticks, int64_t(std::llround(make_plan(c.task, runner_->grasps(), {}, c.timing).duration() / 0.001)));
     }
 }

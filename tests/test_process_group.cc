@@ -26,8 +26,10 @@ namespace {
 using test::ChildProcess;
 
 struct Group {
-  Group(const std::string& url, bool lockstep, const std::string& object, double mass, const std::string& policy = "") {
-    std::vector<std::string> sim{SIM_SERVER_BIN, "--lcm-url", url, "--object", object, "--mass", std::to_string(mass)};
+  Group(const std::string& url, bool lockstep, const std::string& object, double mass, const std::string& policy = "",
+        const std::string& condition = "ideal") {
+    std::vector<std::string> sim{SIM_SERVER_BIN, "--lcm-url", url, "--object", object, "--mass", std::to_string(mass),
+                                 "--condition", condition};
     if (lockstep) sim.push_back("--lockstep");
     procs.emplace_back(new ChildProcess(sim));
     procs.emplace_back(new ChildProcess({TRAJECTORY_BIN, "--lcm-url", url}));
@@ -130,6 +132,30 @@ TEST(ProcessGroup, LockstepOverLcmReproducesTheInProcessEpisodeExactly) {
   EXPECT_GT(compared, int64_t(local.torques.size()) * 99 / 100);
   std::printf("tracking error: in-process %s, lockstep LCM %s; %lld of %zu torque commands compared, %lld differ\n", a, b,
               (long long)compared, local.torques.size(), (long long)different);
+}
+
+TEST(ProcessGroup, LockstepInTheRealConditionReproducesTheInProcessEpisode) {
+  // sim_server --condition real adds the same friction, seeded noise and one tick of delay on
+  // the driver side as the in-process runner: the episodes match to the last bit.
+  EpisodeRunner runner;
+  EpisodeConfig cfg;
+  cfg.task = make_task("stool", 5.0, 3, 0, 1);
+  cfg.condition = ArmCondition::by_name("real");
+  FixedStiffness K(default_stiffness());
+  EpisodeResult local = runner.run(cfg, K);
+  EpisodeConfig ideal = cfg;
+  ideal.condition = ArmCondition::by_name("ideal");
+  EXPECT_NE(runner.run(ideal, K).metrics.torque_digest(), local.metrics.torque_digest());
+
+  const std::string url = "udpm://239.255.76.67:7846?ttl=0";
+  Group g(url, true, "stool", 5.0, "", "real");
+  Client c(url);
+  ASSERT_TRUE(c.wait([&] { return all_healthy(c); }, 20)) << "process group not healthy";
+  c.send(cfg.task);
+  ASSERT_TRUE(c.wait([&] { return c.done; }, 120)) << "episode did not finish over LCM";
+  EXPECT_EQ(local.metrics.tracking_error(), c.status.tracking_error);
+  EXPECT_EQ(int64_t(local.metrics.torque_digest()), c.status.torque_digest);
+  std::printf("real condition: in-process %.6f m, lockstep LCM %.6f m\n", local.metrics.tracking_error(), c.status.tracking_error);
 }
 
 TEST(ProcessGroup, RealTimeEpisodeAt1kHzCompletes) {

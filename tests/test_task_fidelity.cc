@@ -8,6 +8,7 @@
 
 #include "controller/episode_metrics.h"
 #include "env/episode_csv.h"
+#include "env/episode_runner.h"
 #include "env/workspace.h"
 #include "sim_server/arm_condition.h"
 #include "sim_server/command_guard.h"
@@ -199,6 +200,82 @@ TEST(TaskFidelity, SampledGoalsLieInTheMeasuredWorkspace) {
       ASSERT_GE(d.waypoint_z, start.p.z() + Workspace::kMinWaypointRise - 1e-12);
     }
   }
+}
+
+TEST(TaskFidelity, MetricMatchesAHandComputationOnARecordedEpisode) {
+  EpisodeRunner runner;
+  EpisodeConfig c;
+  c.task = make_task("laptop", 2.5, 9);
+  Scene& sc = runner.scene("laptop", 2.5);
+  double sum = 0, carry = 0;
+  int64_t n = 0, n_carry = 0;
+  // on_command sees each tick's reference before the step, with the scene still at that tick.
+  c.on_command = [&](int64_t, const PlanSample& ref, ControlOutput&) {
+    Eigen::Vector3d p(sc.data()->qpos[sc.object_qpos()], sc.data()->qpos[sc.object_qpos() + 1], sc.data()->qpos[sc.object_qpos() + 2]);
+    double e = (ref.object.pose.p - p).norm();
+    sum += e;
+    ++n;
+    if (ref.stage == kPick || ref.stage == kPlace) carry += e, ++n_carry;
+  };
+  FixedStiffness K(default_stiffness());
+  EpisodeResult r = runner.run(c, K);
+  ASSERT_EQ(n, r.metrics.ticks());
+  EXPECT_EQ(n, 9700);  // all T: 1.5 + 1.0 + 0.7 + 3 + 3 + 0.5 s at 1 kHz
+  EXPECT_EQ(n_carry, 6000);
+  EXPECT_NEAR(r.metrics.tracking_error(), sum / double(n), 1e-15);
+  EXPECT_NEAR(r.metrics.carry_error(), carry / double(n_carry), 1e-15);
+}
+
+TEST(TaskFidelity, ReachableGoalsRunToSuccess) {
+  // The reachable check against the physics: five sampled goals per object, run at 1 kg with
+  // K = 3200 N/m / 320 Nm/rad (the landscape places every object there at 0.5 and 5 kg; at the
+  // default 1500/150 one laptop goal of these ends 3.2 cm off, sag rather than reach), are all
+  // carried there and placed.
+  EpisodeRunner runner;
+  Workspace ws;
+  auto boxes = load_workspace(default_workspace_path());
+  FixedStiffness K(parse_stiffness("3200,3200,3200,320,320,320"));
+  for (const auto& [object, box] : boxes) {
+    int pair = ws.reachable(object, 0, ws.start(object)).ok ? 0 : 1;
+    for (int i = 0; i < 5; ++i) {
+      EpisodeConfig c;
+      c.task = make_task(ws, box, object, 1.0, 300 + i, pair);
+      EpisodeResult r = runner.run(c, K);
+      EXPECT_TRUE(r.metrics.success()) << object << " goal " << i << ": final error " << r.metrics.final_goal_error()
+                                       << " m, tracking " << r.metrics.tracking_error() << " m";
+    }
+  }
+}
+
+TEST(TaskFidelity, RealConditionEpisodesAreSeededAndDiffer) {
+  EpisodeRunner runner;
+  FixedStiffness K(default_stiffness());
+  auto run = [&](const std::string& cond, int64_t seed, double* seen_noise) {
+    EpisodeConfig c;
+    c.task = make_task("crate", 1.0, 5);
+    c.task.seed = seed;  // the same goal; the noise follows the seed
+    c.condition = ArmCondition::by_name(cond);
+    Scene& sc = runner.scene("crate", 1.0, c.condition.joint_friction);
+    double worst = 0;
+    c.input_hook = [&](ControlInput& in) {
+      // What the controller sees against the simulator's truth at the same tick.
+      worst = std::max(worst, (in.q - sc.state().q).cwiseAbs().maxCoeff());
+    };
+    EpisodeResult r = runner.run(c, K);
+    if (seen_noise) *seen_noise = worst;
+    return r.metrics;
+  };
+  double noise_ideal = 0, noise_real = 0;
+  EpisodeMetrics a = run("real", 11, &noise_real), b = run("real", 11, nullptr), d = run("real", 12, nullptr),
+                 i = run("ideal", 11, &noise_ideal);
+  EXPECT_EQ(a.torque_digest(), b.torque_digest());  // bit-identical with one seed
+  EXPECT_EQ(a.tracking_error(), b.tracking_error());
+  EXPECT_NE(a.torque_digest(), d.torque_digest());  // another noise draw
+  EXPECT_NE(a.torque_digest(), i.torque_digest());
+  EXPECT_EQ(noise_ideal, 0.0);
+  EXPECT_GT(noise_real, 1e-4);  // ~4 sigma of 1e-4 rad over 9700 x 14 draws
+  EXPECT_LT(noise_real, 1e-3);
+  EXPECT_TRUE(a.success());
 }
 
 }  // namespace

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# run_episodes --csv writes the issue's columns in order, one row per episode, rows that parse
+# (Python's csv module), and --resume adds none for episodes already there.
+set -euo pipefail
+bin="$1"
+dir="$(mktemp -d)"
+trap 'rm -rf "$dir"' EXIT
+csv="$dir/e.csv"
+"$bin" --object crate --mass 1,5 --episodes 2 --jobs 2 --csv "$csv" > /dev/null
+"$bin" --object crate --mass 1,5 --episodes 2 --jobs 2 --csv "$csv" --resume | grep -q "resume: 4 episodes already"
+"$bin" --object crate --mass 1 --episodes 1 --law ic --csv "$csv" > /dev/null
+/usr/bin/python3 - "$csv" <<'PY'
+import csv, sys
+want = ("method,object,mass,condition,seed,grasp,goal_x,goal_y,goal_z,goal_yaw,waypoint_z,tracking_error,carry_error,"
+        "ee_error_l,ee_error_r,max_object_error,success,dropped,infeasible_ticks,max_abs_torque,max_internal_force,wall_s").split(",")
+rows = list(csv.reader(open(sys.argv[1])))
+assert rows[0][:len(want)] == want, rows[0]
+body = rows[1:]
+assert len(body) == 5, len(body)
+assert [r[0] for r in body] == ["qp"] * 4 + ["ic"], [r[0] for r in body]
+assert sorted((r[2], r[4]) for r in body[:4]) == [("1", "1"), ("1", "2"), ("5", "1"), ("5", "2")]
+for r in body:
+    assert len(r) == len(rows[0]), r
+    vals = [float(x) for x in r[2:3] + r[4:]]
+    assert 0 < float(r[11]) < 0.2 and 0 < float(r[12]) < 0.2, r
+print("episode csv ok: %d rows" % len(body))
+PY
