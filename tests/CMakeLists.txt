@@ -128,4 +128,4 @@ set_tests_properties(run_episodes_jobs_deterministic PROPERTIES PASS_REGULAR_EXP
 
 # run_episodes --csv: the columns in order, one row per episode, parses, --resume skips.
 add_test(NAME run_episodes_csv COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_episode_csv.sh $<TARGET_FILE:run_episodes>)
-set_tests_properties(run_episodes_csv PROPERTIES PASS_REGULAR_EXPRESSION "episode csv ok: 5 rows" TIMEOUT 120)
+set_tests_properties(run_episodes_csv PROPERTIES PASS_REGULAR_EXPRESSION "episode csv ok: 6 rows" TIMEOUT 120)

@@ -9,6 +9,9 @@ csv="$dir/e.csv"
 "$bin" --object crate --mass 1,5 --episodes 2 --jobs 2 --csv "$csv" > /dev/null
 "$bin" --object crate --mass 1,5 --episodes 2 --jobs 2 --csv "$csv" --resume | grep -q "resume: 4 episodes already"
 "$bin" --object crate --mass 1 --episodes 1 --law ic --csv "$csv" > /dev/null
+# A row cut off mid-write (a killed run) is dropped before the next run appends.
+printf 'qp,crate,1,ideal,9' >> "$csv"
+"$bin" --object crate --mass 1 --episodes 1 --seed 3 --csv "$csv" --resume > /dev/null
 /usr/bin/python3 - "$csv" <<'PY'
 import csv, sys
 want = ("method,object,mass,condition,seed,grasp,goal_x,goal_y,goal_z,goal_yaw,waypoint_z,tracking_error,carry_error,"
@@ -16,12 +19,13 @@ want = ("method,object,mass,condition,seed,grasp,goal_x,goal_y,goal_z,goal_yaw,w
 rows = list(csv.reader(open(sys.argv[1])))
 assert rows[0][:len(want)] == want, rows[0]
 body = rows[1:]
-assert len(body) == 5, len(body)
-assert [r[0] for r in body] == ["qp"] * 4 + ["ic"], [r[0] for r in body]
+assert len(body) == 6, len(body)
+assert [r[0] for r in body] == ["qp"] * 4 + ["ic", "qp"], [r[0] for r in body]
 assert sorted((r[2], r[4]) for r in body[:4]) == [("1", "1"), ("1", "2"), ("5", "1"), ("5", "2")]
 for r in body:
     assert len(r) == len(rows[0]), r
     vals = [float(x) for x in r[2:3] + r[4:]]
     assert 0 < float(r[11]) < 0.2 and 0 < float(r[12]) < 0.2, r
+assert body[5][4] == "3", body[5]
 print("episode csv ok: %d rows" % len(body))
 PY

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <mutex>
@@ -39,6 +40,14 @@ std::vector<double> parse_masses(const std::string& text) {
     out.push_back(v);
   }
   return out;
+}
+// Cuts the file back to its last newline.
+void drop_partial_line(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  size_t keep = content.rfind('\n');
+  keep = keep == std::string::npos ? 0 : keep + 1;
+  if (keep != content.size()) std::filesystem::resize_file(path, keep);
 }
 }  // namespace
 
@@ -108,6 +117,7 @@ int main(int argc, char** argv) {
         }
     std::FILE* out = nullptr;
     if (!csv.empty()) {
+      if (!fresh) drop_partial_line(csv);  // a run killed mid-write: append after whole rows only
       out = std::fopen(csv.c_str(), "a");
       if (!out) throw std::runtime_error("cannot open --csv '" + csv + "' for appending");
       if (fresh) std::fprintf(out, "%s\n", episode_csv_header().c_str());
