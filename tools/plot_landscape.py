@@ -6,7 +6,8 @@ diagonal grid (K_rot = K_trans / 10), the mean tracking error (the paper's metri
 the largest internal force and the infeasible-tick rate, one line per law and mass, every
 object in its own column. Writes landscape_<condition>.png and summary.md: per object and
 condition, the best fixed K (lowest mean tracking error over both masses among the QP's
-cells, mixes included) and where tracking stops improving with K.
+cells, mixes included), the knee (where tracking stops improving with K) and the edge (where
+the QP stops being feasible, holding and placing everything).
 """
 import argparse
 import collections
@@ -86,25 +87,43 @@ def main():
         print("wrote", path)
 
         summary += ["## %s condition" % cond, "",
-                    "| object | best fixed K (QP) | tracking error (m) | carry (m) | placed | IC at that K (m) | ic-osc at that K (m) | QP at the stiffest diagonal K (m) |",
-                    "|---|---|---|---|---|---|---|---|"]
+                    "Per object, over both masses: the best fixed K of the QP (lowest mean tracking error, "
+                    "mixes included) with the IC and ic-osc at the same K; the knee (smallest diagonal K whose "
+                    "QP tracking is within 10 % of the best diagonal cell); the edge (largest diagonal K up to "
+                    "which the QP has no infeasible tick, no drop and every episode placed); and the first "
+                    "diagonal K past the edge.", "",
+                    "| object | best fixed K (QP) | tracking (m) | carry (m) | placed | IC there (m) | ic-osc there (m) | knee K | edge K | past the edge: tracking (m), infeasible ticks, max internal force (N) |",
+                    "|---|---|---|---|---|---|---|---|---|---|"]
         for obj in objects:
-            best = None
-            for k in {c[4] for c in cells if c[0] == cond and c[1] == obj and c[3] == "qp"}:
-                rs = [r for m in masses for r in cells.get((cond, obj, m, "qp", k), [])]
-                e = mean([float(r["tracking_error"]) for r in rs])
-                if best is None or e < best[0]:
-                    best = (e, k, rs)
-            if best is None:
+            def cell(law, k):
+                return [r for m in masses for r in cells.get((cond, obj, m, law, k), [])]
+            qk = sorted({c[4] for c in cells if c[0] == cond and c[1] == obj and c[3] == "qp"})
+            if not qk:
                 continue
-            e, k, rs = best
-            def at(law, kk):
-                xs = [float(r["tracking_error"]) for m in masses for r in cells.get((cond, obj, m, law, kk), [])]
-                return "%.4f" % mean(xs) if xs else "-"
-            stiff = max([c[4] for c in cells if c[0] == cond and c[1] == obj and c[3] == "qp" and diag(c[4])], key=lambda k: k[0])
-            summary.append("| %s | %s | %.4f | %.4f | %d of %d | %s | %s | %s (K=%g) |" % (
-                obj, "/".join("%g" % v for v in k), e, mean([float(r["carry_error"]) for r in rs]),
-                sum(int(r["success"]) for r in rs), len(rs), at("ic", k), at("ic-osc", k), at("qp", stiff), stiff[0]))
+            err = {k: mean([float(r["tracking_error"]) for r in cell("qp", k)]) for k in qk}
+            best = min(qk, key=lambda k: err[k])
+            rs = cell("qp", best)
+            at = lambda law, k: "%.4f" % mean([float(r["tracking_error"]) for r in cell(law, k)]) if cell(law, k) else "-"
+            dks = sorted([k for k in qk if diag(k)], key=lambda k: k[0])
+            best_d = min(err[k] for k in dks)
+            knee = next(k for k in dks if err[k] <= 1.1 * best_d)
+            ok = lambda k: all(int(r["infeasible_ticks"]) == 0 and int(r["dropped"]) == 0 and int(r["success"]) == 1 for r in cell("qp", k))
+            edge, past = None, None
+            for k in dks:
+                if ok(k):
+                    edge = k
+                elif edge is not None:
+                    past = k
+                    break
+            past_txt = "-"
+            if past is not None:
+                pr = cell("qp", past)
+                past_txt = "K=%g: %.4f, %d, %.0f" % (past[0], mean([float(r["tracking_error"]) for r in pr]),
+                                                    sum(int(r["infeasible_ticks"]) for r in pr), max(float(r["max_internal_force"]) for r in pr))
+            summary.append("| %s | %s | %.4f | %.4f | %d of %d | %s | %s | %g | %s | %s |" % (
+                obj, "/".join("%g" % v for v in best), err[best], mean([float(r["carry_error"]) for r in rs]),
+                sum(int(r["success"]) for r in rs), len(rs), at("ic", best), at("ic-osc", best), knee[0],
+                "%g" % edge[0] if edge else "none", past_txt))
         summary.append("")
     with open(os.path.join(a.out, "summary.md"), "w") as f:
         f.write("\n".join(summary) + "\n")
