@@ -193,12 +193,38 @@ TEST(TaskFidelity, SampledGoalsLieInTheMeasuredWorkspace) {
     Pose low = start;
     low.p.z() -= 0.01;
     EXPECT_FALSE(ws.reachable(object, pair, low).ok) << object;  // below its resting height
-    for (int i = 0; i < 50; ++i) {
+    // 1000 goals: inside the box, above the table, and the joint solution checked in MuJoCo (its
+    // own kinematics, not KDL's): both tool sites on their grasp poses, joints inside the margins.
+    Scene sc({default_models_dir(), object, 1.0});
+    DualArmModel model;
+    const GraspPair& gp = ws.grasps().pair(object, pair);
+    double worst_p = 0, worst_r = 0;
+    for (int i = 0; i < 1000; ++i) {
       GoalDraw d = ws.sample(object, pair, box, uint64_t(i));
       ASSERT_TRUE(box.contains(start, d.goal)) << object << " goal " << i;
-      ASSERT_TRUE(ws.path_reachable(object, pair, d.goal, d.waypoint_z).ok) << object << " goal " << i;
+      ASSERT_GE(d.goal.p.z(), start.p.z() - 1e-12);
       ASSERT_GE(d.waypoint_z, start.p.z() + Workspace::kMinWaypointRise - 1e-12);
+      Reach r = ws.reachable(object, pair, d.goal);
+      ASSERT_TRUE(r.ok) << object << " goal " << i << ": " << r.why;
+      if (i < 50) {
+        ASSERT_TRUE(ws.path_reachable(object, pair, d.goal, d.waypoint_z).ok) << object << " goal " << i;
+      }
+      sc.set_arm_state(r.q, Vector14d::Zero(), {0.04, 0.04});
+      SimState st = sc.state();
+      for (int a = 0; a < 2; ++a) {
+        Pose want = d.goal * (a == 0 ? gp.left : gp.right), got = Pose::from7(st.tool_pose[a].data());
+        worst_p = std::max(worst_p, (want.p - got.p).norm());
+        worst_r = std::max(worst_r, want.q.angularDistance(got.q));
+        const ArmLimits& l = model.arm(a).limits();
+        for (int j = 0; j < 7; ++j) {
+          ASSERT_GE(r.q[7 * a + j], l.q_min[j] + Workspace::kJointMargin - 1e-12);
+          ASSERT_LE(r.q[7 * a + j], l.q_max[j] - Workspace::kJointMargin + 1e-12);
+        }
+      }
     }
+    EXPECT_LT(worst_p, 1e-3) << object;  // IK tolerance 0.5 mm
+    EXPECT_LT(worst_r, 1e-2) << object;  // and 0.005 rad
+    std::printf("%-8s 1000 goals: worst tool error in MuJoCo %.2e m, %.2e rad\n", object.c_str(), worst_p, worst_r);
   }
 }
 
