@@ -74,7 +74,8 @@ QpStatus DualActiveSetSolver::solve(const QpProblem& p, QpResult* r) {
   // J = L^-T, unconstrained minimum x = -H^-1 g.
   J_.setIdentity(n, n);
   llt_.matrixU().solveInPlace(J_);
-  r->x = -llt_.solve(p.g);
+  r->x = llt_.solve(p.g);  // solved into x directly; negating the Solve would need a temporary
+  r->x = -r->x;
 
   // Normalised rows: a_i' x >= b_i with |a_i| = 1.
   An_.resize(m, n);
@@ -102,7 +103,8 @@ QpStatus DualActiveSetSolver::solve(const QpProblem& p, QpResult* r) {
 
   while (true) {
     // Most violated inactive constraint.
-    slack_.noalias() = An_ * r->x - bn_;
+    slack_.noalias() = An_ * r->x;  // product first: inside a sum it would be a temporary
+    slack_ -= bn_;
     int pick = -1;
     double worst = 0.0;
     const double xmax = r->x.cwiseAbs().maxCoeff();
@@ -173,7 +175,8 @@ QpStatus DualActiveSetSolver::solve(const QpProblem& p, QpResult* r) {
   // Final check over every row, active ones included, relative to the row's own scale.
   for (int i = 0; i < m; ++i)
     if (An_.row(i).dot(r->x) - bn_[i] < -kFinalTol * row_scale(i, r->x)) return r->status = QpStatus::kInfeasible;
-  r->objective = 0.5 * r->x.dot(p.H * r->x) + p.g.dot(r->x);
+  hx_.noalias() = p.H * r->x;
+  r->objective = 0.5 * r->x.dot(hx_) + p.g.dot(r->x);
   return r->status = QpStatus::kSolved;
 }
 

@@ -34,7 +34,7 @@ class DualActiveSetSolver : public QpSolver {
 
   Eigen::LLT<Eigen::MatrixXd> llt_;
   Eigen::MatrixXd J_, R_, An_;
-  Eigen::VectorXd bn_, scale_, d_, z_, rr_, u_, slack_;
+  Eigen::VectorXd bn_, scale_, d_, z_, rr_, u_, slack_, hx_;
   std::vector<int> active_;
   std::vector<char> is_active_;
   int iq_ = 0;

@@ -80,6 +80,7 @@ struct RobotModel::Impl {
   std::unique_ptr<KDL::ChainIdSolver_RNE> rne;
   // Buffers reused by compute().
   KDL::JntArray q{7}, qd{7}, qdd{7}, tau{7};
+  KDL::JntArrayVel qv{7};  // q and qd again for JntToJacDot (a temporary would allocate)
   KDL::JntSpaceInertiaMatrix M{7};
   KDL::Jacobian J{7};
   KDL::Wrenches wrenches;
@@ -101,6 +102,8 @@ struct RobotModel::Impl {
     for (int i = 0; i < 7; ++i) {
       q(i) = qv[i];
       qd(i) = qdv[i];
+      this->qv.q(i) = qv[i];
+      this->qv.qdot(i) = qdv[i];
     }
   }
 };
@@ -232,7 +235,7 @@ void RobotModel::compute(const Vector7& q, const Vector7& qd, double finger_widt
     out->J.block<3, 1>(0, c) = m.R * v;
     out->J.block<3, 1>(3, c) = m.R * w;
   }
-  m.jacdot->JntToJacDot(KDL::JntArrayVel(m.q, m.qd), m.twist);
+  m.jacdot->JntToJacDot(m.qv, m.twist);
   out->Jdqd.head<3>() = m.R * Eigen::Vector3d(m.twist.vel.x(), m.twist.vel.y(), m.twist.vel.z());
   out->Jdqd.tail<3>() = m.R * Eigen::Vector3d(m.twist.rot.x(), m.twist.rot.y(), m.twist.rot.z());
 

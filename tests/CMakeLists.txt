@@ -66,6 +66,17 @@ set_tests_properties(demo_pick_place_over_lcm PROPERTIES
 # The launcher refuses a URL that could leave the host, and a bad object is a clear error.
 add_test(NAME pick_place_rejects_ttl COMMAND ${CMAKE_SOURCE_DIR}/tools/pick_place.sh --lcm-url "udpm://239.255.76.67:7824?ttl=1")
 set_tests_properties(pick_place_rejects_ttl PROPERTIES WILL_FAIL TRUE)
+# The TTL is parsed, not pattern-matched: each of these is refused with the reason.
+foreach(bad "ttl=05" "ttl=1&ttl=0" "ttl=0x1" "noquery")
+  string(MAKE_C_IDENTIFIER "${bad}" id)
+  set(u "udpm://239.255.76.67:7824?${bad}")
+  if(bad STREQUAL "noquery")
+    set(u "udpm://239.255.76.67:7824")
+  endif()
+  add_test(NAME launchers_parse_ttl_${id} COMMAND sh -c "for s in pick_place.sh replay.sh hold.sh; do f=${CMAKE_SOURCE_DIR}/tools/$s; if [ $s = replay.sh ]; then $f ${CMAKE_SOURCE_DIR}/README.md --lcm-url '${u}'; else DAVIL_SKIP_SETUP=1 $f --lcm-url '${u}'; fi; echo \"exit $?\"; done")
+  set_tests_properties(launchers_parse_ttl_${id} PROPERTIES
+    PASS_REGULAR_EXPRESSION "pick_place.sh: the LCM URL must[^\n]*\nexit 2\n.*replay.sh: the LCM URL must[^\n]*\nexit 2\n.*hold.sh: the LCM URL must[^\n]*\nexit 2" TIMEOUT 30)
+endforeach()
 add_test(NAME episode_rejects_unknown_object COMMAND $<TARGET_FILE:episode> --object sofa)
 set_tests_properties(episode_rejects_unknown_object PROPERTIES PASS_REGULAR_EXPRESSION "unknown object 'sofa': valid objects are")
 
@@ -121,10 +132,9 @@ set_tests_properties(render_frames PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMA
   PASS_REGULAR_EXPRESSION "2 PNG files ok" TIMEOUT 120)
 
 # Parallel in-process episodes give exactly the lines of serial ones (timing columns aside).
-add_test(NAME run_episodes_jobs_deterministic
-  COMMAND sh -c "$<TARGET_FILE:run_episodes> --object all --mass 2.5 --jobs 1 | sed 's/, qp .*//' > serial.txt && $<TARGET_FILE:run_episodes> --object all --mass 2.5 --jobs 2 | sed 's/, qp .*//' > parallel.txt && diff serial.txt parallel.txt && grep -c 'success' parallel.txt"
-  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(run_episodes_jobs_deterministic PROPERTIES PASS_REGULAR_EXPRESSION "^6" TIMEOUT 120)
+# Both runs must exit 0 (the script fails on any error), not only print the right lines.
+add_test(NAME run_episodes_jobs_deterministic COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_jobs_deterministic.sh $<TARGET_FILE:run_episodes>)
+set_tests_properties(run_episodes_jobs_deterministic PROPERTIES TIMEOUT 180)
 
 # run_episodes --csv: the columns in order, one row per episode, parses, --resume skips.
 add_test(NAME run_episodes_csv COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_episode_csv.sh $<TARGET_FILE:run_episodes>)

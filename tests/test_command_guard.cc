@@ -106,5 +106,57 @@ TEST(CommandGuard, OlderCommandDoesNotReplaceNewer) {
   EXPECT_EQ(g.input(8, Vector14::Zero(), Vector14::Zero()).tau, Vector14::Constant(1.0));
 }
 
+TEST(CommandGuard, NegativeClampAndDownwardRateLimit) {
+  CommandGuard g(limits());
+  ASSERT_EQ(g.submit(cmd(Vector14::Constant(10.0), 0), 0), Verdict::kAccepted);
+  g.input(0, Vector14::Zero(), Vector14::Zero());
+  // A jump down is limited to 1 Nm per tick as much as a jump up.
+  ASSERT_EQ(g.submit(cmd(Vector14::Constant(-500.0), 1), 1), Verdict::kAccepted);
+  SimInput in = g.input(1, Vector14::Zero(), Vector14::Zero());
+  for (int i = 0; i < kDof; ++i) EXPECT_DOUBLE_EQ(in.tau[i], 9.0);
+  for (int t = 2; t < 200; ++t) {
+    g.submit(cmd(Vector14::Constant(-500.0), t), t);
+    in = g.input(t, Vector14::Zero(), Vector14::Zero());
+  }
+  for (int i = 0; i < kDof; ++i) EXPECT_DOUBLE_EQ(in.tau[i], i % 7 < 4 ? -87 : -12);  // negative limit
+}
+
+TEST(CommandGuard, ResetForgetsTheCommandAndTheTorqueHistory) {
+  CommandGuard g(limits());
+  g.submit(cmd(Vector14::Constant(5.0), 0), 0);
+  g.input(0, Vector14::Zero(), Vector14::Zero());
+  g.reset();
+  SimInput in = g.input(0, Vector14::Constant(50.0), Vector14::Zero());
+  EXPECT_TRUE(g.fallback());  // the old command is gone
+  // No rate limit from before the reset: the fallback's 50 Nm applies at once.
+  for (int i = 0; i < kDof; ++i) EXPECT_DOUBLE_EQ(in.tau[i], std::min(50.0, i % 7 < 4 ? 87.0 : 12.0));
+  EXPECT_EQ(in.finger_width[0], kMaxFingerWidth);  // hands back to open
+  // The new episode's first command is accepted and applied.
+  ASSERT_EQ(g.submit(cmd(Vector14::Constant(1.0), 0), 0), Verdict::kAccepted);
+  g.input(0, Vector14::Zero(), Vector14::Zero());
+  EXPECT_FALSE(g.fallback());
+}
+
+TEST(CommandGuard, FingerFieldsNanOrOutOfRangeAreRejected) {
+  CommandGuard g(limits());
+  Vector14 good = Vector14::Constant(1.0);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  struct Case {
+    double width0, force1;
+    Verdict want;
+  } cases[] = {{nan, 40, Verdict::kNotFinite},   {0.02, nan, Verdict::kNotFinite}, {-0.001, 40, Verdict::kOutOfRange},
+               {0.0801, 40, Verdict::kOutOfRange}, {0.02, 70.01, Verdict::kOutOfRange}, {0.0, 0.0, Verdict::kAccepted},
+               {0.08, 70.0, Verdict::kAccepted}};
+  for (const Case& c : cases) {
+    TorqueCommand t = cmd(good, 0);
+    t.finger_width[0] = c.width0;
+    t.finger_force[1] = c.force1;
+    EXPECT_EQ(g.submit(t, 0), c.want) << c.width0 << " " << c.force1;
+  }
+  EXPECT_EQ(g.rejected(), 5);
+  SimInput in = g.input(0, Vector14::Zero(), Vector14::Zero());
+  EXPECT_TRUE(std::isfinite(in.finger_width[0]) && in.finger_width[0] >= 0 && in.finger_width[0] <= kMaxFingerWidth);
+}
+
 }  // namespace
 }  // namespace davil

@@ -1,6 +1,7 @@
 // The 1 kHz path does not allocate: a controller tick (robot model, impedance task, QP build and
 // solve, command, metrics) replayed over every state of a real 5 kg episode makes no heap
-// allocation (the QP's cut rows are sized up front).
+// allocation (the QP's cut rows are sized up front), counted at malloc, calloc and realloc
+// (Eigen allocates through malloc, not operator new).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -14,9 +15,28 @@ long g_allocations = 0;
 bool g_counting = false;
 }  // namespace
 
-void* operator new(size_t n) {
+// Every heap allocation goes through these: Eigen's aligned_malloc calls malloc directly, so
+// hooking operator new alone would miss it. glibc's own entry points do the work.
+extern "C" {
+void* __libc_malloc(size_t);
+void* __libc_calloc(size_t, size_t);
+void* __libc_realloc(void*, size_t);
+void* malloc(size_t n) {
   if (g_counting) ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
+  return __libc_malloc(n);
+}
+void* calloc(size_t n, size_t size) {
+  if (g_counting) ++g_allocations;
+  return __libc_calloc(n, size);
+}
+void* realloc(void* p, size_t n) {
+  if (g_counting) ++g_allocations;
+  return __libc_realloc(p, n);
+}
+}
+
+void* operator new(size_t n) {
+  if (void* p = std::malloc(n ? n : 1)) return p;  // counted in malloc
   throw std::bad_alloc();
 }
 void operator delete(void* p) noexcept { std::free(p); }
@@ -54,6 +74,14 @@ TEST(NoAlloc, ControllerTickOverAFiveKgEpisode) {
   g_counting = false;
   std::printf("%zu controller ticks, %ld heap allocations\n", states.size(), g_allocations);
   EXPECT_EQ(g_allocations, 0);  // the QP's cut rows are allocated up front
+  // The hooks see Eigen's heap: a dynamic vector allocates through malloc.
+  g_allocations = 0;
+  g_counting = true;
+  Eigen::VectorXd probe(1000);
+  probe.setZero();
+  g_counting = false;
+  EXPECT_GE(g_allocations, 1);
+  EXPECT_EQ(probe.sum(), 0.0);
   EXPECT_GT(states.size(), 9000u);
 }
 

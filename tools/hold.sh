@@ -14,6 +14,8 @@ while [ $# -gt 0 ]; do
     *) echo "hold.sh: unknown argument $1" >&2; exit 2 ;;
   esac
 done
+. "$here/tools/lcm_url.sh"
+require_local_url "$url" hold.sh
 pids=()
 cleanup() { for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done; wait 2>/dev/null || true; }
 trap cleanup EXIT INT TERM

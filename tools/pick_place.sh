@@ -28,7 +28,8 @@ while [ $# -gt 0 ]; do
     *) echo "pick_place.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
-case "$url" in *ttl=0*) ;; *) echo "pick_place.sh: the LCM URL must keep ttl=0 (traffic stays on this host)" >&2; exit 2 ;; esac
+. "$here/tools/lcm_url.sh"
+require_local_url "$url" pick_place.sh
 
 pids=() names=()
 cleanup() {

@@ -15,4 +15,6 @@ while [ $# -gt 0 ]; do
     *) echo "replay.sh: unknown argument $1" >&2; exit 2 ;;
   esac
 done
+. "$(cd "$(dirname "$0")" && pwd)/lcm_url.sh"
+require_local_url "$url" replay.sh
 exec lcm-logplayer --lcm-url="$url" --speed="$speed" "$file"
