@@ -64,6 +64,9 @@ class ControllerNode {
     if (opt_.mode == "hold" && have_first_) {
       double drift = (last_q_ - q0_).cwiseAbs().maxCoeff();
       std::printf("joint drift: %.3e rad (max over 14 joints after %.3f s)\n", drift, last_time_ - t0_);
+      std::printf("driver: %lld of %lld ticks applied our command, %lld rejected, %lld in fallback\n",
+                  (long long)hold_applied_, (long long)hold_ticks_, (long long)hold_rejected_,
+                  (long long)hold_fallback_ticks_);
     }
     return 0;
   }
@@ -142,6 +145,12 @@ class ControllerNode {
       }
       last_q_ = v.q;
       last_time_ = s.sim_time;
+      // What the driver did with our commands: a hold that the sim's own fallback did for us
+      // (every command rejected or stale) would drift just as little, so it is reported too.
+      if (s.tick > 2 && s.fallback) ++hold_fallback_ticks_;
+      hold_applied_ = s.commands_applied;
+      hold_rejected_ = s.commands_rejected;
+      hold_ticks_ = s.tick;
       if (opt_.duration_s > 0 && s.sim_time - t0_ >= opt_.duration_s - 1e-9) finished_ = true;
     } else {
       if (new_episode) ctl_->start(*plan_, v);
@@ -214,6 +223,7 @@ class ControllerNode {
   controller_status_t status_{};
   int64_t seq_ = 0, answered_tick_ = -1, answered_episode_ = -1, last_state_us_ = 0, rejected_stiffness_ = 0;
   bool started_ = false, have_first_ = false, finished_ = false;
+  int64_t hold_applied_ = 0, hold_rejected_ = 0, hold_ticks_ = 0, hold_fallback_ticks_ = 0;
   Vector14d q0_ = Vector14d::Zero(), last_q_ = Vector14d::Zero();
   double t0_ = 0, last_time_ = 0;
   SampleStats compute_{2000};
