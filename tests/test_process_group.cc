@@ -158,6 +158,35 @@ TEST(ProcessGroup, LockstepInTheRealConditionReproducesTheInProcessEpisode) {
   std::printf("real condition: in-process %.6f m, lockstep LCM %.6f m\n", local.metrics.tracking_error(), c.status.tracking_error);
 }
 
+TEST(ProcessGroup, ATaskThatSwitchesObjectAndMassRunsAFullEpisode) {
+  // One group, two episodes: the chair at 1 kg, then the stockpot at 5 kg. The sim reloads its
+  // scene, the trajectory and controller follow the new task, and the second episode is the
+  // in-process one to the last bit.
+  EpisodeRunner runner;
+  FixedStiffness K(default_stiffness());
+  EpisodeConfig second;
+  second.task = make_task("stockpot", 5.0, 8, 0, 2);
+  EpisodeResult local = runner.run(second, K);
+  ASSERT_TRUE(local.metrics.success());
+
+  const std::string url = "udpm://239.255.76.67:7847?ttl=0";
+  Group g(url, true, "chair", 1.0);
+  Client c(url);
+  ASSERT_TRUE(c.wait([&] { return all_healthy(c); }, 20)) << "process group not healthy";
+  c.send(make_task("chair", 1.0, 8, 0, 1));
+  ASSERT_TRUE(c.wait([&] { return c.done; }, 120)) << "first episode did not finish";
+  EXPECT_TRUE(c.status.success);
+  c.done = false;
+  c.states = 0;
+  c.torques.clear();
+  c.send(second.task);
+  ASSERT_TRUE(c.wait([&] { return c.done; }, 120)) << "second episode (stockpot, 5 kg) did not finish";
+  EXPECT_EQ(c.status.episode, 2);
+  EXPECT_TRUE(c.status.success);
+  EXPECT_EQ(int64_t(local.metrics.torque_digest()), c.status.torque_digest);
+  EXPECT_EQ(local.metrics.tracking_error(), c.status.tracking_error);
+}
+
 TEST(ProcessGroup, RealTimeEpisodeAt1kHzCompletes) {
   const std::string url = "udpm://239.255.76.67:7842?ttl=0";
   Group g(url, false, "crate", 1.0);
