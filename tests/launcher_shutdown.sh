@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# tools/pick_place.sh leaves no process behind: (1) interrupted with Ctrl-C (SIGINT) mid-episode,
-# (2) when one process of the group dies (the controller is killed): the launcher stops the
-# rest at once and exits non-zero.
+# tools/pick_place.sh leaves no process behind: (1) interrupted with Ctrl-C (SIGINT to the whole
+# process group) mid-episode, (1b) SIGINT and SIGTERM to the launcher alone (a supervisor,
+# `timeout`, `kill PID`: only its cleanup trap can stop the children), (2) when one process of
+# the group dies (the controller is killed): the launcher stops the rest at once and exits
+# non-zero.
 set -uo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 left() { pgrep -f "$1" | grep -v "^$$\$" || true; }
@@ -16,6 +18,18 @@ kill -INT -- -"$launcher"   # Ctrl-C reaches the whole foreground process group
 for i in $(seq 50); do [ -z "$(left 7881)" ] && break; sleep 0.1; done
 [ -z "$(left "7881")" ] || fail "processes left after Ctrl-C: $(left 7881 | tr '\n' ' ')" 7881
 echo "Ctrl-C: no process left"
+
+for sig in INT TERM; do
+  url1b="udpm://239.255.76.67:7883?ttl=0"
+  setsid "$here/tools/pick_place.sh" --lcm-url "$url1b" --object crate > /dev/null 2>&1 &
+  launcher=$!
+  sleep 4
+  [ -n "$(left "7883")" ] || fail "group did not start" 7883
+  kill -"$sig" "$launcher"   # the launcher only: its children hear nothing
+  for i in $(seq 50); do [ -z "$(left 7883)" ] && break; sleep 0.1; done
+  [ -z "$(left "7883")" ] || fail "processes left after SIG$sig to the launcher: $(left 7883 | tr '\n' ' ')" 7883
+  echo "SIG$sig to the launcher alone: no process left"
+done
 
 url2="udpm://239.255.76.67:7882?ttl=0"
 "$here/tools/pick_place.sh" --lcm-url "$url2" --object crate > /tmp/launcher_$$.log 2>&1 &

@@ -31,9 +31,12 @@ done
 . "$here/tools/lcm_url.sh"
 require_local_url "$url" pick_place.sh
 
-pids=() names=()
+pids=() names=() client=""
 cleanup() {
   trap - EXIT INT TERM
+  # The episode client too: it is not in pids (the watchdog below must not take its normal end
+  # for a crash), but a signal to this script alone must not leave it behind.
+  [ -n "$client" ] && kill -TERM "$client" 2>/dev/null
   for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null; done
   for i in 1 2 3 4 5 6 7 8 9 10; do
     alive=0
