@@ -18,18 +18,13 @@ Vector6d parse_stiffness(const std::string& text) {
   return k;
 }
 
-UniformStiffness oic_stiffness() {
-  return UniformStiffness(Vector6d::Constant(20.0), 2.0 * default_stiffness(), 20.0);
-}
+UniformStiffness oic_stiffness() { return UniformStiffness(StiffnessBins::policy()); }
 
 void UniformStiffness::reset(uint64_t episode_seed) {
   std::mt19937_64 rng(episode_seed ^ 0x5851f42d4c957f2dULL);
-  Vector6d k;
-  for (int i = 0; i < 6; ++i) {
-    int bins = int(std::floor((hi_[i] - lo_[i]) / step_ + 1e-9)) + 1;
-    int b = std::uniform_int_distribution<int>(0, bins - 1)(rng);
-    k[i] = lo_[i] + step_ * b;
-  }
+  std::array<int, 6> index;
+  for (int i = 0; i < 6; ++i) index[i] = std::uniform_int_distribution<int>(0, bins_.count(i) - 1)(rng);
+  Vector6d k = bins_.at(index);
   k_ = {k, k};
 }
 

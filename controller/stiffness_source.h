@@ -1,12 +1,13 @@
 // StiffnessSource: where the controller's K comes from in an episode. FixedStiffness: one K for
 // the whole run (IC and the fixed-K demo). UniformStiffness: the OIC baseline, each axis drawn
-// uniformly from the policy's bins (multiples of `step` in [lo, hi]) once per episode.
+// uniformly from the policy's bins (StiffnessBins) once per episode.
 #pragma once
 #include <array>
 #include <cstdint>
 #include <string>
 
 #include "controller/control_law.h"
+#include "controller/stiffness_bins.h"
 
 namespace davil {
 
@@ -31,13 +32,12 @@ class FixedStiffness : public StiffnessSource {
 
 class UniformStiffness : public StiffnessSource {
  public:
-  UniformStiffness(const Vector6d& lo, const Vector6d& hi, double step = 20.0) : lo_(lo), hi_(hi), step_(step) {}
+  explicit UniformStiffness(const StiffnessBins& bins) : bins_(bins) {}
   void reset(uint64_t episode_seed) override;
   StiffnessPair at(int64_t) override { return k_; }
 
  private:
-  Vector6d lo_, hi_;
-  double step_;
+  StiffnessBins bins_;
   StiffnessPair k_{};
 };
 
@@ -46,7 +46,7 @@ Vector6d default_stiffness();
 // "kx,ky,kz,kphi,ktheta,kpsi" -> K; throws std::invalid_argument naming the text unless it is
 // six finite non-negative numbers.
 Vector6d parse_stiffness(const std::string& text);
-// The OIC range: each axis in multiples of 20 from 20 to K_max, K_max = 2 x the default.
+// The OIC baseline: each axis uniform over the policy's bins (StiffnessBins::policy()).
 UniformStiffness oic_stiffness();
 
 }  // namespace davil

@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
   flags.add("solver", "dual", "QP solver: dual | slsqp");
   flags.add("condition", "ideal", "ideal (the paper's simulation) | real (friction, state noise, one tick of delay)");
   flags.add("k", "", "fixed stiffness kx,ky,kz,kphi,ktheta,kpsi (default: the controller default)");
-  flags.add("k-source", "fixed", "fixed (--k) or uniform (OIC: each axis drawn per episode from the policy's bins)");
+  flags.add("k-source", "fixed", "fixed (--k) or uniform (OIC: each axis drawn per episode, uniformly over the policy's bins: 100..25600 N/m, 20..2560 Nm/rad)");
   flags.add("episodes", "1", "episodes per object and mass (goal i from seed + i)");
   flags.add("seed", "1", "first seed");
   flags.add("grasp", "0", "grasp pair");
