@@ -186,7 +186,7 @@ std::string Workspace::collision(ObjectScene& os, const Pose& pose, const Vector
   return "";
 }
 
-Reach Workspace::reachable(const std::string& object, int pair, const Pose& pose, const Vector14d* seed) {
+Reach Workspace::reachable(const std::string& object, int pair, const Pose& pose, const Vector14d* seed, int ik_steps) {
   ObjectScene& os = scene(object);
   Reach r;
   if (pair < 0 || pair >= int(os.grasp_ok.size())) throw std::invalid_argument("no grasp pair " + std::to_string(pair) + " for " + object);
@@ -198,7 +198,7 @@ Reach Workspace::reachable(const std::string& object, int pair, const Pose& pose
   r.q = seed ? *seed : os.grasp_posture[pair];
   for (int a = 0; a < 2; ++a) {
     Vector7d qa = r.q.segment<7>(7 * a);
-    bool ok = ik(a, pose * (a == 0 ? gp.left : gp.right), &qa);
+    bool ok = ik(a, pose * (a == 0 ? gp.left : gp.right), &qa, ik_steps);
     r.q.segment<7>(7 * a) = qa;
     if (!ok) {
       r.why = std::string(a == 0 ? "left" : "right") + " hand out of reach within the joint margins";
@@ -253,7 +253,8 @@ WorkspaceBox Workspace::measure(const std::string& object, int samples, uint64_t
     p.p = Eigen::Vector3d(x, y, os.start.p.z() + z);
     p.q = (Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())) * os.start.q).normalized();
     bool any = false;
-    for (size_t g = 0; g < os.grasp_ok.size() && !any; ++g) any = os.grasp_ok[g] && reachable(object, int(g), p).ok;
+    for (size_t g = 0; g < os.grasp_ok.size() && !any; ++g)
+      any = os.grasp_ok[g] && reachable(object, int(g), p, nullptr, kMeasureIkSteps).ok;
     if (!any) continue;
     grow(box.x, x);
     grow(box.y, y);

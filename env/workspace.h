@@ -51,6 +51,9 @@ class Workspace {
  public:
   static constexpr double kJointMargin = 0.05;      // rad kept from every joint limit
   static constexpr double kMinWaypointRise = 0.05;  // m: the pick stage lifts the object
+  // IK steps: measuring the region is thorough; accepting a sampled goal is quick (a pose that
+  // converges slowly is rejected there, so goals cover the fast-converging part of the region).
+  static constexpr int kMeasureIkSteps = 200, kSampleIkSteps = 60;
 
   explicit Workspace(const std::string& models_dir = default_models_dir());
   ~Workspace();
@@ -58,7 +61,8 @@ class Workspace {
   Pose start(const std::string& object);
   // Can both hands hold `object` at `pose` with grasp pair `pair`? IK starts from `seed`
   // (default: the grasp posture at the start pose).
-  Reach reachable(const std::string& object, int pair, const Pose& pose, const Vector14d* seed = nullptr);
+  Reach reachable(const std::string& object, int pair, const Pose& pose, const Vector14d* seed = nullptr,
+                  int ik_steps = kSampleIkSteps);
   // Every pose along the plan's path (pick and place segments, a few points each) reachable.
   Reach path_reachable(const std::string& object, int pair, const Pose& goal, double waypoint_z);
   // Bounding box of the poses reachable with any grasp pair among `samples` candidates drawn
@@ -73,7 +77,7 @@ class Workspace {
   struct ObjectScene;
   ObjectScene& scene(const std::string& object);
   // DLS from a nearby seed converges in ~10-20 steps; the start grasp from the ready posture needs more.
-  bool ik(int arm, const Pose& target, Vector7d* q, int max_steps = 60) const;
+  bool ik(int arm, const Pose& target, Vector7d* q, int max_steps) const;
   std::string collision(ObjectScene& os, const Pose& pose, const Vector14d& q) const;
 
   std::string models_dir_;
