@@ -13,43 +13,17 @@
 #include "controller/qp_controller.h"
 #include "env/episode_runner.h"
 #include "env/workspace.h"
+#include "tests/random_control_input.h"
 #include "trajectory/motion.h"
 
 namespace davil {
 namespace {
 
-// A random but plausible controller input: joints inside their limits, moderate velocities, a
-// reference a few cm and a few degrees from the current tool pose, K on the policy's bins.
-ControlInput random_input(const DualArmModel& model, std::mt19937& rng, double speed = 0.5) {
-  std::uniform_real_distribution<double> u01(0, 1), u(-1, 1);
-  ControlInput in;
-  for (int a = 0; a < 2; ++a) {
-    const ArmLimits& l = model.arm(a).limits();
-    for (int j = 0; j < 7; ++j) {
-      in.q[7 * a + j] = l.q_min[j] + (0.05 + 0.9 * u01(rng)) * (l.q_max[j] - l.q_min[j]);
-      in.qd[7 * a + j] = speed * l.qd_max[j] * u(rng);
-    }
-    in.finger_width[a] = 0.08 * u01(rng);
-  }
-  std::array<ArmDynamics, 2> dyn;
-  model.compute(in.q, in.qd, in.finger_width, &dyn);
-  for (int a = 0; a < 2; ++a) {
-    Pose x = Pose::from(dyn[a].tool);
-    in.ref.ee[a].pose.p = x.p + 0.05 * Eigen::Vector3d(u(rng), u(rng), u(rng));
-    in.ref.ee[a].pose.q = (x.q * Eigen::Quaterniond(Eigen::AngleAxisd(0.2 * u(rng), Eigen::Vector3d(u(rng), u(rng), 1).normalized()))).normalized();
-    for (int i = 0; i < 6; ++i) {
-      in.ref.ee[a].twist[i] = 0.2 * u(rng);
-      in.K[a][i] = 20 * std::floor(1 + 300 * u01(rng));
-    }
-  }
-  return in;
-}
-
 TEST(ControlLaws, ImpedanceTermsMatchHandComputation) {
   DualArmModel model;
   std::mt19937 rng(5);
   for (int k = 0; k < 50; ++k) {
-    ControlInput in = random_input(model, rng);
+    ControlInput in = random_control_input(model, rng);
     std::array<ArmDynamics, 2> dyn;
     model.compute(in.q, in.qd, in.finger_width, &dyn);
     const ArmDynamics& d = dyn[0];
@@ -95,7 +69,7 @@ TEST(ControlLaws, ConventionalIcTorqueMatchesItsFormula) {
   IcController ic(model, cfg);
   std::mt19937 rng(8);
   for (int k = 0; k < 100; ++k) {
-    ControlInput in = random_input(model, rng);
+    ControlInput in = random_control_input(model, rng);
     Vector14d posture = in.q + 0.2 * Vector14d::Random();
     ic.set_posture(posture);
     ControlOutput out;
@@ -200,7 +174,7 @@ TEST(ControlLaws, RandomQpSolutionsMeetTheirLimitsAndTheLimitsBite) {
   LimitCheck joints, torque, distance;
   int solved = 0, exceeded = 0;
   for (int k = 0; k < 600; ++k) {
-    ControlInput in = random_input(model, rng, k % 3 == 0 ? 1.0 : 0.5);
+    ControlInput in = random_control_input(model, rng, k % 3 == 0 ? 1.0 : 0.5);
     in.ref.grasped = k % 2 == 0;
     ctl.set_posture(in.q);
     ControlOutput out;
@@ -249,7 +223,7 @@ class FailingSolver : public QpSolver {
 TEST(ControlLaws, EachRungOfTheFallbackLadder) {
   DualArmModel model;
   std::mt19937 rng(3);
-  ControlInput in = random_input(model, rng);
+  ControlInput in = random_control_input(model, rng);
   in.ref.grasped = true;
   const int full = 56 + QpController::kMaxCuts;
   // Rung n is reached when the full QP and the n - 1 rungs before it fail.
@@ -285,7 +259,7 @@ TEST(ControlLaws, CuttingPlanesAreKeptCheckedAndTheLastFeasibleCutSurvivesAFailu
   std::mt19937 rng(23);
   int recut = 0, kept = 0;
   for (int k = 0; k < 400 && kept < 5; ++k) {
-    ControlInput in = random_input(model, rng, 1.0);
+    ControlInput in = random_control_input(model, rng, 1.0);
     in.ref.grasped = true;
     QpController ctl(model, std::make_unique<DualActiveSetSolver>(), cfg);
     ctl.set_posture(in.q);

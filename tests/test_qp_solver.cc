@@ -10,6 +10,7 @@
 #include "controller/dual_active_set_solver.h"
 #include "controller/qp_controller.h"
 #include "controller/slsqp_solver.h"
+#include "tests/random_control_input.h"
 
 namespace davil {
 namespace {
@@ -41,33 +42,13 @@ TEST(QpSolver, DualActiveSetMatchesSlsqpOnControllerProblems) {
   DualActiveSetSolver fast;
   SlsqpSolver reference;
   std::mt19937 rng(99);
-  std::uniform_real_distribution<double> u01(0, 1), u(-1, 1);
+  std::uniform_real_distribution<double> u(-1, 1);
   int both_solved = 0, both_infeasible = 0, disagree = 0, active_rows = 0;
   double worst_dx = 0, worst_kkt = 0;
   const int kProblems = 1000;
   for (int k = 0; k < kProblems; ++k) {
-    ControlInput in;
     bool wild = k % 10 == 0;  // some states beyond the velocity limits: often infeasible
-    for (int a = 0; a < 2; ++a) {
-      const ArmLimits& l = model.arm(a).limits();
-      for (int j = 0; j < 7; ++j) {
-        double span = l.q_max[j] - l.q_min[j];
-        in.q[7 * a + j] = l.q_min[j] + (0.02 + 0.96 * u01(rng)) * span;
-        in.qd[7 * a + j] = (wild ? 1.5 : 0.8) * l.qd_max[j] * u(rng);
-      }
-      in.finger_width[a] = 0.08 * u01(rng);
-    }
-    std::array<ArmDynamics, 2> dyn;
-    model.compute(in.q, in.qd, in.finger_width, &dyn);
-    for (int a = 0; a < 2; ++a) {
-      Pose x = Pose::from(dyn[a].tool);
-      in.ref.ee[a].pose.p = x.p + 0.05 * Eigen::Vector3d(u(rng), u(rng), u(rng));
-      in.ref.ee[a].pose.q = (x.q * Eigen::Quaterniond(Eigen::AngleAxisd(0.2 * u(rng), Eigen::Vector3d::UnitX()))).normalized();
-      for (int i = 0; i < 6; ++i) {
-        in.ref.ee[a].twist[i] = 0.2 * u(rng);
-        in.K[a][i] = 20 * std::floor(1 + 150 * u01(rng));
-      }
-    }
+    ControlInput in = random_control_input(model, rng, wild ? 1.5 : 0.8, 0.02, 150);
     in.ref.grasped = k % 2 == 0;
     Vector14d posture = in.q;
     for (int i = 0; i < 14; ++i) posture[i] += 0.1 * u(rng);
