@@ -144,12 +144,8 @@ QpStatus DualActiveSetSolver::solve(const QpProblem& p, QpResult* r) {
         // No primal step and no constraint to release. That proves infeasibility only if the
         // active rows hold exactly: a large unconstrained minimum leaves x with cancellation
         // error that makes an active row's twin (an equality pair) look violated. Refine and
-        // look again; a violation still within rounding is set aside for the final check.
+        // look again.
         if (refine()) break;
-        if (-s_pick <= kAsideTol * row_scale(pick, r->x)) {
-          is_active_[pick] = 2;
-          break;
-        }
         return r->status = QpStatus::kInfeasible;
       }
       if (t2 == kInf) {  // step in the dual space only, then release a constraint

@@ -21,7 +21,6 @@ class DualActiveSetSolver : public QpSolver {
 
  private:
   static constexpr double kFinalTol = 1e-10;  // relative row violation accepted at the end
-  static constexpr double kAsideTol = 1e-7;   // a dependent row violated less than this is rounding
   static constexpr int kMaxRefinements = 20;  // per solve
 
   bool add_constraint(int n);
