@@ -1,5 +1,7 @@
 #include "controller/controller_node.h"
 
+#include "controller/arm_state_msg.h"
+
 #include <davil/arm_state_t.hpp>
 #include <davil/controller_status_t.hpp>
 #include <davil/plan_t.hpp>
@@ -21,12 +23,6 @@
 namespace davil {
 
 namespace {
-
-bool finite7(const double* v) {
-  for (int k = 0; k < 7; ++k)
-    if (!std::isfinite(v[k])) return false;
-  return true;
-}
 
 class ControllerNode {
  public:
@@ -84,8 +80,7 @@ class ControllerNode {
     }
     if (pending_ && pending_->episode == m->episode) {
       arm_state_t s = *pending_;
-      pending_.reset();
-      answer(s);
+      try_answer(s);
     }
   }
 
@@ -99,37 +94,40 @@ class ControllerNode {
         }
         k[a][i] = m->k[a][i];
       }
+    if (m->episode < answered_episode_) return;  // a late decision for an episode that is over
     k_ = k;
+    k_episode_ = m->episode;
+    k_tick_ = m->state_tick;
+    if (pending_) {
+      arm_state_t s = *pending_;
+      try_answer(s);
+    }
   }
 
   void on_state(const lcm::ReceiveBuffer*, const std::string&, const arm_state_t* s) {
     last_state_us_ = monotonic_us();
-    if (s->num_joints != 14 || s->q.size() != 14 || s->qd.size() != 14) return;
-    for (int i = 0; i < 14; ++i)
-      if (!std::isfinite(s->q[i]) || !std::isfinite(s->qd[i])) return;
-    if (!finite7(s->object_pose) || !finite7(s->tool_pose[0]) || !finite7(s->tool_pose[1])) return;
+    if (!usable(*s)) return;
     if (s->episode == answered_episode_ && s->tick <= answered_tick_) return;  // republished, already answered
-    if (opt_.mode != "hold" && (!plan_ || plan_->episode != s->episode)) {
-      pending_ = *s;  // answered as soon as the plan arrives
+    try_answer(*s);
+  }
+
+  // Answers s unless it must wait: for its episode's plan, or (--await-stiffness N, lockstep
+  // with a policy) at every N-th tick for the STIFFNESS decided from this very state.
+  void try_answer(const arm_state_t& s) {
+    const bool need_plan = opt_.mode != "hold" && (!plan_ || plan_->episode != s.episode);
+    const bool need_k = opt_.mode != "hold" && opt_.await_stiffness > 0 && s.tick % opt_.await_stiffness == 0 &&
+                        !(k_episode_ == s.episode && k_tick_ >= s.tick);
+    if (need_plan || need_k) {
+      pending_ = s;  // answered as soon as what it waits for arrives
       return;
     }
-    answer(*s);
+    pending_.reset();
+    answer(s);
   }
 
   void answer(const arm_state_t& s) {
     auto t_in = std::chrono::steady_clock::now();
-    ArmStateView v;
-    v.tick = s.tick;
-    for (int i = 0; i < 14; ++i) {
-      v.q[i] = s.q[i];
-      v.qd[i] = s.qd[i];
-    }
-    v.finger_width = {s.finger_width[0], s.finger_width[1]};
-    v.object = Pose::from7(s.object_pose);
-    for (int a = 0; a < 2; ++a) {
-      v.tool[a] = Pose::from7(s.tool_pose[a]);
-      for (int k = 0; k < 6; ++k) v.wrench[a][k] = s.wrench[a][k];
-    }
+    ArmStateView v = view_of(s);
     bool new_episode = s.episode != answered_episode_ || !started_;
     answered_episode_ = s.episode;
     answered_tick_ = s.tick;
@@ -221,6 +219,7 @@ class ControllerNode {
   StiffnessPair k_;
   torque_command_t cmd_{};
   controller_status_t status_{};
+  int64_t k_episode_ = -1, k_tick_ = -1;
   int64_t seq_ = 0, answered_tick_ = -1, answered_episode_ = -1, last_state_us_ = 0, rejected_stiffness_ = 0;
   bool started_ = false, have_first_ = false, finished_ = false;
   int64_t hold_applied_ = 0, hold_rejected_ = 0, hold_ticks_ = 0, hold_fallback_ticks_ = 0;

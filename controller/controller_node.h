@@ -22,6 +22,9 @@ struct ControllerNodeOptions {
   Vector6d default_k = default_stiffness();
   double duration_s = 0;         // hold mode: stop after this much simulated time (0: until signalled)
   int64_t state_timeout_ms = 0;  // exit with an error if no state arrives for this long (0: wait)
+  // Lockstep with a policy: at every N-th tick (the policy's period) wait for the STIFFNESS
+  // decided from that state before answering it, as the in-process runner does (0: never wait).
+  int64_t await_stiffness = 0;
 };
 
 // Returns the process exit code.

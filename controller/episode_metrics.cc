@@ -33,7 +33,10 @@ void EpisodeMetrics::add(const PlanSample& ref, const Pose& object, double inter
   if (ref.stage < kPick) return;
   max_err_ = std::max(max_err_, err);
   if (err > kDropError) dropped_ = true;
-  if (std::isfinite(internal)) max_internal_ = std::max(max_internal_, std::abs(internal));
+  if (std::isfinite(internal)) {
+    max_internal_ = std::max(max_internal_, std::abs(internal));
+    sum_internal_ += std::abs(internal);
+  }
   if (ref.stage == kPick || ref.stage == kPlace) {
     sum_carry_ += err;
     ++n_carry_;

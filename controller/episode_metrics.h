@@ -46,9 +46,13 @@ class EpisodeMetrics {
   bool finished() const { return finished_; }
   bool success() const { return finished_ && !dropped_ && goal_err_ < kSuccessDistance; }
   uint64_t torque_digest() const { return digest_; }
+  // Running sums (the reward of a stretch of ticks is read from their differences).
+  double object_error_sum() const { return sum_track_; }
+  double ee_error_sum(int arm) const { return sum_ee_[arm]; }
+  double internal_force_sum() const { return sum_internal_; }  // |internal force| while held
 
  private:
-  double sum_track_ = 0, sum_carry_ = 0, max_err_ = 0, goal_err_ = 0, max_tau_ = 0, max_internal_ = 0;
+  double sum_track_ = 0, sum_carry_ = 0, sum_internal_ = 0, max_err_ = 0, goal_err_ = 0, max_tau_ = 0, max_internal_ = 0;
   std::array<double, 2> sum_ee_{};
   int64_t ticks_ = 0, n_carry_ = 0, infeasible_ = 0;
   bool dropped_ = false, finished_ = false;

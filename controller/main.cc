@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   flags.add("solver", o.solver, "qp mode: dual (Goldfarb-Idnani, default) or slsqp (NLopt reference, slow)");
   flags.add("k", "", "default stiffness kx,ky,kz,kphi,ktheta,kpsi before any STIFFNESS message (default 1500,1500,1500,150,150,150)");
   flags.add("duration", "0", "hold mode: stop after this many simulated seconds (0: until SIGINT/SIGTERM)");
+  flags.add("await-stiffness", "0", "lockstep with a policy: at every N-th tick wait for the STIFFNESS decided from that state (N = the policy's period in ticks; 0: never)");
   flags.add("state-timeout-ms", "0", "exit with an error when no ARM_STATE arrives for this long (0: wait)");
   int code = 0;
   if (!flags.parse(argc, argv, &code)) return code;
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
     if (!flags.str("k").empty()) o.default_k = davil::parse_stiffness(flags.str("k"));
     o.duration_s = flags.num("duration");
     o.state_timeout_ms = flags.integer("state-timeout-ms");
+    o.await_stiffness = flags.integer("await-stiffness");
     return davil::run_controller_node(o, stop);
   });
 }

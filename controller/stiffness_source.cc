@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <random>
 
+#include "controller/task_controller.h"
+
 namespace davil {
 
 Vector6d default_stiffness() { return (Vector6d() << 1500, 1500, 1500, 150, 150, 150).finished(); }
@@ -17,6 +19,8 @@ Vector6d parse_stiffness(const std::string& text) {
     throw std::invalid_argument("stiffness '" + text + "' is not six non-negative numbers kx,ky,kz,kphi,ktheta,kpsi");
   return k;
 }
+
+StiffnessPair StiffnessSource::decide(const ArmStateView& s, const TaskController&) { return at(s.tick); }
 
 UniformStiffness oic_stiffness() { return UniformStiffness(StiffnessBins::policy()); }
 

@@ -12,12 +12,17 @@
 namespace davil {
 
 using StiffnessPair = std::array<Vector6d, 2>;
+struct ArmStateView;
+class TaskController;
 
 class StiffnessSource {
  public:
   virtual ~StiffnessSource() = default;
   virtual void reset(uint64_t episode_seed) = 0;
   virtual StiffnessPair at(int64_t tick) = 0;
+  // K for state s, before the controller's tick for it (what the episode runner calls). A
+  // source that looks at the state and the episode so far (the learned policy) overrides it.
+  virtual StiffnessPair decide(const ArmStateView& s, const TaskController& controller);
 };
 
 class FixedStiffness : public StiffnessSource {

@@ -57,10 +57,10 @@ EpisodeResult EpisodeRunner::run(const EpisodeConfig& config, StiffnessSource& s
   double qp_sum = 0;
   while (true) {
     ArmStateView v = view_of(s);
-    StiffnessPair K = stiffness.at(s.tick);
+    StiffnessPair K = stiffness.decide(v, ctl);
     ctl.step(v, K, &out);
     if (config.on_controller) config.on_controller(ctl);
-    if (ctl.done()) break;
+    if (ctl.done() || (config.stop_when_dropped && ctl.metrics().dropped())) break;
     if (config.on_command) config.on_command(s.tick, ctl.ref(), out);
     if (config.record_torques) res.torques.push_back(out.tau);
     qp_sum += out.qp_solve_us;

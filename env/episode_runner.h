@@ -22,6 +22,7 @@ struct EpisodeConfig {
   TaskControllerConfig controller;
   PlanTiming timing;
   bool record_torques = false;
+  bool stop_when_dropped = false;  // training: end the episode at the tick the object is dropped
   // Optional hooks: edit the command before it reaches the guard; observe the scene each tick.
   std::function<void(int64_t tick, const PlanSample& ref, ControlOutput& cmd)> on_command;
   std::function<void(int64_t tick, const PlanSample& ref, const Scene& scene)> on_tick;

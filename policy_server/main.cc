@@ -8,14 +8,17 @@ int main(int argc, char** argv) {
   davil::Flags flags("policy_server", "Publishes STIFFNESS for each episode from a stiffness source.");
   davil::PolicyNodeOptions o;
   flags.add("lcm-url", o.lcm_url, "LCM bus (keep ttl=0: traffic stays on this host)");
-  flags.add("source", o.source, "fixed (--k) or uniform (OIC: each axis drawn per episode from the task seed)");
+  flags.add("source", o.source, "fixed (--k), uniform (OIC: each axis drawn per episode from the task seed) or policy (--policy FILE)");
+  flags.add("policy", "", "a trained policy file (implies --source policy)");
   flags.add("k", "", "fixed source: kx,ky,kz,kphi,ktheta,kpsi (default 1500,1500,1500,150,150,150)");
-  flags.add("rate", "50", "publication rate in Hz of simulated time");
+  flags.add("rate", "50", "fixed and uniform: publication rate in Hz of simulated time (a policy file names its own)");
   int code = 0;
   if (!flags.parse(argc, argv, &code)) return code;
   return davil::run_process("policy_server", [&](const std::atomic<bool>& stop) {
     o.lcm_url = flags.str("lcm-url");
     o.source = flags.str("source");
+    o.policy_file = flags.str("policy");
+    if (!o.policy_file.empty()) o.source = "policy";
     if (!flags.str("k").empty()) o.fixed_k = davil::parse_stiffness(flags.str("k"));
     o.rate_hz = flags.num("rate");
     return davil::run_policy_node(o, stop);

@@ -1,17 +1,24 @@
 #include "policy_server/policy_node.h"
 
 #include <davil/arm_state_t.hpp>
+#include <davil/plan_t.hpp>
 #include <davil/stiffness_t.hpp>
 #include <davil/task_request_t.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
+#include "controller/arm_state_msg.h"
+#include "env/policy.h"
 #include "node/bus.h"
 #include "node/health.h"
+#include "node/stats.h"
+#include "trajectory/plan_msg.h"
 
 namespace davil {
 
@@ -21,18 +28,28 @@ class PolicyNode {
  public:
   explicit PolicyNode(const PolicyNodeOptions& o) : lcm_(o.lcm_url), health_(lcm_, "policy_server") {
     require_good(lcm_, o.lcm_url);
-    if (o.source == "fixed") source_ = std::make_unique<FixedStiffness>(o.fixed_k);
-    else if (o.source == "uniform") source_ = std::make_unique<UniformStiffness>(oic_stiffness());
-    else throw std::invalid_argument("unknown stiffness source '" + o.source + "': valid sources are fixed, uniform");
-    if (!(o.rate_hz > 0 && o.rate_hz <= 1000)) throw std::invalid_argument("rate must be in (0, 1000] Hz");
-    period_ = std::max<int64_t>(1, std::llround(1000.0 / o.rate_hz));
+    if (o.source == "policy") {
+      if (o.policy_file.empty()) throw std::invalid_argument("--source policy needs --policy FILE");
+      policy_.emplace(Policy::load(o.policy_file));  // a missing or foreign file is an error at start
+      period_ = policy_->period_ticks();
+    } else {
+      if (o.source == "fixed") source_ = std::make_unique<FixedStiffness>(o.fixed_k);
+      else if (o.source == "uniform") source_ = std::make_unique<UniformStiffness>(oic_stiffness());
+      else throw std::invalid_argument("unknown stiffness source '" + o.source + "': valid sources are fixed, uniform, policy");
+      if (!(o.rate_hz > 0 && o.rate_hz <= 1000)) throw std::invalid_argument("rate must be in (0, 1000] Hz");
+      period_ = std::max<int64_t>(1, std::llround(1000.0 / o.rate_hz));
+    }
     lcm_.subscribe(channel::kTaskRequest, &PolicyNode::on_task, this);
     lcm_.subscribe(channel::kArmState, &PolicyNode::on_state, this);
+    lcm_.subscribe(channel::kPlan, &PolicyNode::on_plan, this);
   }
 
   int run(const std::atomic<bool>& stop) {
     while (!stop) {
       lcm_.handleTimeout(20);
+      health_.msg().latency_p50_us = infer_.percentile(0.5);
+      health_.msg().latency_p99_us = infer_.percentile(0.99);
+      health_.msg().latency_max_us = infer_.max();
       health_.tick(seq_);
     }
     return 0;
@@ -41,20 +58,60 @@ class PolicyNode {
  private:
   void on_task(const lcm::ReceiveBuffer*, const std::string&, const task_request_t* m) { seeds_[m->episode] = m->seed; }
 
+  void on_plan(const lcm::ReceiveBuffer*, const std::string&, const plan_t* m) {
+    if (!policy_ || (plan_ && plan_->episode == m->episode)) return;
+    try {
+      plan_ = from_msg(*m);
+    } catch (const std::exception& e) {
+      health_.error(std::string("plan rejected: ") + e.what());
+      return;
+    }
+    if (pending_ && pending_->episode == m->episode) {
+      arm_state_t s = *pending_;
+      pending_.reset();
+      decide(s);
+    }
+  }
+
   void on_state(const lcm::ReceiveBuffer*, const std::string&, const arm_state_t* s) {
+    if (!usable(*s)) return;
     if (s->episode != episode_) {
       episode_ = s->episode;
       auto it = seeds_.find(s->episode);
-      source_->reset(uint64_t(it != seeds_.end() ? it->second : s->episode));
+      uint64_t seed = uint64_t(it != seeds_.end() ? it->second : s->episode);
+      if (source_) source_->reset(seed);
+      rng_.seed(seed);
+      k_prev_ = Policy::initial_k();
+      decisions_ = 0;
       last_tick_ = -1;
+      pending_.reset();
     }
     // One K per period of simulated time; a republished state (lockstep) is not a new tick.
     if (s->tick <= last_tick_ || s->tick % period_ != 0) return;
-    last_tick_ = s->tick;
-    StiffnessPair k = source_->at(s->tick);
+    if (policy_ && (!plan_ || plan_->episode != s->episode)) {
+      pending_ = *s;  // decided as soon as the episode's plan arrives
+      return;
+    }
+    decide(*s);
+  }
+
+  void decide(const arm_state_t& s) {
+    last_tick_ = s.tick;
+    StiffnessPair k;
+    if (policy_) {
+      auto t0 = std::chrono::steady_clock::now();
+      PolicyDecision d = policy_->decide(view_of(s), *plan_, k_prev_, decisions_, rng_, true, &obs_);
+      infer_.add(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+      k_prev_ = d.k;
+      ++decisions_;
+      k = {d.k, d.k};
+    } else {
+      k = source_->at(s.tick);
+    }
     msg_.utime = wall_us();
     msg_.seq = ++seq_;
-    msg_.state_tick = s->tick;
+    msg_.episode = s.episode;
+    msg_.state_tick = s.tick;
     for (int a = 0; a < 2; ++a)
       for (int i = 0; i < 6; ++i) msg_.k[a][i] = k[a][i];
     lcm_.publish(channel::kStiffness, &msg_);
@@ -63,8 +120,15 @@ class PolicyNode {
   lcm::LCM lcm_;
   HealthReporter health_;
   std::unique_ptr<StiffnessSource> source_;
+  std::optional<Policy> policy_;
+  std::optional<Plan> plan_;
+  std::optional<arm_state_t> pending_;
   std::map<int64_t, int64_t> seeds_;
-  int64_t period_ = 20, episode_ = -1, last_tick_ = -1, seq_ = 0;
+  std::mt19937_64 rng_;
+  Vector6d k_prev_ = Policy::initial_k();
+  Eigen::VectorXd obs_;
+  SampleStats infer_{2000};
+  int64_t period_ = 20, episode_ = -1, last_tick_ = -1, seq_ = 0, decisions_ = 0;
   stiffness_t msg_{};
 };
 

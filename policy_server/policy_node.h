@@ -1,8 +1,13 @@
 // PolicyNode: the policy_server process's LCM face. For every episode it publishes STIFFNESS
-// at `rate_hz` of simulated time (every 1000/rate_hz ticks of ARM_STATE, so it follows the sim
-// in lockstep or real time), with K from a StiffnessSource reset with the episode's task seed:
-// "fixed" (one K) or "uniform" (the OIC baseline: each axis drawn once per episode). The
-// learned PPO policy is another source (Learning issue).
+// at the policy rate of simulated time (every period ticks of ARM_STATE, so it follows the sim
+// in lockstep or real time), with K from one of three sources:
+//   policy  - a trained policy file (--policy): the observation built from ARM_STATE, the
+//             episode's PLAN (the reference the controller samples) and its TASK_REQUEST (the
+//             mass is in the plan), each axis' most likely bin - the same decision as
+//             run_episodes --policy for the same state, bit for bit;
+//   fixed   - one K;  uniform - the OIC baseline (each axis drawn once per episode from the
+//             task seed).
+// The policy's inference time per decision is reported on HEALTH (latency fields).
 #pragma once
 #include <atomic>
 #include <string>
@@ -13,9 +18,10 @@ namespace davil {
 
 struct PolicyNodeOptions {
   std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
-  std::string source = "uniform";  // fixed | uniform
+  std::string source = "uniform";  // fixed | uniform | policy
   Vector6d fixed_k = default_stiffness();
-  double rate_hz = 50;
+  std::string policy_file;         // source policy
+  double rate_hz = 50;             // fixed and uniform; a policy file names its own rate
 };
 
 int run_policy_node(const PolicyNodeOptions& options, const std::atomic<bool>& stop);

@@ -140,3 +140,11 @@ set_tests_properties(run_episodes_jobs_deterministic PROPERTIES TIMEOUT 180)
 # run_episodes --csv: the columns in order, one row per episode, parses, --resume skips.
 add_test(NAME run_episodes_csv COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_episode_csv.sh $<TARGET_FILE:run_episodes>)
 set_tests_properties(run_episodes_csv PROPERTIES PASS_REGULAR_EXPRESSION "episode csv ok: 6 rows" TIMEOUT 120)
+
+add_executable(test_rl test_rl.cc)
+target_link_libraries(test_rl PRIVATE davil_rl GTest::gtest_main)
+gtest_discover_tests(test_rl PROPERTIES TIMEOUT 300)
+
+add_executable(test_learning test_learning.cc)
+target_link_libraries(test_learning PRIVATE davil_env GTest::gtest_main)
+gtest_discover_tests(test_learning PROPERTIES TIMEOUT 300)

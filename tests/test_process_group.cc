@@ -11,10 +11,13 @@
 #include <davil/torque_command_t.hpp>
 
 #include <cstring>
+#include <fstream>
 #include <map>
 
 #include "child_process.h"
 #include "env/episode_runner.h"
+#include "env/policy_stiffness.h"
+#include "env/trainer.h"
 #include "env/workspace.h"
 #include "node/bus.h"
 #include "node/stats.h"
@@ -27,15 +30,21 @@ using test::ChildProcess;
 
 struct Group {
   Group(const std::string& url, bool lockstep, const std::string& object, double mass, const std::string& policy = "",
-        const std::string& condition = "ideal") {
+        const std::string& condition = "ideal", const std::vector<std::string>& controller_extra = {}) {
     std::vector<std::string> sim{SIM_SERVER_BIN, "--lcm-url", url, "--object", object, "--mass", std::to_string(mass),
                                  "--condition", condition};
     if (lockstep) sim.push_back("--lockstep");
     procs.emplace_back(new ChildProcess(sim));
     procs.emplace_back(new ChildProcess({TRAJECTORY_BIN, "--lcm-url", url}));
-    controller = new ChildProcess({CONTROLLER_BIN, "--lcm-url", url, "--mode", "qp"});
+    std::vector<std::string> ctl{CONTROLLER_BIN, "--lcm-url", url, "--mode", "qp"};
+    ctl.insert(ctl.end(), controller_extra.begin(), controller_extra.end());
+    controller = new ChildProcess(ctl);
     procs.emplace_back(controller);
-    if (!policy.empty()) procs.emplace_back(new ChildProcess({POLICY_SERVER_BIN, "--lcm-url", url, "--source", policy}));
+    // policy: a source name (fixed, uniform) or a policy file path.
+    if (policy.find('/') != std::string::npos)
+      procs.emplace_back(new ChildProcess({POLICY_SERVER_BIN, "--lcm-url", url, "--policy", policy}));
+    else if (!policy.empty())
+      procs.emplace_back(new ChildProcess({POLICY_SERVER_BIN, "--lcm-url", url, "--source", policy}));
   }
   std::vector<std::unique_ptr<ChildProcess>> procs;
   ChildProcess* controller;
@@ -48,6 +57,13 @@ struct Client {
     lcm.subscribe(channel::kArmState, &Client::on_state, this);
     lcm.subscribe(channel::kTorqueCmd, &Client::on_cmd, this);
     lcm.subscribe(channel::kControllerStatus, &Client::on_status, this);
+    lcm.subscribe(channel::kStiffness, &Client::on_stiffness, this);
+  }
+  void on_stiffness(const lcm::ReceiveBuffer*, const std::string&, const stiffness_t* m) {
+    if (m->episode != episode) return;
+    Vector6d k;
+    for (int i = 0; i < 6; ++i) k[i] = m->k[0][i];
+    stiffness[m->state_tick] = k;
   }
   void on_health(const lcm::ReceiveBuffer*, const std::string&, const health_t* h) {
     if (h->status == 1) healthy[h->process] = *h;
@@ -89,6 +105,7 @@ struct Client {
   int64_t episode = -1, states = 0, last_cmd_tick = -1;
   std::map<int64_t, int64_t> state_us;
   std::map<int64_t, std::vector<double>> torques;
+  std::map<int64_t, Vector6d> stiffness;  // left arm's K per decision tick
   arm_state_t last_state{};
   controller_status_t status{};
   bool done = false;
@@ -132,6 +149,60 @@ TEST(ProcessGroup, LockstepOverLcmReproducesTheInProcessEpisodeExactly) {
   EXPECT_GT(compared, int64_t(local.torques.size()) * 99 / 100);
   std::printf("tracking error: in-process %s, lockstep LCM %s; %lld of %zu torque commands compared, %lld differ\n", a, b,
               (long long)compared, local.torques.size(), (long long)different);
+}
+
+// The learned policy over LCM: policy_server decides from ARM_STATE and PLAN, the controller
+// waits for each decision in lockstep, and the episode is the in-process one to the last bit:
+// the same K at every decision, the same torques, the same tracking error. Real condition
+// (noised states), so the policy sees exactly the noised state the controller sees.
+TEST(ProcessGroup, LockstepWithThePolicyServerReproducesTheInProcessPolicyEpisode) {
+  TrainConfig tc = TrainConfig::load(default_train_config_path());
+  rl::PolicyFile f = new_policy_file(tc, 99);
+  f.kind = "policy";
+  f.net.mlps()[1]->layers().back().W *= 300;  // a random policy whose K depends on the state
+  const std::string path = testing::TempDir() + "lockstep_policy.bin";
+  rl::save_policy_file(path, f);
+  Policy policy = Policy::load(path);
+
+  EpisodeRunner runner;
+  EpisodeConfig cfg;
+  cfg.task = make_task("monitor", 2.5, 13, 0, 1);
+  cfg.condition = ArmCondition::by_name("real");
+  PolicyStiffness K(policy, true, RewardConfig());
+  EpisodeResult local = runner.run(cfg, K);
+
+  const std::string url = "udpm://239.255.76.67:7848?ttl=0";
+  Group g(url, true, "monitor", 2.5, path, "real", {"--await-stiffness", std::to_string(policy.period_ticks())});
+  Client c(url);
+  ASSERT_TRUE(c.wait([&] { return all_healthy(c) && c.healthy.count("policy_server"); }, 20)) << "group not healthy";
+  c.send(cfg.task);
+  ASSERT_TRUE(c.wait([&] { return c.done; }, 120)) << "episode did not finish over LCM";
+  EXPECT_EQ(local.metrics.tracking_error(), c.status.tracking_error);
+  EXPECT_EQ(int64_t(local.metrics.torque_digest()), c.status.torque_digest);
+  ASSERT_EQ(c.stiffness.size(), K.k_trace().size());
+  size_t i = 0, changes = 0;
+  for (const auto& [tick, k] : c.stiffness) {
+    EXPECT_EQ(tick, K.decision_ticks()[i]);
+    EXPECT_EQ(k, K.k_trace()[i]) << "decision " << i;
+    if (i && K.k_trace()[i] != K.k_trace()[i - 1]) ++changes;
+    ++i;
+  }
+  EXPECT_GT(changes, 0u);  // the comparison covers a K that moves
+  // The inference time is on HEALTH.
+  ASSERT_TRUE(c.wait([&] { return c.latest.count("policy_server") && c.latest["policy_server"].latency_max_us > 0; }, 5));
+  std::printf("policy over LCM: %zu decisions, %zu changes of K, tracking %.6f m both; inference p50 %.1f us, p99 %.1f us\n",
+              c.stiffness.size(), changes, c.status.tracking_error, c.latest["policy_server"].latency_p50_us,
+              c.latest["policy_server"].latency_p99_us);
+}
+
+TEST(ProcessGroup, PolicyServerRefusesAMissingOrForeignPolicyFileAtStart) {
+  const std::string url = "udpm://239.255.76.67:7849?ttl=0";
+  ChildProcess missing({POLICY_SERVER_BIN, "--lcm-url", url, "--policy", "/no/such/policy.bin"});
+  EXPECT_NE(missing.wait_exit(5000), 0);
+  const std::string foreign = testing::TempDir() + "foreign.bin";
+  std::ofstream(foreign) << "davil-policy 0\nnot this format\n";
+  ChildProcess bad({POLICY_SERVER_BIN, "--lcm-url", url, "--policy", foreign});
+  EXPECT_NE(bad.wait_exit(5000), 0);
 }
 
 TEST(ProcessGroup, LockstepInTheRealConditionReproducesTheInProcessEpisode) {

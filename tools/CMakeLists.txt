@@ -13,3 +13,6 @@ target_link_libraries(render_episode PRIVATE davil_env davil_node glfw OpenGL::G
 
 add_executable(measure_workspace measure_workspace.cc)
 target_link_libraries(measure_workspace PRIVATE davil_env davil_node)
+
+add_executable(train train.cc)
+target_link_libraries(train PRIVATE davil_env davil_node)

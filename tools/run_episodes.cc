@@ -16,6 +16,7 @@
 
 #include "env/episode_csv.h"
 #include "env/episode_runner.h"
+#include "env/policy_stiffness.h"
 #include "env/workspace.h"
 #include "node/flags.h"
 
@@ -60,6 +61,7 @@ int main(int argc, char** argv) {
   flags.add("condition", "ideal", "ideal (the paper's simulation) | real (friction, state noise, one tick of delay)");
   flags.add("k", "", "fixed stiffness kx,ky,kz,kphi,ktheta,kpsi (default: the controller default)");
   flags.add("k-source", "fixed", "fixed (--k) or uniform (OIC: each axis drawn per episode, uniformly over the policy's bins: 100..25600 N/m, 20..2560 Nm/rad)");
+  flags.add("policy", "", "a trained policy file: K from the learned policy (greedy: each axis' most likely bin), instead of --k-source");
   flags.add("episodes", "1", "episodes per object and mass (goal i from seed + i)");
   flags.add("seed", "1", "first seed");
   flags.add("grasp", "0", "grasp pair");
@@ -76,7 +78,13 @@ int main(int argc, char** argv) {
     const Vector6d k = flags.str("k").empty() ? default_stiffness() : parse_stiffness(flags.str("k"));
     const ArmCondition condition = ArmCondition::by_name(flags.str("condition"));
     const int jobs = int(std::max<int64_t>(1, flags.integer("jobs")));
-    const std::string method = !flags.str("method").empty() ? flags.str("method") : ksrc == "uniform" ? "oic" : law;
+    const std::string policy_path = flags.str("policy");
+    std::unique_ptr<Policy> policy;
+    if (!policy_path.empty()) policy = std::make_unique<Policy>(Policy::load(policy_path));  // refused here, naming the mismatch
+    const std::string method = !flags.str("method").empty() ? flags.str("method")
+                               : policy                     ? (law == "qp" ? "ours" : "rl+" + law)
+                               : ksrc == "uniform"          ? "oic"
+                                                            : law;
     const auto boxes = load_workspace(flags.str("workspace"));
     std::vector<std::string> objects = flags.str("object") == "all" ? GraspTable::load(GraspTable::default_path()).objects()
                                                                      : std::vector<std::string>{flags.str("object")};
@@ -138,7 +146,11 @@ int main(int argc, char** argv) {
         Workspace ws;
         FixedStiffness fixed(k);
         UniformStiffness uniform = oic_stiffness();
-        StiffnessSource& K = ksrc == "fixed" ? static_cast<StiffnessSource&>(fixed) : uniform;
+        std::unique_ptr<PolicyStiffness> learned;
+        if (policy) learned = std::make_unique<PolicyStiffness>(*policy, true, RewardConfig());
+        StiffnessSource& K = learned ? static_cast<StiffnessSource&>(*learned)
+                             : ksrc == "fixed" ? static_cast<StiffnessSource&>(fixed)
+                                               : uniform;
         for (size_t j = next++; j < list.size(); j = next++) {
           EpisodeConfig c;
           const Job& job = list[j];

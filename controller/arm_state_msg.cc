@@ -1,0 +1,38 @@
+#include "controller/arm_state_msg.h"
+
+#include <cmath>
+
+namespace davil {
+
+namespace {
+bool finite(const double* v, int n) {
+  for (int k = 0; k < n; ++k)
+    if (!std::isfinite(v[k])) return false;
+  return true;
+}
+}  // namespace
+
+bool usable(const arm_state_t& s) {
+  if (s.num_joints != 14 || s.q.size() != 14 || s.qd.size() != 14) return false;
+  if (!finite(s.q.data(), 14) || !finite(s.qd.data(), 14)) return false;
+  return finite(s.object_pose, 7) && finite(s.tool_pose[0], 7) && finite(s.tool_pose[1], 7) && finite(s.wrench[0], 6) &&
+         finite(s.wrench[1], 6) && finite(s.finger_width, 2);
+}
+
+ArmStateView view_of(const arm_state_t& s) {
+  ArmStateView v;
+  v.tick = s.tick;
+  for (int i = 0; i < 14; ++i) {
+    v.q[i] = s.q[i];
+    v.qd[i] = s.qd[i];
+  }
+  v.finger_width = {s.finger_width[0], s.finger_width[1]};
+  v.object = Pose::from7(s.object_pose);
+  for (int a = 0; a < 2; ++a) {
+    v.tool[a] = Pose::from7(s.tool_pose[a]);
+    for (int k = 0; k < 6; ++k) v.wrench[a][k] = s.wrench[a][k];
+  }
+  return v;
+}
+
+}  // namespace davil

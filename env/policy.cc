@@ -1,0 +1,59 @@
+#include "env/policy.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "controller/stiffness_bins.h"
+#include "env/train_config.h"
+
+namespace davil {
+
+Vector6d Policy::initial_k() {
+  const StiffnessBins& b = StiffnessBins::policy();
+  std::array<int, 6> mid;
+  for (int a = 0; a < 6; ++a) mid[a] = b.count(a) / 2;
+  return b.at(mid);
+}
+
+void Policy::check_matches_build(const rl::PolicyFile& f, const std::string& origin) {
+  auto bad = [&](const std::string& why) { throw std::runtime_error("policy file '" + origin + "' does not match this build: " + why); };
+  if (f.shape.obs_dim != kObsDim)
+    bad("observation size " + std::to_string(f.shape.obs_dim) + ", this build's is " + std::to_string(kObsDim));
+  const StiffnessBins& b = StiffnessBins::policy();
+  if (f.bin_values.size() != 6) bad(std::to_string(f.bin_values.size()) + " action axes, this build has 6");
+  for (int a = 0; a < 6; ++a)
+    if (f.bin_values[a] != b.values[a]) bad("the stiffness bins of axis " + std::to_string(a) + " differ from StiffnessBins::policy()");
+  if (!(f.rate_hz >= 20 && f.rate_hz <= 50)) bad("policy rate " + std::to_string(f.rate_hz) + " Hz is outside 20..50 Hz");
+  if (std::abs(1000.0 / f.rate_hz - std::round(1000.0 / f.rate_hz)) > 1e-9)
+    bad("policy rate " + std::to_string(f.rate_hz) + " Hz is not a whole number of 1 ms ticks");
+}
+
+Policy Policy::load(const std::string& path) {
+  rl::PolicyFile f = rl::load_policy_file(path);
+  check_matches_build(f, path);
+  return Policy(std::move(f));
+}
+
+Policy::Policy(rl::PolicyFile file) : file_(std::move(file)) {
+  period_ = int(std::lround(1000.0 / file_.rate_hz));
+  file_.norm.clip = TrainConfig::parse(file_.config_text, "the config in the policy file").obs_clip;
+}
+
+PolicyDecision Policy::decide(const ArmStateView& s, const Plan& plan, const Vector6d& k_prev, int64_t decision,
+                              std::mt19937_64& rng, bool greedy, Eigen::VectorXd* raw_obs) const {
+  build_observation(s, plan, 0.001, k_prev, decision, raw_obs);
+  return act(*raw_obs, rng, greedy);
+}
+
+PolicyDecision Policy::act(const Eigen::VectorXd& raw_obs, std::mt19937_64& rng, bool greedy) const {
+  PolicyDecision d;
+  file_.norm.normalize(raw_obs, &d.obs);
+  rl::Decision n = file_.net.act(d.obs, rng, greedy);
+  d.bins = n.action;
+  d.log_prob = n.log_prob;
+  d.value = n.value;
+  for (int a = 0; a < 6; ++a) d.k[a] = file_.bin_values[a][d.bins[a]];
+  return d;
+}
+
+}  // namespace davil

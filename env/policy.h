@@ -1,0 +1,45 @@
+// Policy: a trained stiffness policy loaded from its weights file (rl/policy_file.h) and checked
+// against this build - the observation size (kObsDim), the action's bin table
+// (StiffnessBins::policy()) and the policy rate - so a file from another build is refused with
+// the mismatch named. act() normalises a raw observation with the file's statistics and picks
+// K: sampled (training) or each axis' most likely bin (evaluation, the server).
+#pragma once
+#include <array>
+#include <random>
+#include <string>
+
+#include "env/observation.h"
+#include "rl/policy_file.h"
+
+namespace davil {
+
+struct PolicyDecision {
+  std::vector<int> bins;  // per axis
+  Vector6d k = Vector6d::Zero();
+  double log_prob = 0, value = 0;
+  Eigen::VectorXd obs;    // normalised, as the network saw it
+};
+
+class Policy {
+ public:
+  // Throws std::runtime_error naming the file and the mismatch.
+  static Policy load(const std::string& path);
+  static void check_matches_build(const rl::PolicyFile& f, const std::string& origin);
+  explicit Policy(rl::PolicyFile file);
+  PolicyDecision act(const Eigen::VectorXd& raw_obs, std::mt19937_64& rng, bool greedy) const;
+  // The whole decision for state s: observation (into raw_obs) then act(). In one process and
+  // in the policy_server alike.
+  PolicyDecision decide(const ArmStateView& s, const Plan& plan, const Vector6d& k_prev, int64_t decision,
+                        std::mt19937_64& rng, bool greedy, Eigen::VectorXd* raw_obs) const;
+  int period_ticks() const { return period_; }
+  const rl::PolicyFile& file() const { return file_; }
+  rl::PolicyFile& file() { return file_; }
+  // The previous K before the first decision: each axis' middle bin.
+  static Vector6d initial_k();
+
+ private:
+  rl::PolicyFile file_;
+  int period_ = 50;
+};
+
+}  // namespace davil

@@ -1,0 +1,51 @@
+// TrainConfig: everything a training run's result depends on besides the command line - the
+// network widths, the policy rate, PPO's hyper-parameters and the reward terms - read from a
+// `key = value` file ('#' comments; every key known, every value a finite number, none
+// missing). Its canonical text (sorted keys, exact numbers) is what the weights file stores and
+// hashes, so a policy names the config that trained it.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "rl/ppo.h"
+
+namespace davil {
+
+struct RewardConfig {
+  // Dense terms of one stretch between decisions, scaled by its share of a full stretch:
+  double w_object = 1.0, object_scale = 0.01;  // w exp(-e/scale), e = mean object position error, m
+  double w_ee = 0.5, ee_scale = 0.01;          // the same for the mean tool position error
+  double w_progress = 0.2;                     // per 0.1 m the object came closer to the goal
+  double w_infeasible = 1.0;                   // times the fraction of QP-infeasible ticks
+  double w_internal = 0.0;                     // times mean |internal force| / internal_scale
+  double internal_scale = 100.0;               // N
+  // Per decision: when ln K leaves its EMA by more than ema_threshold on an axis, -w_ema/6 per
+  // such axis; the EMA then moves: ema = alpha ema + (1 - alpha) ln K.
+  double w_ema = 0.3, ema_alpha = 0.9, ema_threshold = 0.7;
+  // At the end: placed within the success distance, or dropped (which ends the episode).
+  double w_goal = 5.0, w_drop = 10.0;
+};
+
+struct TrainConfig {
+  std::vector<int> extractor{64, 64, 64, 64};
+  std::vector<int> head{64, 64, 64, 64};
+  double policy_rate_hz = 20;
+  int episodes_per_update = 10;
+  double obs_clip = 10;
+  // The first policy's preference for each axis' middle bin: logit bias -(i - mid)^2 / (2 s^2)
+  // with s = init_bin_spread bins (0: uniform). Uniform first draws re-pick K from 100 to
+  // 25600 N/m every decision, and those jumps make the QP infeasible and drop nearly every
+  // object, so nothing is learned; starting near the middle explores by neighbouring bins.
+  double init_bin_spread = 1.5;
+  rl::PpoConfig ppo;
+  RewardConfig reward;
+
+  // Throws std::runtime_error naming the file, the line and the problem.
+  static TrainConfig load(const std::string& path);
+  static TrainConfig parse(const std::string& text, const std::string& origin);
+  std::string canonical() const;  // parse(canonical()) == *this
+};
+
+std::string default_train_config_path();  // <source>/policies/ppo.conf
+
+}  // namespace davil

@@ -1,0 +1,322 @@
+#include "env/trainer.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <atomic>
+#include <mutex>
+#include <thread>
+
+#include "controller/stiffness_bins.h"
+#include "env/policy_stiffness.h"
+#include "env/workspace.h"
+
+namespace davil {
+
+std::vector<std::string> all_objects() { return {"chair", "crate", "laptop", "monitor", "stockpot", "stool"}; }
+
+TrainPaths TrainPaths::for_output(const std::string& out) {
+  std::string stem = out;
+  size_t dot = out.rfind('.'), slash = out.rfind('/');
+  if (dot != std::string::npos && (slash == std::string::npos || dot > slash)) stem = out.substr(0, dot);
+  return {out, stem + ".ckpt", stem + ".log.csv", stem + ".manifest"};
+}
+
+namespace {
+
+uint64_t mix(uint64_t a, uint64_t b, uint64_t c) {
+  // splitmix64 over the three inputs: independent streams per (seed, update, episode).
+  auto sm = [](uint64_t x) {
+    x += 0x9e3779b97f4a7c15ULL;
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+    return x ^ (x >> 31);
+  };
+  return sm(sm(sm(a) ^ b) ^ c);
+}
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+const char* kLogHeader =
+    "update,env_steps,episodes,wall_s,steps_per_s,mean_return,tracking_error,carry_error,success_rate,drop_rate,"
+    "infeasible_fraction,mean_k_trans,mean_k_rot,policy_loss,value_loss,entropy,approx_kl,clip_fraction,"
+    "explained_variance,grad_norm,eval_tracking,oic_tracking";
+
+std::string log_row(const UpdateRow& r) {
+  char b[800];
+  std::snprintf(b, sizeof b,
+                "%lld,%lld,%lld,%.3f,%.2f,%.6g,%.6g,%.6g,%.4f,%.4f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g",
+                (long long)r.update, (long long)r.env_steps, (long long)r.episodes, r.wall_s, r.steps_per_s, r.mean_return,
+                r.tracking_error, r.carry_error, r.success_rate, r.drop_rate, r.infeasible_fraction, r.mean_k_trans,
+                r.mean_k_rot, r.stats.loss.policy, r.stats.loss.value, r.stats.loss.entropy, r.stats.loss.approx_kl,
+                r.stats.loss.clip_fraction, r.stats.explained_variance, r.stats.grad_norm, r.eval_tracking, r.oic_tracking);
+  return b;
+}
+
+// Keeps the header and the rows of updates <= last (a resumed run rewrites what came after).
+void trim_log(const std::string& path, int64_t last) {
+  std::ifstream in(path);
+  std::string line, kept = std::string(kLogHeader) + "\n";
+  bool first = true;
+  while (std::getline(in, line)) {
+    if (first) {
+      first = false;
+      continue;
+    }
+    if (line.empty() || in.eof()) break;  // a row cut off mid-write has no newline
+    if (std::stoll(line.substr(0, line.find(','))) <= last) kept += line + "\n";
+  }
+  in.close();
+  std::ofstream out(path, std::ios::trunc);
+  out << kept;
+}
+
+std::map<std::string, std::string> option_meta(const TrainOptions& o) {
+  std::string masses;
+  for (double m : o.masses) masses += (masses.empty() ? "" : ",") + std::to_string(m);
+  return {{"object", o.object}, {"law", o.law}, {"condition", o.condition}, {"seed", std::to_string(o.seed)},
+          {"no_ema", o.no_ema ? "1" : "0"}, {"masses", masses}};
+}
+
+}  // namespace
+
+struct Trainer::Slot {
+  EpisodeRunner runner;
+  Workspace workspace;
+  std::map<std::string, WorkspaceBox> boxes = load_workspace(default_workspace_path());
+};
+
+Trainer::Trainer(const TrainOptions& options, const TrainPaths& paths, const std::string& resume)
+    : opt_(options), paths_(paths) {
+  if (opt_.masses.empty()) opt_.masses = opt_.object == "all" ? std::vector<double>{1.0} : std::vector<double>{0.5, 1, 2.5, 5};
+  if (opt_.law != "qp" && opt_.law != "ic") throw std::invalid_argument("--law must be qp or ic (RL+IC), not '" + opt_.law + "'");
+  ArmCondition::by_name(opt_.condition);  // throws naming the valid conditions
+  if (opt_.object != "all") GraspTable::load(GraspTable::default_path()).pairs(opt_.object);  // throws naming the valid objects
+  if (opt_.jobs < 1) throw std::invalid_argument("--jobs must be at least 1");
+  cfg_ = TrainConfig::load(opt_.config_path.empty() ? default_train_config_path() : opt_.config_path);
+  if (opt_.no_ema) cfg_.reward.w_ema = 0;
+  if (resume.empty()) {
+    file_ = new_policy_file(cfg_, mix(opt_.seed, 0xabcdef, 0));
+    std::ofstream(paths_.log, std::ios::trunc) << kLogHeader << "\n";
+  } else {
+    file_ = rl::load_policy_file(resume);
+    Policy::check_matches_build(file_, resume);
+    if (file_.kind != "checkpoint") throw std::runtime_error("'" + resume + "' is a policy, not a training checkpoint");
+    if (file_.config_text != cfg_.canonical())
+      throw std::runtime_error("checkpoint '" + resume + "' was trained with another config (hash " +
+                               rl::hex64(rl::fnv1a(file_.config_text.data(), file_.config_text.size())) + ")");
+    for (const auto& [k, v] : option_meta(opt_))
+      if (file_.meta[k] != v)
+        throw std::runtime_error("checkpoint '" + resume + "' has " + k + " = '" + file_.meta[k] + "', the command says '" + v + "'");
+    update_ = std::stoll(file_.meta.at("update"));
+    env_steps_ = std::stoll(file_.meta.at("env_steps"));
+    episodes_ = std::stoll(file_.meta.at("episodes"));
+    wall_before_ = std::stod(file_.meta.at("wall_s"));
+    oic_tracking_ = std::stod(file_.meta.at("oic_tracking"));
+    trim_log(paths_.log, update_);
+  }
+  file_.norm.clip = cfg_.obs_clip;
+  for (int j = 0; j < opt_.jobs; ++j) slots_.push_back(std::make_unique<Slot>());
+}
+
+Trainer::~Trainer() = default;
+
+rl::PolicyFile new_policy_file(const TrainConfig& cfg, uint64_t seed) {
+  const StiffnessBins& bins = StiffnessBins::policy();
+  rl::PolicyFile f;
+  f.kind = "checkpoint";
+  f.shape = {kObsDim, cfg.extractor, cfg.head, {}};
+  for (int a = 0; a < 6; ++a) f.shape.bins.push_back(bins.count(a));
+  f.bin_values.assign(bins.values.begin(), bins.values.end());
+  f.rate_hz = cfg.policy_rate_hz;
+  f.config_text = cfg.canonical();
+  f.norm = rl::RunningNorm(kObsDim, cfg.obs_clip);
+  f.net = rl::ActorCritic(f.shape, seed);
+  if (cfg.init_bin_spread > 0) {
+    Eigen::VectorXd& b = f.net.mlps()[1]->layers().back().b;
+    int o = 0;
+    for (int a = 0; a < 6; ++a) {
+      const int n = bins.count(a), mid = n / 2;
+      for (int i = 0; i < n; ++i) b[o + i] = -double((i - mid) * (i - mid)) / (2 * cfg.init_bin_spread * cfg.init_bin_spread);
+      o += n;
+    }
+  }
+  return f;
+}
+
+Task Trainer::draw_task(int64_t update, int episode, Slot& slot) const {
+  std::mt19937_64 rng(mix(opt_.seed, uint64_t(update), uint64_t(episode)));
+  std::vector<std::string> objs = opt_.object == "all" ? all_objects() : std::vector<std::string>{opt_.object};
+  std::string object = objs[rng() % objs.size()];
+  double mass = opt_.masses[rng() % opt_.masses.size()];
+  int pair = int(rng() % slot.runner.grasps().pairs(object).size());
+  int64_t seed = kTrainSeedBase + int64_t(rng() & ((uint64_t(1) << 40) - 1));
+  return make_task(slot.workspace, slot.boxes.at(object), object, mass, seed, pair, episode);
+}
+
+namespace {
+struct EpisodeOut {
+  rl::Rollout rollout;
+  std::vector<Eigen::VectorXd> raw;
+  EpisodeMetrics metrics;
+  double ret = 0, mean_kt = 0, mean_kr = 0;
+};
+}  // namespace
+
+double Trainer::validate(bool oic) {
+  const int n = opt_.eval_episodes;
+  std::vector<double> err(n, 0);
+  Policy policy(file_);
+  std::atomic<int> next{0};
+  std::vector<std::thread> th;
+  std::string error;
+  std::mutex mu;
+  for (auto& slot : slots_) {
+    th.emplace_back([&, s = slot.get()] {
+      try {
+        Policy local = policy;
+        PolicyStiffness learned(local, true, cfg_.reward);
+        UniformStiffness uniform = oic_stiffness();
+        for (int i = next++; i < n; i = next++) {
+          std::vector<std::string> objs = opt_.object == "all" ? all_objects() : std::vector<std::string>{opt_.object};
+          const std::string& object = objs[size_t(i) % objs.size()];
+          double mass = opt_.masses[size_t(i / int(objs.size())) % opt_.masses.size()];
+          EpisodeConfig c;
+          c.task = make_task(s->workspace, s->boxes.at(object), object, mass, kValidationSeedBase + i, 0, i);
+          c.condition = ArmCondition::by_name(opt_.condition);
+          c.controller.law = opt_.law;
+          StiffnessSource& src = oic ? static_cast<StiffnessSource&>(uniform) : learned;
+          err[size_t(i)] = s->runner.run(c, src).metrics.tracking_error();
+        }
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> l(mu);
+        error = e.what();
+      }
+    });
+  }
+  for (auto& t : th) t.join();
+  if (!error.empty()) throw std::runtime_error(error);
+  double s = 0;
+  for (double e : err) s += e / n;
+  return s;
+}
+
+UpdateRow Trainer::run(const std::function<void(const UpdateRow&)>& progress) {
+  const double t_start = now_s();
+  prev_wall_ = wall_before_;
+  if (opt_.eval_every > 0 && std::isnan(oic_tracking_)) oic_tracking_ = validate(true);
+  UpdateRow row;
+  while (env_steps_ < opt_.steps) {
+    const int E = cfg_.episodes_per_update;
+    std::vector<EpisodeOut> outs(static_cast<size_t>(E));
+    Policy policy(file_);
+    std::atomic<int> next{0};
+    std::vector<std::thread> th;
+    std::string error;
+    std::mutex mu;
+    const int64_t u = update_;
+    for (auto& slot : slots_) {
+      th.emplace_back([&, s = slot.get()] {
+        try {
+          Policy local = policy;
+          PolicyStiffness src(local, false, cfg_.reward);
+          for (int j = next++; j < E; j = next++) {
+            EpisodeOut& o = outs[size_t(j)];
+            EpisodeConfig c;
+            c.task = draw_task(u, j, *s);
+            c.condition = ArmCondition::by_name(opt_.condition);
+            c.controller.law = opt_.law;
+            c.stop_when_dropped = true;
+            src.record_into(&o.rollout, &o.raw);
+            EpisodeResult r = s->runner.run(c, src);
+            src.finish(r.metrics);
+            src.record_into(nullptr, nullptr);
+            o.metrics = r.metrics;
+            o.ret = src.reward().total();
+            for (const Vector6d& k : src.k_trace()) {
+              o.mean_kt += k.head<3>().mean() / double(src.k_trace().size());
+              o.mean_kr += k.tail<3>().mean() / double(src.k_trace().size());
+            }
+          }
+        } catch (const std::exception& e) {
+          std::lock_guard<std::mutex> l(mu);
+          error = e.what();
+        }
+      });
+    }
+    for (auto& t : th) t.join();
+    if (!error.empty()) throw std::runtime_error("training episode failed: " + error);
+
+    rl::Rollout batch;
+    std::vector<Eigen::VectorXd> raw;
+    row = UpdateRow();
+    for (const EpisodeOut& o : outs) {
+      batch.append(o.rollout);
+      raw.insert(raw.end(), o.raw.begin(), o.raw.end());
+      row.mean_return += o.ret / E;
+      row.tracking_error += o.metrics.tracking_error() / E;
+      row.carry_error += o.metrics.carry_error() / E;
+      row.success_rate += (o.metrics.success() ? 1.0 : 0.0) / E;
+      row.drop_rate += (o.metrics.dropped() ? 1.0 : 0.0) / E;
+      row.infeasible_fraction += double(o.metrics.infeasible_ticks()) / double(std::max<int64_t>(1, o.metrics.ticks())) / E;
+      row.mean_k_trans += o.mean_kt / E;
+      row.mean_k_rot += o.mean_kr / E;
+    }
+    Eigen::MatrixXd rawm(kObsDim, Eigen::Index(raw.size()));
+    for (size_t i = 0; i < raw.size(); ++i) rawm.col(Eigen::Index(i)) = raw[i];
+    row.stats = rl::ppo_update(file_.net, file_.adam, batch, cfg_.ppo, mix(opt_.seed, uint64_t(u), 0x5eed));
+    file_.norm.update(rawm);  // after the update: the batch was collected and learned with the old statistics
+    ++update_;
+    env_steps_ += int64_t(batch.size());
+    episodes_ += E;
+    row.update = update_;
+    row.env_steps = env_steps_;
+    row.episodes = episodes_;
+    row.wall_s = wall_before_ + (now_s() - t_start);
+    row.steps_per_s = double(batch.size()) / std::max(1e-9, row.wall_s - prev_wall_);
+    prev_wall_ = row.wall_s;
+    if (opt_.eval_every > 0 && (update_ % opt_.eval_every == 0 || env_steps_ >= opt_.steps)) {
+      row.eval_tracking = validate(false);
+      row.oic_tracking = oic_tracking_;
+      row.wall_s = wall_before_ + (now_s() - t_start);
+      prev_wall_ = row.wall_s;
+    }
+    {
+      std::ofstream log(paths_.log, std::ios::app);
+      log << log_row(row) << "\n";
+    }
+    write_checkpoint(row);
+    if (progress) progress(row);
+  }
+  write_policy();
+  return row;
+}
+
+void Trainer::write_checkpoint(const UpdateRow& row) {
+  file_.kind = "checkpoint";
+  file_.meta = option_meta(opt_);
+  file_.meta["update"] = std::to_string(update_);
+  file_.meta["env_steps"] = std::to_string(env_steps_);
+  file_.meta["episodes"] = std::to_string(episodes_);
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", row.wall_s);
+  file_.meta["wall_s"] = b;
+  std::snprintf(b, sizeof b, "%.17g", oic_tracking_);
+  file_.meta["oic_tracking"] = b;
+  file_.meta["command"] = opt_.command;
+  rl::save_policy_file(paths_.checkpoint, file_);
+}
+
+void Trainer::write_policy() {
+  rl::PolicyFile p = file_;
+  p.kind = "policy";
+  p.adam = rl::Adam();
+  rl::save_policy_file(paths_.policy, p);
+}
+
+}  // namespace davil

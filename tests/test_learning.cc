@@ -1,0 +1,276 @@
+// The learning environment: the observation's layout, the reward's terms, the learned policy
+// as a stiffness source, the weights file checked against this build, the training config,
+// and the trainer - the same run for any number of threads, and a run resumed from its
+// checkpoint identical to one that never stopped.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+
+#include "controller/stiffness_bins.h"
+#include "env/observation.h"
+#include "env/policy_stiffness.h"
+#include "env/reward.h"
+#include "env/trainer.h"
+#include "env/workspace.h"
+
+namespace davil {
+namespace {
+
+std::string slurp(const std::string& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(Observation, LayoutAsThePaper) {
+  Task task = make_task("chair", 2.5, 3);
+  GraspTable grasps = GraspTable::load(GraspTable::default_path());
+  std::array<Pose, 2> start{Pose{{0.4, 0.3, 0.5}, Eigen::Quaterniond::Identity()}, Pose{{0.4, -0.3, 0.5}, Eigen::Quaterniond::Identity()}};
+  Plan plan = make_plan(task, grasps, start, PlanTiming());
+  ArmStateView s;
+  s.tick = 4000;
+  PlanSample ref;
+  plan.sample(4.0, &ref);
+  s.tool = {ref.ee[0].pose, ref.ee[1].pose};
+  s.tool[1].p.x() += 0.01;  // the right hand 1 cm behind its reference in x
+  for (int i = 0; i < 14; ++i) s.q[i] = 0.1 * i;
+  s.wrench[0] << 1, 2, 3, 4, 5, 6;
+  s.wrench[1] << -1, -2, -3, -4, -5, -6;
+  s.object = Pose{{0.5, 0.1, 0.3}, Eigen::Quaterniond(-0.5, 0.5, 0.5, 0.5)};
+  Vector6d k;
+  k << 100, 200, 400, 20, 40, 80;
+  Eigen::VectorXd o;
+  build_observation(s, plan, 0.001, k, 80, &o);
+  ASSERT_EQ(o.size(), kObsDim);
+  ASSERT_EQ(kObsDim, 69);
+  EXPECT_LT(o.segment(0, 3).norm(), 1e-12);                  // left: on its reference
+  EXPECT_NEAR(o[3], 1.0, 1e-12);                             // identity orientation error
+  EXPECT_NEAR(o[7], -0.01, 1e-12);                           // right: p_ref - p
+  EXPECT_NEAR(o[14], 0.5, 0);
+  EXPECT_GT(o[17], 0);                                       // quaternion with w >= 0
+  EXPECT_NEAR(o[17], 0.5, 1e-12);
+  EXPECT_NEAR(o[18], -0.5, 1e-12);
+  for (int i = 0; i < 14; ++i) EXPECT_EQ(o[21 + i], 0.1 * i);
+  EXPECT_EQ(o[35], 1);
+  EXPECT_EQ(o[46], -6);
+  EXPECT_NEAR(o[47], std::log(100.0), 1e-12);
+  EXPECT_NEAR(o[52], std::log(80.0), 1e-12);
+  double emb[8];
+  sinusoidal_embedding(80, emb);
+  EXPECT_NEAR(emb[0], std::sin(80.0), 1e-12);
+  EXPECT_NEAR(emb[3], std::cos(8.0), 1e-12);
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(o[53 + i], emb[i]);
+  sinusoidal_embedding(2.5, emb);
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(o[61 + i], emb[i]);
+}
+
+// Metrics of `n` ticks in the pick stage with the object `err` metres off its reference.
+void add_ticks(EpisodeMetrics* m, int n, double err, int qp_status) {
+  PlanSample ref;
+  ref.stage = kPick;
+  Pose obj;
+  obj.p.x() = err;
+  ControlOutput out;
+  out.qp_status = qp_status;
+  for (int i = 0; i < n; ++i) m->add(ref, obj, 20.0, out);
+}
+
+TEST(Reward, TermsAsConfigured) {
+  RewardConfig cfg;
+  cfg.w_internal = 1;
+  RewardTracker r(cfg, 50);
+  Pose goal;
+  goal.p.x() = 1.0;
+  r.reset(goal);
+  EpisodeMetrics m;
+  Pose obj;
+  EXPECT_EQ(r.stretch(m, obj).total(), 0);  // the first decision has no past
+  add_ticks(&m, 50, 0.01, 0);
+  obj.p.x() = 0.1;  // 0.1 m closer to the goal
+  RewardTerms t = r.stretch(m, obj);
+  EXPECT_NEAR(t.object, cfg.w_object * std::exp(-0.01 / cfg.object_scale), 1e-12);
+  EXPECT_NEAR(t.progress, cfg.w_progress, 1e-12);
+  EXPECT_NEAR(t.internal, 20.0 / cfg.internal_scale, 1e-12);
+  EXPECT_EQ(t.infeasible, 0);
+  add_ticks(&m, 25, 0.0, 1);  // half a stretch, every tick infeasible
+  t = r.stretch(m, obj);
+  EXPECT_NEAR(t.object, 0.5 * cfg.w_object, 1e-12);
+  EXPECT_NEAR(t.infeasible, 0.5 * cfg.w_infeasible, 1e-12);
+  // The EMA term: a step beyond the threshold is penalised per axis, a small one is not.
+  Vector6d k = Vector6d::Constant(1000);
+  EXPECT_EQ(r.ema_penalty(k), 0);
+  EXPECT_EQ(r.ema_penalty(k * 1.2), 0);
+  Vector6d jump = k;
+  jump[0] = jump[1] = 1000 * std::exp(cfg.ema_threshold + 0.3);
+  EXPECT_NEAR(r.ema_penalty(jump), 2 * cfg.w_ema / 6, 1e-12);
+  // Dropping ends with the penalty.
+  add_ticks(&m, 10, 0.5, 0);
+  ASSERT_TRUE(m.dropped());
+  t = r.finish(m);
+  EXPECT_EQ(t.drop, cfg.w_drop);
+  EXPECT_EQ(t.goal, 0);
+}
+
+TEST(TrainConfigFile, StrictAndCanonical) {
+  TrainConfig c = TrainConfig::load(default_train_config_path());
+  EXPECT_EQ(TrainConfig::parse(c.canonical(), "x").canonical(), c.canonical());
+  std::string text = slurp(default_train_config_path());
+  auto fails = [&](const std::string& t, const std::string& why) {
+    try {
+      TrainConfig::parse(t, "cfg");
+      ADD_FAILURE() << "accepted: " << why;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+    }
+  };
+  fails(text + "\nlerning_rate = 1\n", "unknown key 'lerning_rate'");
+  fails(text + "\ngamma = 0.9\n", "'gamma' given twice");
+  fails(text.substr(0, text.find("gamma")) + text.substr(text.find("\n", text.find("gamma"))), "'gamma' is missing");
+  std::string nan = text;
+  nan.replace(nan.find("clip = 0.2"), 10, "clip = nan");
+  fails(nan, "clip = 'nan'");
+  std::string rate = text;
+  rate.replace(rate.find("policy_rate_hz = 20"), 19, "policy_rate_hz = 5");
+  fails(rate, "policy_rate_hz");
+  EXPECT_THROW(TrainConfig::load("/no/such/ppo.conf"), std::runtime_error);
+}
+
+// A policy for this build with a sharpened random head, so its K depends on the state.
+Policy test_policy(uint64_t seed) {
+  TrainConfig cfg = TrainConfig::load(default_train_config_path());
+  rl::PolicyFile f = new_policy_file(cfg, seed);
+  f.kind = "policy";
+  f.net.mlps()[1]->layers().back().W *= 300;
+  return Policy(f);
+}
+
+TEST(PolicyFileCheck, AFileFromAnotherBuildIsRefusedNamingTheMismatch) {
+  const std::string path = testing::TempDir() + "foreign_policy.bin";
+  auto refused = [&](rl::PolicyFile f, const std::string& why) {
+    rl::save_policy_file(path, f);
+    try {
+      Policy::load(path);
+      ADD_FAILURE() << "accepted: " << why;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+    }
+  };
+  rl::PolicyFile good = test_policy(1).file();
+  rl::save_policy_file(path, good);
+  EXPECT_NO_THROW(Policy::load(path));
+  rl::PolicyFile bins = good;
+  bins.bin_values[2][3] += 20;
+  refused(bins, "stiffness bins of axis 2");
+  rl::PolicyFile rate = good;
+  rate.rate_hz = 10;
+  refused(rate, "policy rate");
+  rl::PolicyFile obs = good;
+  obs.shape.obs_dim = 70;
+  obs.norm = rl::RunningNorm(70);
+  obs.net = rl::ActorCritic(obs.shape, 1);
+  refused(obs, "observation size 70");
+}
+
+TEST(PolicySource, DecidesAtThePolicyRateAndHoldsKBetween) {
+  Policy p = test_policy(2);
+  PolicyStiffness src(p, true, RewardConfig());
+  EpisodeRunner runner;
+  EpisodeConfig c;
+  c.task = make_task("stool", 1.0, 5);
+  std::vector<Vector6d> per_tick;
+  c.on_command = [&](int64_t, const PlanSample&, ControlOutput&) {};
+  c.input_hook = [&](ControlInput& in) { per_tick.push_back(in.K[0]); };
+  EpisodeResult r = runner.run(c, src);
+  ASSERT_GT(per_tick.size(), 1000u);
+  const int period = p.period_ticks();
+  EXPECT_EQ(period, 50);
+  for (size_t t = 1; t < per_tick.size(); ++t)
+    if (t % size_t(period) != 0) {
+      EXPECT_EQ(per_tick[t], per_tick[t - 1]) << "K changed between decisions at tick " << t;
+    }
+  EXPECT_EQ(src.decision_ticks().front(), 0);
+  EXPECT_EQ(src.decision_ticks()[1], period);
+  EXPECT_EQ(int64_t(src.k_trace().size()), r.ticks / period + 1);  // ticks 0, 50, ... up to the last
+  std::set<double> distinct;
+  for (const Vector6d& k : src.k_trace()) {
+    EXPECT_TRUE(StiffnessBins::policy().contains(k));
+    distinct.insert(k[0]);
+  }
+  EXPECT_GT(distinct.size(), 1u);  // the K depends on the state
+  // Greedy: the same episode again gives the same K sequence and torques.
+  PolicyStiffness again(p, true, RewardConfig());
+  EXPECT_EQ(runner.run(c, again).metrics.torque_digest(), r.metrics.torque_digest());
+  EXPECT_EQ(again.k_trace(), src.k_trace());
+}
+
+std::vector<double> params_of(const std::string& checkpoint) {
+  rl::PolicyFile f = rl::load_policy_file(checkpoint);
+  std::vector<double> v(f.norm.mean.data(), f.norm.mean.data() + f.norm.mean.size());
+  for (const rl::ParamRef& p : f.net.params()) v.insert(v.end(), p.value, p.value + p.size);
+  v.insert(v.end(), f.adam.m.data(), f.adam.m.data() + f.adam.m.size());
+  v.push_back(double(f.adam.t));
+  return v;
+}
+
+// Learning-log rows without the wall-clock columns.
+std::vector<std::string> log_rows(const std::string& path) {
+  std::vector<std::string> rows;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string cell, kept;
+    for (int col = 0; std::getline(ss, cell, ','); ++col)
+      if (col != 3 && col != 4) kept += cell + ",";
+    rows.push_back(kept);
+  }
+  return rows;
+}
+
+TEST(Trainer, SameRunForAnyThreadCountAndAfterResuming) {
+  const std::string dir = testing::TempDir();
+  std::string cfg = slurp(default_train_config_path());
+  cfg.replace(cfg.find("episodes_per_update = 10"), 24, "episodes_per_update = 2 ");
+  std::ofstream(dir + "small.conf") << cfg;
+  TrainOptions o;
+  o.object = "crate";
+  o.steps = 500;  // two updates of two episodes (194 decisions each unless dropped)
+  o.seed = 7;
+  o.eval_every = 0;
+  o.config_path = dir + "small.conf";
+  o.jobs = 2;
+  TrainPaths a = TrainPaths::for_output(dir + "run_a.bin");
+  UpdateRow ra = Trainer(o, a, "").run(nullptr);
+  EXPECT_GE(ra.update, 2);
+  // One thread, stopped after the first update, then resumed from the checkpoint.
+  o.jobs = 1;
+  TrainPaths b = TrainPaths::for_output(dir + "run_b.bin");
+  TrainOptions first = o;
+  first.steps = 1;
+  EXPECT_EQ(Trainer(first, b, "").run(nullptr).update, 1);
+  std::ofstream(b.log, std::ios::app) << "2,123";  // a row cut off mid-write by the kill
+  Trainer resumed(o, b, b.checkpoint);
+  EXPECT_EQ(resumed.update(), 1);
+  EXPECT_EQ(resumed.run(nullptr).update, ra.update);
+  EXPECT_EQ(params_of(a.checkpoint), params_of(b.checkpoint));
+  EXPECT_EQ(log_rows(a.log), log_rows(b.log));
+  EXPECT_EQ(log_rows(a.log).size(), size_t(ra.update) + 1);
+  // The policy file written at the end acts like the checkpoint's network.
+  Policy pa = Policy::load(a.policy);
+  EXPECT_EQ(pa.file().kind, "policy");
+  // A checkpoint resumed with other options is refused, naming the option.
+  TrainOptions other = o;
+  other.seed = 8;
+  try {
+    Trainer t(other, b, b.checkpoint);
+    ADD_FAILURE();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("seed"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace davil
