@@ -294,7 +294,29 @@ UpdateRow Trainer::run(const std::function<void(const UpdateRow&)>& progress) {
     if (progress) progress(row);
   }
   write_policy();
+  write_manifest(row);
   return row;
+}
+
+void Trainer::write_manifest(const UpdateRow& last) {
+  std::string commit = "unknown";
+  if (std::FILE* p = popen("git -C " DAVIL_SOURCE_DIR " rev-parse HEAD 2>/dev/null", "r")) {
+    char b[64] = "";
+    if (std::fgets(b, sizeof b, p)) commit = std::string(b).substr(0, 40);
+    pclose(p);
+  }
+  std::ofstream m(paths_.manifest, std::ios::trunc);
+  m << "# " << paths_.policy << ": trained by the command below; re-running it reproduces the file on this build\n";
+  m << "command: " << opt_.command << "\n";
+  for (const auto& [k, v] : option_meta(opt_)) m << k << ": " << v << "\n";
+  m << "steps: " << env_steps_ << "\nupdates: " << update_ << "\nepisodes: " << episodes_ << "\n";
+  m << "config_hash: " << rl::hex64(rl::fnv1a(file_.config_text.data(), file_.config_text.size())) << "\n";
+  m << "source_commit: " << commit << "\n";
+  char b[200];
+  std::snprintf(b, sizeof b, "wall_s: %.0f\nthreads: %d\nvalidation_tracking_m: %.6f\noic_validation_tracking_m: %.6f\n",
+                last.wall_s, opt_.jobs, last.eval_tracking, oic_tracking_);
+  m << b;
+  m << "log: " << paths_.log << "\ncheckpoint: " << paths_.checkpoint << "\n";
 }
 
 void Trainer::write_checkpoint(const UpdateRow& row) {

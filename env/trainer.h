@@ -63,7 +63,8 @@ class Trainer {
  private:
   struct Slot;
   void write_checkpoint(const UpdateRow& row);
-  void write_policy() ;
+  void write_policy();
+  void write_manifest(const UpdateRow& last);
   double validate(bool oic);
   Task draw_task(int64_t update, int episode, Slot& slot) const;
 

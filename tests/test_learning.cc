@@ -232,9 +232,9 @@ std::vector<std::string> log_rows(const std::string& path) {
 
 TEST(Trainer, SameRunForAnyThreadCountAndAfterResuming) {
   const std::string dir = testing::TempDir();
-  std::string cfg = slurp(default_train_config_path());
-  cfg.replace(cfg.find("episodes_per_update = 10"), 24, "episodes_per_update = 2 ");
-  std::ofstream(dir + "small.conf") << cfg;
+  TrainConfig small = TrainConfig::load(default_train_config_path());
+  small.episodes_per_update = 2;
+  std::ofstream(dir + "small.conf") << small.canonical();
   TrainOptions o;
   o.object = "crate";
   o.steps = 500;  // two updates of two episodes (194 decisions each unless dropped)

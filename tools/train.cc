@@ -46,7 +46,18 @@ int main(int argc, char** argv) {
     o.eval_every = int(flags.integer("eval-every"));
     o.config_path = flags.str("config");
     if (flags.str("out").empty()) throw std::invalid_argument("--out FILE is required");
-    for (int i = 0; i < argc; ++i) o.command += (i ? " " : "") + std::string(argv[i]);
+    // The command that makes this policy from scratch: a resumed run is the same run, so the
+    // recorded command leaves --resume out.
+    o.command = "build/tools/train";
+    for (int i = 1; i < argc; ++i) {
+      std::string a = argv[i];
+      if (a == "--resume") {
+        ++i;
+        continue;
+      }
+      if (a.rfind("--resume=", 0) == 0) continue;
+      o.command += " " + a;
+    }
     TrainPaths paths = TrainPaths::for_output(flags.str("out"));
     Trainer trainer(o, paths, flags.str("resume"));
     const bool tty = isatty(2);
