@@ -4,3 +4,14 @@ target_link_libraries(sim_step_bench PRIVATE davil_sim)
 
 add_executable(controller_bench controller_bench.cc)
 target_link_libraries(controller_bench PRIVATE davil_env)
+
+add_executable(learning_bench learning_bench.cc)
+target_link_libraries(learning_bench PRIVATE davil_env)
+
+# Optional: our Eigen network against libtorch on the policy's sizes (README "Learning"), built
+# only where libtorch-dev is installed; the project does not depend on it.
+find_package(Torch QUIET)
+if(Torch_FOUND)
+  add_executable(torch_mlp_bench torch_mlp_bench.cc)
+  target_link_libraries(torch_mlp_bench PRIVATE davil_rl ${TORCH_LIBRARIES})
+endif()

@@ -48,6 +48,10 @@ class ControllerNode {
     int64_t last_state = monotonic_us();
     while (!stop && !finished_) {
       if (lcm_.handleTimeout(10) > 0) last_state = std::max(last_state, last_state_us_);
+      if (pending_) {  // re-checks the stiffness deadline while nothing arrives
+        arm_state_t s = *pending_;
+        try_answer(s);
+      }
       health_.msg().latency_p50_us = compute_.percentile(0.5);
       health_.msg().latency_p99_us = compute_.percentile(0.99);
       health_.msg().latency_max_us = compute_.max();
@@ -98,6 +102,7 @@ class ControllerNode {
     k_ = k;
     k_episode_ = m->episode;
     k_tick_ = m->state_tick;
+    policy_alive_ = true;
     if (pending_) {
       arm_state_t s = *pending_;
       try_answer(s);
@@ -115,11 +120,23 @@ class ControllerNode {
   // with a policy) at every N-th tick for the STIFFNESS decided from this very state.
   void try_answer(const arm_state_t& s) {
     const bool need_plan = opt_.mode != "hold" && (!plan_ || plan_->episode != s.episode);
-    const bool need_k = opt_.mode != "hold" && opt_.await_stiffness > 0 && s.tick % opt_.await_stiffness == 0 &&
+    const bool need_k = opt_.mode != "hold" && opt_.await_stiffness > 0 && policy_alive_ && s.tick % opt_.await_stiffness == 0 &&
                         !(k_episode_ == s.episode && k_tick_ >= s.tick);
     if (need_plan || need_k) {
+      if (!pending_ || pending_->episode != s.episode || pending_->tick != s.tick) pending_since_us_ = monotonic_us();
       pending_ = s;  // answered as soon as what it waits for arrives
-      return;
+      if (!need_plan && monotonic_us() - pending_since_us_ > kAwaitStiffnessMs * 1000) {
+        // The policy is gone or late: go on with the K held, say so (lockstep stays alive).
+        ++stiffness_timeouts_;
+        policy_alive_ = false;  // no more waiting until a STIFFNESS arrives again
+        char b[160];
+        std::snprintf(b, sizeof b, "no STIFFNESS for tick %lld within %lld ms: going on with the last K until the policy is back (%lld times)", (long long)s.tick,
+                      (long long)kAwaitStiffnessMs, (long long)stiffness_timeouts_);
+        health_.error(b);
+        std::fprintf(stderr, "controller: %s\n", b);
+      } else {
+        return;
+      }
     }
     pending_.reset();
     answer(s);
@@ -209,6 +226,9 @@ class ControllerNode {
   }
 
   static constexpr double kMaxGrip = 70.0;
+  static constexpr int64_t kAwaitStiffnessMs = 2000;
+  int64_t pending_since_us_ = 0, stiffness_timeouts_ = 0;
+  bool policy_alive_ = true;
   ControllerNodeOptions opt_;
   lcm::LCM lcm_;
   HealthReporter health_;

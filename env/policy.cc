@@ -48,7 +48,7 @@ PolicyDecision Policy::decide(const ArmStateView& s, const Plan& plan, const Vec
 PolicyDecision Policy::act(const Eigen::VectorXd& raw_obs, std::mt19937_64& rng, bool greedy) const {
   PolicyDecision d;
   file_.norm.normalize(raw_obs, &d.obs);
-  rl::Decision n = file_.net.act(d.obs, rng, greedy);
+  rl::Decision n = file_.net.act(d.obs, rng, greedy, !greedy);  // a greedy decision needs no value
   d.bins = n.action;
   d.log_prob = n.log_prob;
   d.value = n.value;

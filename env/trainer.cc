@@ -306,7 +306,7 @@ void Trainer::write_manifest(const UpdateRow& last) {
     pclose(p);
   }
   std::ofstream m(paths_.manifest, std::ios::trunc);
-  m << "# " << paths_.policy << ": trained by the command below; re-running it reproduces the file on this build\n";
+  m << "# " << paths_.policy << ": trained by the command below; re-running it (any --jobs, resumed or not) gives the same weights bit for bit on this build\n";
   m << "command: " << opt_.command << "\n";
   for (const auto& [k, v] : option_meta(opt_)) m << k << ": " << v << "\n";
   m << "steps: " << env_steps_ << "\nupdates: " << update_ << "\nepisodes: " << episodes_ << "\n";

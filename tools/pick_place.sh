@@ -4,7 +4,9 @@
 # process down - also on Ctrl-C, and at once if any process dies.
 # usage: tools/pick_place.sh [--lockstep] [--object chair] [--mass 1] [--seed 1] [--grasp 0]
 #                            [--mode qp|ic] [--solver dual|slsqp] [--k kx,ky,kz,kr,kp,kyaw]
-#                            [--policy fixed|uniform] [--lcm-url URL] [--log FILE] [--timeout S]
+#                            [--policy FILE|fixed|uniform] [--lcm-url URL] [--log FILE] [--timeout S]
+# --policy FILE: the trained stiffness policy served by policy_server (with --lockstep the
+# controller waits for each decision, so the run equals run_episodes --policy FILE).
 set -uo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${DAVIL_BUILD_DIR:-$here/build}"
@@ -60,10 +62,22 @@ kflag=()
 [ -n "$log" ] && start lcm-logger lcm-logger --lcm-url="$url" --quiet --force "$log"
 start sim_server "$bin/sim_server/sim_server" --lcm-url "$url" --object "$object" --mass "$mass" $lockstep --timeout-ms 30000
 start trajectory "$bin/trajectory/trajectory" --lcm-url "$url"
-start controller "$bin/controller/controller" --lcm-url "$url" --mode "$mode" --solver "$solver" "${kflag[@]}"
+await=()
+if [ -n "$policy" ] && [ "$policy" != fixed ] && [ "$policy" != uniform ]; then
+  [ -f "$policy" ] || { echo "pick_place.sh: policy file '$policy' not found" >&2; exit 2; }
+  # Lockstep: the controller waits for the decision due every period (the file's rate_hz).
+  rate=$(grep -a -m1 '^rate_hz ' "$policy" | cut -d' ' -f2)
+  [ -n "$rate" ] || { echo "pick_place.sh: '$policy' is not a policy file (no rate_hz line)" >&2; exit 2; }
+  [ -n "$lockstep" ] && await=(--await-stiffness "$(awk -v r="$rate" 'BEGIN { printf "%d", 1000 / r + 0.5 }')")
+fi
+start controller "$bin/controller/controller" --lcm-url "$url" --mode "$mode" --solver "$solver" "${kflag[@]}" "${await[@]}"
 healthy=sim_server,trajectory,controller
 if [ -n "$policy" ]; then
-  start policy_server "$bin/policy_server/policy_server" --lcm-url "$url" --source "$policy" "${kflag[@]}"
+  if [ "$policy" = fixed ] || [ "$policy" = uniform ]; then
+    start policy_server "$bin/policy_server/policy_server" --lcm-url "$url" --source "$policy" "${kflag[@]}"
+  else
+    start policy_server "$bin/policy_server/policy_server" --lcm-url "$url" --policy "$policy"
+  fi
   healthy=$healthy,policy_server
 fi
 

@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# Held-out comparison of the per-object policies (README "Learning"): for every object and
+# condition, 13 goals per mass (52, seeds from 5001: never drawn in training, validation or the
+# landscape), the trained policy (policies/<condition>/ours_<object>.bin, greedy) against OIC
+# (K uniform over the same bins, fixed per episode) and the best fixed K of the landscape
+# (results/landscape/best_fixed_k.csv), on the same goals. Appends to one episode CSV and resumes
+# from it; then tools/heldout_report.py writes the summary. Objects without a trained policy are
+# skipped (and said so).
+#   tools/heldout.sh [--goals 13] [--jobs 2] [--only baselines|policies] [--out DIR]
+set -euo pipefail
+here="$(cd "$(dirname "$0")/.." && pwd)"
+build="${DAVIL_BUILD_DIR:-$here/build}"
+run="${RUN_EPISODES_BIN:-$build/tools/run_episodes}"
+out="$here/results/heldout" goals=13 jobs=2 only=""
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --out) out="$2"; shift 2 ;;
+    --goals) goals="$2"; shift 2 ;;
+    --jobs) jobs="$2"; shift 2 ;;
+    --only) only="$2"; shift 2 ;;
+    -h|--help) sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "heldout.sh: unknown flag '$1' (see --help)" >&2; exit 2 ;;
+  esac
+done
+mkdir -p "$out"
+csv="$out/heldout.csv"
+common=(--mass all --episodes "$goals" --seed 5001 --jobs "$jobs" --csv "$csv" --resume)
+for cond in ideal real; do
+  for obj in chair crate laptop monitor stockpot stool; do
+    if [ "$only" != policies ]; then
+      best=$(awk -F, -v c="$cond" -v o="$obj" '$1 == c && $2 == o { print $3","$4","$5","$6","$7","$8 }' \
+        "$here/results/landscape/best_fixed_k.csv")
+      [ -n "$best" ] || { echo "heldout.sh: no best fixed K for $cond $obj" >&2; exit 2; }
+      "$run" --object "$obj" --condition "$cond" --k-source uniform --method oic "${common[@]}" | tail -n 1 | sed "s|^|$cond $obj oic: |"
+      "$run" --object "$obj" --condition "$cond" --k "$best" --method best-fixed "${common[@]}" | tail -n 1 | sed "s|^|$cond $obj best-fixed: |"
+    fi
+    if [ "$only" != baselines ]; then
+      policy="$here/policies/$cond/ours_$obj.bin"
+      if [ -f "$policy" ] && [ -f "${policy%.bin}.manifest" ]; then
+        "$run" --object "$obj" --condition "$cond" --policy "$policy" --method ours "${common[@]}" | tail -n 1 | sed "s|^|$cond $obj ours: |"
+      else
+        echo "$cond $obj ours: no trained policy yet ($policy)"
+      fi
+    fi
+  done
+done
+/usr/bin/python3 "$here/tools/heldout_report.py" "$csv" --out "$out"

@@ -1,0 +1,87 @@
+#!/usr/bin/python3
+"""Learning curves of the trained policies (tools/train_all.sh).
+
+Reads every policies/<condition>/<variant>_<object>.log.csv (one row per PPO update) and
+draws, per condition, one panel per object: the mean tracking error of the training
+episodes (thin, sampled K) and of the validation goals with the greedy policy (markers),
+against policy decisions, one colour per variant (Ours, Ours w/o EMA, RL+IC), with the OIC
+baseline on the same validation goals dashed. Writes docs/learning/learning_<condition>.png.
+"""
+import argparse
+import csv
+import glob
+import math
+import os
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+VARIANTS = {"ours": ("Ours (QP)", "tab:blue"), "ours-no-ema": ("Ours w/o EMA", "tab:orange"),
+            "rl-ic": ("RL+IC", "tab:green")}
+OBJECTS = ["chair", "crate", "laptop", "monitor", "stockpot", "stool", "all"]
+
+
+def read(path):
+    with open(path) as f:
+        return [r for r in csv.DictReader(f) if r.get("update")]
+
+
+def num(v):
+    try:
+        x = float(v)
+        return x if math.isfinite(x) else None
+    except (TypeError, ValueError):
+        return None
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--policies", default="policies")
+    ap.add_argument("--out", default="docs/learning")
+    a = ap.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    for cond in sorted(os.listdir(a.policies)):
+        logs = sorted(glob.glob(os.path.join(a.policies, cond, "*.log.csv")))
+        if not logs:
+            continue
+        objs = [o for o in OBJECTS if any(os.path.basename(p).endswith("_%s.log.csv" % o) for p in logs)]
+        cols = min(4, len(objs))
+        rows = (len(objs) + cols - 1) // cols
+        fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.4 * rows), squeeze=False)
+        for ax, obj in zip(axes.flat, objs):
+            oic = None
+            for var, (label, colour) in VARIANTS.items():
+                p = os.path.join(a.policies, cond, "%s_%s.log.csv" % (var, obj))
+                if not os.path.exists(p):
+                    continue
+                rs = read(p)
+                x = [int(r["env_steps"]) / 1000 for r in rs]
+                ax.plot(x, [num(r["tracking_error"]) for r in rs], color=colour, lw=0.7, alpha=0.45)
+                ev = [(int(r["env_steps"]) / 1000, num(r["eval_tracking"])) for r in rs if num(r["eval_tracking"]) is not None]
+                if ev:
+                    ax.plot(*zip(*ev), "o-", color=colour, ms=3.5, lw=1.4, label=label + " (validation, greedy)")
+                for r in rs:
+                    if num(r["oic_tracking"]) is not None and var == "ours":
+                        oic = num(r["oic_tracking"])
+            if oic is not None:
+                ax.axhline(oic, color="k", ls="--", lw=1, label="OIC (validation)")
+            ax.set_title("%s, %s condition" % (obj if obj != "all" else "all objects (1 kg)", cond))
+            ax.set_xlabel("policy decisions (thousands)")
+            ax.set_ylabel("mean tracking error (m)")
+            ax.set_yscale("log")
+            ax.grid(alpha=0.3, which="both")
+        for ax in list(axes.flat)[len(objs):]:
+            ax.axis("off")
+        handles, labels = axes.flat[0].get_legend_handles_labels()
+        if handles:
+            fig.legend(handles, labels, loc="lower center", ncol=len(labels), fontsize=8)
+        fig.suptitle("Learning curves (%s): thin = training episodes (sampled K), markers = 8 validation goals" % cond)
+        fig.tight_layout(rect=(0, 0.05, 1, 0.96))
+        out = os.path.join(a.out, "learning_%s.png" % cond)
+        fig.savefig(out, dpi=110)
+        print("wrote", out)
+
+
+if __name__ == "__main__":
+    main()
