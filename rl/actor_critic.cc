@@ -59,14 +59,16 @@ void ActorCritic::logits(const VectorXd& obs, VectorXd* logits) const {
   policy_.infer(f_, logits);
 }
 
-Decision ActorCritic::act(const VectorXd& obs, std::mt19937_64& rng, bool greedy) const {
+Decision ActorCritic::act(const VectorXd& obs, std::mt19937_64& rng, bool greedy, bool with_value) const {
   extractor_.infer(obs, &f_);
   policy_.infer(f_, &z_);
-  value_.infer(f_, &v_);
   Decision d;
+  if (with_value) {
+    value_.infer(f_, &v_);
+    d.value = v_[0];
+  }
   dist_.sample(z_, rng, greedy, &d.action);
   d.log_prob = dist_.log_prob(z_, d.action);
-  d.value = v_[0];
   return d;
 }
 

@@ -39,8 +39,9 @@ class ActorCritic {
   std::vector<ParamRef> params();
   int64_t num_params();
 
-  // One decision (batch 1). Not thread-safe (scratch buffers): one copy per thread.
-  Decision act(const VectorXd& obs, std::mt19937_64& rng, bool greedy) const;
+  // One decision (batch 1). Not thread-safe (scratch buffers): one copy per thread. The value
+  // head runs only when asked (training needs it, serving does not).
+  Decision act(const VectorXd& obs, std::mt19937_64& rng, bool greedy, bool with_value = true) const;
   void logits(const VectorXd& obs, VectorXd* logits) const;
 
   // The three MLPs in file order: extractor, policy head, value head.

@@ -107,9 +107,10 @@ void Mlp::infer(const VectorXd& x, VectorXd* y) const {
     VectorXd& h = scratch_[i];
     h.noalias() = layers_[i].W * *in;
     h += layers_[i].b;
-    if (activated(i, layers_.size(), activate_last_)) h = h.array().tanh();
+    if (activated(i, layers_.size(), activate_last_)) h.array() = h.array().tanh();
     in = &h;
   }
+  y->resize(scratch_.back().size());
   *y = scratch_.back();
 }
 

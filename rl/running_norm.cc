@@ -17,7 +17,8 @@ void RunningNorm::update(const Eigen::MatrixXd& batch) {
 }
 
 void RunningNorm::normalize(const Eigen::VectorXd& x, Eigen::VectorXd* out) const {
-  *out = ((x - mean).array() / (var.array() + 1e-8).sqrt()).cwiseMax(-clip).cwiseMin(clip);
+  out->resize(x.size());
+  out->array() = ((x - mean).array() / (var.array() + 1e-8).sqrt()).cwiseMax(-clip).cwiseMin(clip);
 }
 
 }  // namespace davil::rl
