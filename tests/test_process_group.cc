@@ -195,6 +195,27 @@ TEST(ProcessGroup, LockstepWithThePolicyServerReproducesTheInProcessPolicyEpisod
               c.latest["policy_server"].latency_p99_us);
 }
 
+// A policy_server that dies mid-episode in lockstep: the controller waits 2 s for the decision,
+// then goes on with the last K and says so on HEALTH; the episode completes.
+TEST(ProcessGroup, LockstepOutlivesAPolicyServerThatDies) {
+  TrainConfig tc = TrainConfig::load(default_train_config_path());
+  rl::PolicyFile f = new_policy_file(tc, 5);
+  f.kind = "policy";
+  const std::string path = testing::TempDir() + "dying_policy.bin";
+  rl::save_policy_file(path, f);
+  const std::string url = "udpm://239.255.76.67:7850?ttl=0";
+  Group g(url, true, "crate", 1.0, path, "ideal", {"--await-stiffness", "50"});
+  Client c(url);
+  ASSERT_TRUE(c.wait([&] { return all_healthy(c) && c.healthy.count("policy_server"); }, 20));
+  c.send(make_task("crate", 1.0, 4, 0, 1));
+  ASSERT_TRUE(c.wait([&] { return c.status.episode == 1 && c.status.state_tick > 1000; }, 30));
+  g.procs.back()->kill_now(SIGKILL);
+  ASSERT_TRUE(c.wait([&] { return c.done; }, 60)) << "the episode stalled without its policy";
+  ASSERT_TRUE(c.wait([&] { return c.latest["controller"].message.find("no STIFFNESS") != std::string::npos; }, 2))
+      << c.latest["controller"].message;
+  EXPECT_EQ(c.status.stage, kDone);
+}
+
 TEST(ProcessGroup, PolicyServerRefusesAMissingOrForeignPolicyFileAtStart) {
   const std::string url = "udpm://239.255.76.67:7849?ttl=0";
   ChildProcess missing({POLICY_SERVER_BIN, "--lcm-url", url, "--policy", "/no/such/policy.bin"});
