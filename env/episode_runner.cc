@@ -73,8 +73,8 @@ EpisodeResult EpisodeRunner::run(const EpisodeConfig& config, StiffnessSource& s
     cmd.finger_width = out.finger_width;
     cmd.finger_force = out.finger_force;
     guard.submit(cmd, s.tick);
-    // The driver's fallback damps with its own joint velocities, not the reported (noised) ones.
-    sc.step(guard.input(s.tick, sc.bias(), sc.joint_velocities()));
+    // The driver's fallback holds with its own joint readings, not the reported (noised) ones.
+    sc.step(guard.input(s.tick, sc.bias(), sc.joint_positions(), sc.joint_velocities()));
     s = sc.state();
     noise.apply(&s);
     if (config.on_tick) config.on_tick(s.tick, ctl.ref(), sc);

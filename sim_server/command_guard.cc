@@ -25,9 +25,14 @@ GuardLimits GuardLimits::for_scene(const Scene& scene) {
     l.tau_max[i] = m->actuator_ctrlrange[2 * act + 1];
   }
   l.dt = scene.timestep();
-  // Heavier damping on the four big joints; keeps a released arm well under 0.5 rad/s.
+  // The hold: libfranka's joint impedance example gains (k = 600 on joints 1-4, 250, 150, 50;
+  // d about critical for the Panda's link inertias).
+  const double k[kArmDof] = {600, 600, 600, 600, 250, 150, 50}, d[kArmDof] = {50, 50, 50, 50, 30, 25, 15};
   for (int a = 0; a < kNumArms; ++a)
-    for (int j = 0; j < kArmDof; ++j) l.fallback_damping[a * kArmDof + j] = j < 4 ? 10.0 : 3.0;
+    for (int j = 0; j < kArmDof; ++j) {
+      l.hold_stiffness[a * kArmDof + j] = k[j];
+      l.hold_damping[a * kArmDof + j] = d[j];
+    }
   return l;
 }
 
@@ -37,6 +42,8 @@ void CommandGuard::reset() {
   cmd_ = prev_cmd_ = Held();
   has_prev_ = false;
   fallback_ = true;
+  holding_ = false;
+  ff_.setZero();
   last_width_ = {kMaxFingerWidth, kMaxFingerWidth};
   last_force_ = {kMaxGripForce, kMaxGripForce};
 }
@@ -73,7 +80,7 @@ Verdict CommandGuard::submit(const TorqueCommand& cmd, int64_t current_tick) {
   return v;
 }
 
-SimInput CommandGuard::input(int64_t tick, const Vector14& bias, const Vector14& qd) {
+SimInput CommandGuard::input(int64_t tick, const Vector14& bias, const Vector14& q, const Vector14& qd) {
   SimInput in;
   // The command in effect: the newest one answering a state at least delay_ticks old.
   const int64_t newest = tick - limits_.delay_ticks;
@@ -83,8 +90,14 @@ SimInput CommandGuard::input(int64_t tick, const Vector14& bias, const Vector14&
   fallback_ = c == nullptr || tick - c->state_tick > limits_.stale_ticks;
   Vector14 want;
   if (fallback_) {
-    want = bias - limits_.fallback_damping.cwiseProduct(qd);
+    if (!holding_) {  // the posture, and the load the commands carried, when they stopped
+      q_hold_ = q;
+      ff_hold_ = ff_;
+    }
+    holding_ = true;
+    want = bias + ff_hold_ + limits_.hold_stiffness.cwiseProduct(q_hold_ - q) - limits_.hold_damping.cwiseProduct(qd);
   } else {
+    holding_ = false;
     want = c->tau;
     last_width_ = c->width;
     last_force_ = c->force;
@@ -102,6 +115,9 @@ SimInput CommandGuard::input(int64_t tick, const Vector14& bias, const Vector14&
     in.tau[i] = t;
   }
   if (clamped && !fallback_) ++clamped_;
+  // What the last applied command added to C qd + g: mostly the carried object's weight, which
+  // the hold keeps feeding forward (an arm that dropped it would sag by load / stiffness).
+  if (!fallback_) ff_ = in.tau - bias;
   prev_tau_ = in.tau;
   has_prev_ = true;
   return in;

@@ -3,8 +3,11 @@
 //  - rejects and counts commands with NaN/Inf, a wrong joint count, finger fields out of
 //    range, or a state tick from the future: they are never applied;
 //  - clamps torques to the joint torque limits and to the torque rate limit (1000 Nm/s);
-//  - falls back to gravity compensation plus joint damping when the newest accepted command
-//    answers a state more than `stale_ticks` old (or no command has arrived yet);
+//  - falls back to holding the joint positions it had when the commands stopped - gravity
+//    compensation, the load the last command carried, and a joint PD (libfranka's joint
+//    impedance example gains), like a robot braking in place - when the newest accepted command answers a state more than
+//    `stale_ticks` old (or no command has arrived yet); fresh commands take over again through
+//    the same torque-rate limit, so leaving the hold is smooth;
 //  - with `delay_ticks` = 1 (the real condition) applies at tick t the newest command that
 //    answers a state no later than t - 1: one tick of actuation delay, as on a real arm.
 // sim_server's process and the in-process runner both put it in front of Scene, so the two
@@ -33,7 +36,8 @@ struct GuardLimits {
   double tau_rate_max = 1000.0;                  // Nm/s
   double dt = 0.001;                             // s per tick
   int64_t stale_ticks = 20;                      // Franka stops after 20 lost 1 ms packets
-  Vector14 fallback_damping = Vector14::Zero();  // Nm s/rad
+  Vector14 hold_stiffness = Vector14::Zero();    // Nm/rad, fallback PD about the held posture
+  Vector14 hold_damping = Vector14::Zero();      // Nm s/rad
   int delay_ticks = 0;                           // 0 or 1
   static GuardLimits for_scene(const Scene& scene);
 };
@@ -45,12 +49,13 @@ class CommandGuard {
   // Validates and stores the command; `current_tick` is the newest state tick published.
   Verdict submit(const TorqueCommand& cmd, int64_t current_tick);
   // The input to apply at `tick`: the last accepted command or the fallback, then clamped.
-  // `bias` is C qd + g at the current state, `qd` the joint velocities.
-  SimInput input(int64_t tick, const Vector14& bias, const Vector14& qd);
+  // `bias` is C qd + g at the current state, `q` and `qd` the joint positions and velocities.
+  SimInput input(int64_t tick, const Vector14& bias, const Vector14& q, const Vector14& qd);
   // Forget the last command and the torque history (episode reset).
   void reset();
 
   bool fallback() const { return fallback_; }
+  const Vector14& held_posture() const { return q_hold_; }  // valid while in fallback
   int64_t applied() const { return applied_; }
   int64_t rejected() const { return rejected_; }
   int64_t clamped() const { return clamped_; }
@@ -71,7 +76,8 @@ class CommandGuard {
   std::array<double, 2> last_force_{kMaxGripForce, kMaxGripForce};
   bool has_prev_ = false;
   Vector14 prev_tau_ = Vector14::Zero();
-  bool fallback_ = true;
+  bool fallback_ = true, holding_ = false;
+  Vector14 q_hold_ = Vector14::Zero(), ff_ = Vector14::Zero(), ff_hold_ = Vector14::Zero();
   int64_t applied_ = 0, rejected_ = 0, clamped_ = 0;
 };
 

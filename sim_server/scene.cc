@@ -211,6 +211,13 @@ Vector14 Scene::joint_velocities() const {
   return qd;
 }
 
+Vector14 Scene::joint_positions() const {
+  Vector14 q;
+  for (int a = 0; a < kNumArms; ++a)
+    for (int j = 0; j < kArmDof; ++j) q[a * kArmDof + j] = data_->qpos[arm_qpos_[a][j]];
+  return q;
+}
+
 SimState Scene::state() const {
   SimState s;
   s.tick = tick_;

@@ -88,9 +88,10 @@ class Scene {
   // C(q, qd) qd + g(q) of the arm joints, as MuJoCo computes it for the current state: what a
   // driver's own gravity compensation would use.
   Vector14 bias() const;
-  // Just the arm joint velocities (what the guard's fallback damping needs), without building
+  // Just the arm joint velocities and positions (what the guard's fallback needs), without building
   // a whole SimState.
   Vector14 joint_velocities() const;
+  Vector14 joint_positions() const;
 
   const SceneConfig& config() const { return config_; }
   double timestep() const { return model_->opt.timestep; }

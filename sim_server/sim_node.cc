@@ -95,7 +95,7 @@ class SimNode {
   }
 
   void step() {
-    SimInput in = guard_->input(scene_->tick(), scene_->bias(), scene_->joint_velocities());
+    SimInput in = guard_->input(scene_->tick(), scene_->bias(), scene_->joint_positions(), scene_->joint_velocities());
     scene_->step(in);
     answered_ = false;
     measure();

@@ -13,7 +13,8 @@ GuardLimits limits() {
   GuardLimits l;
   for (int i = 0; i < kDof; ++i) {
     l.tau_max[i] = i % 7 < 4 ? 87 : 12;
-    l.fallback_damping[i] = 10;
+    l.hold_damping[i] = 10;
+    l.hold_stiffness[i] = 100;
   }
   return l;
 }
@@ -32,7 +33,7 @@ TEST(CommandGuard, AcceptedCommandIsAppliedAsGiven) {
   CommandGuard g(limits());
   Vector14 tau = Vector14::LinSpaced(-5, 5);
   ASSERT_EQ(g.submit(cmd(tau, 0), 0), Verdict::kAccepted);
-  SimInput in = g.input(0, Vector14::Zero(), Vector14::Zero());
+  SimInput in = g.input(0, Vector14::Zero(), Vector14::Zero(), Vector14::Zero());
   EXPECT_FALSE(g.fallback());
   EXPECT_EQ(in.tau, tau);
   EXPECT_EQ(in.finger_width[1], 0.03);
@@ -60,7 +61,7 @@ TEST(CommandGuard, BadCommandsAreRejectedCountedAndNeverApplied) {
   EXPECT_EQ(g.submit(strong, 1), Verdict::kOutOfRange);
   EXPECT_EQ(g.submit(cmd(good * 2, 5), 1), Verdict::kFromFuture);
   EXPECT_EQ(g.rejected(), 6);
-  SimInput in = g.input(1, Vector14::Zero(), Vector14::Zero());
+  SimInput in = g.input(1, Vector14::Zero(), Vector14::Zero(), Vector14::Zero());
   EXPECT_EQ(in.tau, good);  // still the last good command
   EXPECT_TRUE(in.tau.allFinite());
 }
@@ -68,33 +69,69 @@ TEST(CommandGuard, BadCommandsAreRejectedCountedAndNeverApplied) {
 TEST(CommandGuard, TorqueClampedToLimitsAndRate) {
   CommandGuard g(limits());
   ASSERT_EQ(g.submit(cmd(Vector14::Zero(), 0), 0), Verdict::kAccepted);
-  g.input(0, Vector14::Zero(), Vector14::Zero());
+  g.input(0, Vector14::Zero(), Vector14::Zero(), Vector14::Zero());
   ASSERT_EQ(g.submit(cmd(Vector14::Constant(500.0), 1), 1), Verdict::kAccepted);
-  SimInput in = g.input(1, Vector14::Zero(), Vector14::Zero());
+  SimInput in = g.input(1, Vector14::Zero(), Vector14::Zero(), Vector14::Zero());
   // 1000 Nm/s at 1 ms: one newton-metre per tick.
   for (int i = 0; i < kDof; ++i) EXPECT_DOUBLE_EQ(in.tau[i], 1.0);
   for (int t = 2; t < 200; ++t) {
     ASSERT_EQ(g.submit(cmd(Vector14::Constant(500.0), t), t), Verdict::kAccepted);
-    in = g.input(t, Vector14::Zero(), Vector14::Zero());
+    in = g.input(t, Vector14::Zero(), Vector14::Zero(), Vector14::Zero());
   }
   for (int i = 0; i < kDof; ++i) EXPECT_DOUBLE_EQ(in.tau[i], i % 7 < 4 ? 87 : 12);
   EXPECT_GT(g.clamped(), 0);
+}
+
+// The fallback holds the posture the arm had when the commands stopped (gravity compensation +
+// joint PD about it), latched once per fallback, and fresh commands take over through the rate
+// limit (no torque jump leaving the hold).
+TEST(CommandGuard, FallbackHoldsThePostureWhereTheCommandsStopped) {
+  GuardLimits l = limits();
+  l.tau_rate_max = 5000;  // 5 Nm a tick: the PD steps below pass unclamped
+  CommandGuard g(l);
+  Vector14 bias = Vector14::Constant(1.0), q0 = Vector14::Constant(0.3), zero = Vector14::Zero();
+  Vector14 tau = Vector14::Constant(1.0);
+  ASSERT_EQ(g.submit(cmd(tau, 0), 0), Verdict::kAccepted);
+  SimInput in = g.input(0, bias, q0, zero);
+  EXPECT_FALSE(g.fallback());
+  in = g.input(21, bias, q0, zero);  // stale: hold q0
+  ASSERT_TRUE(g.fallback());
+  EXPECT_EQ(g.held_posture(), q0);
+  EXPECT_TRUE(in.tau.isApprox(bias));
+  // The arm sags 0.01 rad and moves at 0.05 rad/s: the PD pushes back about q0, not about
+  // wherever the arm is now.
+  Vector14 q = q0 - Vector14::Constant(0.01), qd = Vector14::Constant(-0.05);
+  in = g.input(22, bias, q, qd);
+  for (int i = 0; i < kDof; ++i) EXPECT_NEAR(in.tau[i], 1.0 + 100 * 0.01 + 10 * 0.05, 1e-12);
+  in = g.input(23, bias, q - Vector14::Constant(0.01), zero);
+  EXPECT_EQ(g.held_posture(), q0);  // latched once
+  // Fresh commands again: applied, but no faster than the rate limit from the hold's torque.
+  Vector14 far = Vector14::Constant(-5.0);
+  ASSERT_EQ(g.submit(cmd(far, 24), 24), Verdict::kAccepted);
+  SimInput back = g.input(24, bias, q, zero);
+  EXPECT_FALSE(g.fallback());
+  for (int i = 0; i < kDof; ++i) EXPECT_NEAR(back.tau[i], in.tau[i] - 5.0, 1e-12);  // 5000 Nm/s x 1 ms
+  // A later fallback latches the posture of its own start.
+  Vector14 q2 = Vector14::Constant(-0.2);
+  g.input(60, bias, q2, zero);
+  ASSERT_TRUE(g.fallback());
+  EXPECT_EQ(g.held_posture(), q2);
 }
 
 TEST(CommandGuard, StaleCommandFallsBackToGravityAndDamping) {
   CommandGuard g(limits());
   Vector14 bias = Vector14::Constant(3.0), qd = Vector14::Constant(0.1);
   // No command yet: fallback from the first tick.
-  SimInput in = g.input(0, bias, qd);
+  SimInput in = g.input(0, bias, Vector14::Zero(), qd);
   EXPECT_TRUE(g.fallback());
   EXPECT_TRUE(in.tau.isApprox(Vector14::Constant(2.0)));
   Vector14 tau = Vector14::Constant(2.5);
   ASSERT_EQ(g.submit(cmd(tau, 10), 10), Verdict::kAccepted);
-  in = g.input(10, bias, qd);
+  in = g.input(10, bias, Vector14::Zero(), qd);
   EXPECT_FALSE(g.fallback());
-  in = g.input(30, bias, qd);  // 20 ticks old: still valid
+  in = g.input(30, bias, Vector14::Zero(), qd);  // 20 ticks old: still valid
   EXPECT_FALSE(g.fallback());
-  in = g.input(31, bias, qd);  // 21 ticks old: stale
+  in = g.input(31, bias, Vector14::Zero(), qd);  // 21 ticks old: stale
   EXPECT_TRUE(g.fallback());
   EXPECT_TRUE(in.tau.isApprox(Vector14::Constant(2.0)));
 }
@@ -103,20 +140,20 @@ TEST(CommandGuard, OlderCommandDoesNotReplaceNewer) {
   CommandGuard g(limits());
   ASSERT_EQ(g.submit(cmd(Vector14::Constant(1.0), 8), 8), Verdict::kAccepted);
   ASSERT_EQ(g.submit(cmd(Vector14::Constant(-1.0), 7), 8), Verdict::kAccepted);
-  EXPECT_EQ(g.input(8, Vector14::Zero(), Vector14::Zero()).tau, Vector14::Constant(1.0));
+  EXPECT_EQ(g.input(8, Vector14::Zero(), Vector14::Zero(), Vector14::Zero()).tau, Vector14::Constant(1.0));
 }
 
 TEST(CommandGuard, NegativeClampAndDownwardRateLimit) {
   CommandGuard g(limits());
   ASSERT_EQ(g.submit(cmd(Vector14::Constant(10.0), 0), 0), Verdict::kAccepted);
-  g.input(0, Vector14::Zero(), Vector14::Zero());
+  g.input(0, Vector14::Zero(), Vector14::Zero(), Vector14::Zero());
   // A jump down is limited to 1 Nm per tick as much as a jump up.
   ASSERT_EQ(g.submit(cmd(Vector14::Constant(-500.0), 1), 1), Verdict::kAccepted);
-  SimInput in = g.input(1, Vector14::Zero(), Vector14::Zero());
+  SimInput in = g.input(1, Vector14::Zero(), Vector14::Zero(), Vector14::Zero());
   for (int i = 0; i < kDof; ++i) EXPECT_DOUBLE_EQ(in.tau[i], 9.0);
   for (int t = 2; t < 200; ++t) {
     g.submit(cmd(Vector14::Constant(-500.0), t), t);
-    in = g.input(t, Vector14::Zero(), Vector14::Zero());
+    in = g.input(t, Vector14::Zero(), Vector14::Zero(), Vector14::Zero());
   }
   for (int i = 0; i < kDof; ++i) EXPECT_DOUBLE_EQ(in.tau[i], i % 7 < 4 ? -87 : -12);  // negative limit
 }
@@ -124,16 +161,16 @@ TEST(CommandGuard, NegativeClampAndDownwardRateLimit) {
 TEST(CommandGuard, ResetForgetsTheCommandAndTheTorqueHistory) {
   CommandGuard g(limits());
   g.submit(cmd(Vector14::Constant(5.0), 0), 0);
-  g.input(0, Vector14::Zero(), Vector14::Zero());
+  g.input(0, Vector14::Zero(), Vector14::Zero(), Vector14::Zero());
   g.reset();
-  SimInput in = g.input(0, Vector14::Constant(50.0), Vector14::Zero());
+  SimInput in = g.input(0, Vector14::Constant(50.0), Vector14::Zero(), Vector14::Zero());
   EXPECT_TRUE(g.fallback());  // the old command is gone
   // No rate limit from before the reset: the fallback's 50 Nm applies at once.
   for (int i = 0; i < kDof; ++i) EXPECT_DOUBLE_EQ(in.tau[i], std::min(50.0, i % 7 < 4 ? 87.0 : 12.0));
   EXPECT_EQ(in.finger_width[0], kMaxFingerWidth);  // hands back to open
   // The new episode's first command is accepted and applied.
   ASSERT_EQ(g.submit(cmd(Vector14::Constant(1.0), 0), 0), Verdict::kAccepted);
-  g.input(0, Vector14::Zero(), Vector14::Zero());
+  g.input(0, Vector14::Zero(), Vector14::Zero(), Vector14::Zero());
   EXPECT_FALSE(g.fallback());
 }
 
@@ -154,7 +191,7 @@ TEST(CommandGuard, FingerFieldsNanOrOutOfRangeAreRejected) {
     EXPECT_EQ(g.submit(t, 0), c.want) << c.width0 << " " << c.force1;
   }
   EXPECT_EQ(g.rejected(), 5);
-  SimInput in = g.input(0, Vector14::Zero(), Vector14::Zero());
+  SimInput in = g.input(0, Vector14::Zero(), Vector14::Zero(), Vector14::Zero());
   EXPECT_TRUE(std::isfinite(in.finger_width[0]) && in.finger_width[0] >= 0 && in.finger_width[0] <= kMaxFingerWidth);
 }
 

@@ -10,6 +10,7 @@
 #include <davil/stiffness_t.hpp>
 #include <davil/torque_command_t.hpp>
 
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -323,6 +324,53 @@ TEST(ProcessGroup, KilledControllerMakesTheSimFallBackWithin25ms) {
               (long long)c.last_cmd_tick, (long long)fallback_tick, (long long)(fallback_tick - c.last_cmd_tick), max_qd_after);
   EXPECT_LE(fallback_tick - c.last_cmd_tick, 25);
   EXPECT_LT(max_qd_after, 0.5);
+}
+
+// The controller paused for 300 ms (SIGSTOP) mid-carry of a 5 kg object, in real time: the
+// driver's fallback holds the posture the arms had when the commands stopped (and the load they
+// carried), so the object sags less than 1 cm, no joint moves faster than 0.5 rad/s while held,
+// and the episode completes when the controller resumes. (Not yet smooth: the resumed
+// controller catches up with a reference 300 ms ahead, printed below; README.)
+TEST(ProcessGroup, AControllerPausedMidCarryIsHeldAndTheEpisodeCompletes) {
+  const std::string url = "udpm://239.255.76.67:7851?ttl=0";
+  Group g(url, false, "stool", 5.0);
+  Client c(url);
+  ASSERT_TRUE(c.wait([&] { return all_healthy(c); }, 20));
+  c.send(make_task("stool", 5.0, 2, 0, 1));
+  ASSERT_TRUE(c.wait([&] { return c.last_state.tick > 4500; }, 30));
+  double z0 = NAN, z_min = 1e9, max_qd_held = 0, max_qd_resume = 0;
+  int64_t held_ticks = 0;
+  bool paused = true;
+  c.on_state_hook = [&](const arm_state_t& s) {
+    double qd = 0;
+    for (double v : s.qd) qd = std::max(qd, std::abs(v));
+    if (!paused) {
+      max_qd_resume = std::max(max_qd_resume, qd);
+      return;
+    }
+    if (std::isnan(z0)) z0 = s.object_pose[2];
+    z_min = std::min(z_min, s.object_pose[2]);
+    if (s.fallback) {
+      ++held_ticks;
+      max_qd_held = std::max(max_qd_held, qd);
+    }
+  };
+  g.controller->kill_now(SIGSTOP);
+  c.wait([] { return false; }, 0.3);
+  g.controller->kill_now(SIGCONT);
+  c.wait([] { return false; }, 0.05);
+  paused = false;
+  c.wait([] { return false; }, 0.5);
+  c.on_state_hook = nullptr;
+  ASSERT_TRUE(c.wait([&] { return c.done; }, 60)) << "the episode did not complete after the pause";
+  std::printf("paused 300 ms mid-carry: %lld ticks held by the driver, object sag %.2f mm, max |qd| held %.3f rad/s, "
+              "in the 0.5 s after the resume %.3f rad/s; episode %s, tracking %.4f m\n", (long long)held_ticks,
+              1e3 * (z0 - z_min), max_qd_held, max_qd_resume, c.status.success ? "placed" : "not placed",
+              c.status.tracking_error);
+  EXPECT_GT(held_ticks, 100);  // the pause really put the driver in its fallback (~280 ticks; the client may miss some)
+  EXPECT_LT(z0 - z_min, 0.01);
+  EXPECT_LT(max_qd_held, 0.5);
+  EXPECT_FALSE(c.status.dropped);
 }
 
 TEST(ProcessGroup, PolicyServerStiffnessReachesBothArms) {

@@ -90,24 +90,24 @@ TEST(TaskFidelity, RealConditionDelaysCommandsByOneTick) {
   c.state_tick = 0;
   c.tau = tau[0].data();
   ASSERT_EQ(g.submit(c, 0), Verdict::kAccepted);
-  g.input(0, zero, zero);
+  g.input(0, zero, zero, zero);
   EXPECT_TRUE(g.fallback());  // nothing answers a state at least one tick old yet
   c.state_tick = 1;
   c.tau = tau[1].data();
   g.submit(c, 1);
-  SimInput in = g.input(1, zero, zero);
+  SimInput in = g.input(1, zero, zero, zero);
   EXPECT_FALSE(g.fallback());
   EXPECT_EQ(in.tau[0], 0.5);  // the command answering tick 0 acts at tick 1
   c.state_tick = 2;
   c.tau = tau[2].data();
   g.submit(c, 2);
-  EXPECT_EQ(g.input(2, zero, zero).tau[0], 1.0);
+  EXPECT_EQ(g.input(2, zero, zero, zero).tau[0], 1.0);
   l.delay_ticks = 0;
   CommandGuard now(l);
   c.state_tick = 0;
   c.tau = tau[0].data();
   now.submit(c, 0);
-  EXPECT_EQ(now.input(0, zero, zero).tau[0], 0.5);  // ideal: at once
+  EXPECT_EQ(now.input(0, zero, zero, zero).tau[0], 0.5);  // ideal: at once
 }
 
 TEST(TaskFidelity, FrictionOpposesMotionAndOnlyInTheRealScene) {

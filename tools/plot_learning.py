@@ -5,7 +5,8 @@ Reads every policies/<condition>/<variant>_<object>.log.csv (one row per PPO upd
 draws, per condition, one panel per object: the mean tracking error of the training
 episodes (thin, sampled K) and of the validation goals with the greedy policy (markers),
 against policy decisions, one colour per variant (Ours, Ours w/o EMA, RL+IC), with the OIC
-baseline on the same validation goals dashed. Writes docs/learning/learning_<condition>.png.
+baseline on the same validation goals dashed. Writes docs/learning/learning_<condition>.png
+and docs/learning/policies.md (every policy's manifest in one table).
 """
 import argparse
 import csv
@@ -81,6 +82,27 @@ def main():
         out = os.path.join(a.out, "learning_%s.png" % cond)
         fig.savefig(out, dpi=110)
         print("wrote", out)
+    manifest_table(a.policies, a.out)
+
+
+def manifest_table(policies, out):
+    rows = []
+    for man in sorted(glob.glob(os.path.join(policies, "*", "*.manifest"))):
+        kv = {}
+        for line in open(man):
+            if ":" in line and not line.startswith("#"):
+                k, _, v = line.partition(":")
+                kv[k.strip()] = v.strip()
+        rows.append((man[len(policies) + 1:-len(".manifest")], kv))
+    lines = ["# Trained policies", "", "From each policy's manifest (`policies/<condition>/<name>.manifest`); "
+             "validation = 8 fixed goals never drawn in training (greedy policy), OIC on the same goals.", "",
+             "| policy | steps | updates | wall (s) | validation (m) | OIC validation (m) | command |", "|---|---|---|---|---|---|---|"]
+    for name, kv in rows:
+        lines.append("| %s | %s | %s | %s | %s | %s | `%s` |" % (name, kv.get("steps"), kv.get("updates"), kv.get("wall_s"),
+                     kv.get("validation_tracking_m"), kv.get("oic_validation_tracking_m"), kv.get("command")))
+    path = os.path.join(out, "policies.md")
+    open(path, "w").write("\n".join(lines) + "\n")
+    print("wrote", path)
 
 
 if __name__ == "__main__":
