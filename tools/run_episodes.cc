@@ -62,6 +62,7 @@ int main(int argc, char** argv) {
   flags.add("k", "", "fixed stiffness kx,ky,kz,kphi,ktheta,kpsi (default: the controller default)");
   flags.add("k-source", "fixed", "fixed (--k) or uniform (OIC: each axis drawn per episode, uniformly over the policy's bins: 100..25600 N/m, 20..2560 Nm/rad)");
   flags.add("policy", "", "a trained policy file: K from the learned policy (greedy: each axis' most likely bin), instead of --k-source");
+  flags.add("k-trace", "", "with --policy: append every decision (object, mass, seed, tick, stage, K) to this CSV");
   flags.add("episodes", "1", "episodes per object and mass (goal i from seed + i)");
   flags.add("seed", "1", "first seed");
   flags.add("grasp", "0", "grasp pair");
@@ -133,7 +134,15 @@ int main(int argc, char** argv) {
     }
     if (skipped) std::printf("resume: %zu episodes already in %s\n", skipped, csv.c_str());
 
-    std::vector<std::string> lines(list.size()), rows(list.size());
+    std::vector<std::string> lines(list.size()), rows(list.size()), traces(list.size());
+    std::FILE* trace_out = nullptr;
+    if (!flags.str("k-trace").empty()) {
+      if (!policy) throw std::invalid_argument("--k-trace needs --policy");
+      const bool new_trace = !std::ifstream(flags.str("k-trace")).good();
+      trace_out = std::fopen(flags.str("k-trace").c_str(), "a");
+      if (!trace_out) throw std::runtime_error("cannot open --k-trace '" + flags.str("k-trace") + "'");
+      if (new_trace) std::fprintf(trace_out, "object,mass,seed,tick,stage,k_x,k_y,k_z,k_phi,k_theta,k_psi\n");
+    }
     std::vector<EpisodeMetrics> results(list.size());
     std::vector<char> ready(list.size(), 0);
     std::atomic<size_t> next{0};
@@ -158,7 +167,21 @@ int main(int argc, char** argv) {
           c.condition = condition;
           c.controller.law = law;
           c.controller.solver = flags.str("solver");
+          std::vector<int> stages;  // the plan stage at each tick, for the K trace
+          if (learned && !flags.str("k-trace").empty())
+            c.on_command = [&](int64_t, const PlanSample& ref, ControlOutput&) { stages.push_back(ref.stage); };
           EpisodeResult r = runner.run(c, K);
+          std::string trace;
+          if (learned && !flags.str("k-trace").empty())
+            for (size_t d = 0; d < learned->k_trace().size(); ++d) {
+              const int64_t t = learned->decision_ticks()[d];
+              const Vector6d& kd = learned->k_trace()[d];
+              char b[300];
+              std::snprintf(b, sizeof b, "%s,%g,%lld,%lld,%d,%g,%g,%g,%g,%g,%g\n", c.task.object.c_str(), c.task.mass,
+                            (long long)c.task.seed, (long long)t, t < int64_t(stages.size()) ? stages[size_t(t)] : 4, kd[0],
+                            kd[1], kd[2], kd[3], kd[4], kd[5]);
+              trace += b;
+            }
           const EpisodeMetrics& m = r.metrics;
           char line[500];
           std::snprintf(line, sizeof line,
@@ -194,12 +217,14 @@ int main(int argc, char** argv) {
           for (int i = 0; i < 6; ++i) row.k[i] = r.mean_k[i];
           std::lock_guard<std::mutex> lock(mu);
           lines[j] = line;
+          traces[j] = trace;
           rows[j] = to_csv(row);
           results[j] = m;
           ready[j] = 1;
           while (printed < list.size() && ready[printed]) {
             std::fputs(lines[printed].c_str(), stdout);
             if (out) std::fprintf(out, "%s\n", rows[printed].c_str());
+            if (trace_out) std::fputs(traces[printed].c_str(), trace_out);
             ++printed;
           }
           std::fflush(stdout);
@@ -215,6 +240,7 @@ int main(int argc, char** argv) {
     for (int t = 0; t < jobs; ++t) threads.emplace_back(worker);
     for (auto& t : threads) t.join();
     if (out) std::fclose(out);
+    if (trace_out) std::fclose(trace_out);
     if (!error.empty()) throw std::runtime_error(error);
     double sum = 0, carry = 0;
     int placed = 0, dropped = 0;
