@@ -34,7 +34,7 @@ def main():
         for obj in ["chair", "crate", "laptop", "monitor", "stockpot", "stool"]:
             m = by.get((cond, obj), {})
             if "ours" not in m:
-                lines.append("| %s | - | not trained yet | | | | | | | | | |" % obj)
+                lines.append("| %s | - | not evaluated yet | | | | | | | | | |" % obj)
                 continue
             keys = sorted(set.intersection(*[set(m.get(k, {})) for k in METHODS if k in m]))
             if not keys:
