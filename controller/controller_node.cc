@@ -112,7 +112,22 @@ class ControllerNode {
   void on_state(const lcm::ReceiveBuffer*, const std::string&, const arm_state_t* s) {
     last_state_us_ = monotonic_us();
     if (!usable(*s)) return;
-    if (s->episode == answered_episode_ && s->tick <= answered_tick_) return;  // republished, already answered
+    if (s->episode == answered_episode_) {
+      if (s->tick == answered_tick_) return;  // republished (lockstep), already answered
+      // Within an episode ticks advance one at a time; a gap is lost messages only if the
+      // wall clock allows it (1 kHz, generous margin). A tick that goes back or jumps ahead
+      // (another publisher, a replayed log) is rejected and counted, never answered.
+      const int64_t gap = s->tick - answered_tick_;
+      const int64_t elapsed_ms = (monotonic_us() - answered_us_) / 1000;
+      if (gap < 0 || (gap > 1 && gap > 2 * elapsed_ms + 5)) {
+        ++implausible_states_;
+        char b[200];
+        std::snprintf(b, sizeof b, "rejected %lld implausible ARM_STATE (last: tick %lld after %lld, episode %lld)",
+                      (long long)implausible_states_, (long long)s->tick, (long long)answered_tick_, (long long)s->episode);
+        health_.error(b);
+        return;
+      }
+    }
     try_answer(*s);
   }
 
@@ -148,6 +163,7 @@ class ControllerNode {
     bool new_episode = s.episode != answered_episode_ || !started_;
     answered_episode_ = s.episode;
     answered_tick_ = s.tick;
+    answered_us_ = monotonic_us();
     ControlOutput out;
     if (opt_.mode == "hold") {
       out.tau = model_.bias(v.q, v.qd, v.finger_width);
@@ -240,6 +256,7 @@ class ControllerNode {
   torque_command_t cmd_{};
   controller_status_t status_{};
   int64_t k_episode_ = -1, k_tick_ = -1;
+  int64_t answered_us_ = 0, implausible_states_ = 0;
   int64_t seq_ = 0, answered_tick_ = -1, answered_episode_ = -1, last_state_us_ = 0, rejected_stiffness_ = 0;
   bool started_ = false, have_first_ = false, finished_ = false;
   int64_t hold_applied_ = 0, hold_rejected_ = 0, hold_ticks_ = 0, hold_fallback_ticks_ = 0;

@@ -227,6 +227,41 @@ TEST(ProcessGroup, PolicyServerRefusesAMissingOrForeignPolicyFileAtStart) {
   EXPECT_NE(bad.wait_exit(5000), 0);
 }
 
+// A second publisher floods ARM_STATE with well-formed states of the same episode, ticks far
+// ahead of (and behind) the real ones, during a lockstep episode: the controller rejects and
+// counts them, never answers them, and the episode is the in-process one to the last bit.
+TEST(ProcessGroup, FarAheadAndBackwardStatesAreRejectedAndTheEpisodeIsUnchanged) {
+  EpisodeRunner runner;
+  EpisodeConfig cfg;
+  cfg.task = make_task("laptop", 2.5, 8, 0, 1);
+  FixedStiffness K(default_stiffness());
+  EpisodeResult local = runner.run(cfg, K);
+  const std::string url = "udpm://239.255.76.67:7852?ttl=0";
+  Group g(url, true, "laptop", 2.5);
+  Client c(url);
+  lcm::LCM intruder(url);
+  ASSERT_TRUE(c.wait([&] { return all_healthy(c); }, 20));
+  c.send(cfg.task);
+  int64_t sent = 0;
+  c.on_state_hook = [&](const arm_state_t& s) {
+    if (s.tick < 200 || s.tick % 7 != 0) return;
+    arm_state_t fake = s;
+    for (int64_t d : {3000, 40, -150}) {  // far ahead, a little ahead, behind
+      fake.tick = s.tick + d;
+      if (fake.tick < 0) continue;
+      intruder.publish(channel::kArmState, &fake);
+      ++sent;
+    }
+  };
+  ASSERT_TRUE(c.wait([&] { return c.done; }, 120)) << "episode did not finish";
+  c.on_state_hook = nullptr;
+  EXPECT_GT(sent, 1000);
+  EXPECT_EQ(int64_t(local.metrics.torque_digest()), c.status.torque_digest);
+  EXPECT_EQ(local.metrics.tracking_error(), c.status.tracking_error);
+  ASSERT_TRUE(c.wait([&] { return c.latest["controller"].message.find("implausible ARM_STATE") != std::string::npos; }, 2));
+  std::printf("%lld foreign states sent; controller: %s\n", (long long)sent, c.latest["controller"].message.c_str());
+}
+
 TEST(ProcessGroup, LockstepInTheRealConditionReproducesTheInProcessEpisode) {
   // sim_server --condition real adds the same friction, seeded noise and one tick of delay on
   // the driver side as the in-process runner: the episodes match to the last bit.
