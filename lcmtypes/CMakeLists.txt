@@ -34,6 +34,6 @@ target_include_directories(davil_lcmtypes SYSTEM INTERFACE ${GEN_DIR})
 target_link_libraries(davil_lcmtypes INTERFACE ${LCM_LIBRARY})
 
 # Node runtime shared by every process: LCM subscription helpers and the real-time loop clock.
-add_library(davil_node STATIC node/rt_clock.cc node/stats.cc node/flags.cc node/process.cc)
+add_library(davil_node STATIC node/rt_clock.cc node/stats.cc node/flags.cc node/process.cc node/realtime.cc)
 target_include_directories(davil_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(davil_node PUBLIC davil_lcmtypes)

@@ -148,3 +148,11 @@ gtest_discover_tests(test_rl PROPERTIES TIMEOUT 300)
 add_executable(test_learning test_learning.cc)
 target_link_libraries(test_learning PRIVATE davil_env GTest::gtest_main)
 gtest_discover_tests(test_learning PROPERTIES TIMEOUT 300)
+
+# --rt: sim_server and controller under SCHED_FIFO with memory locked where permitted (else the
+# launcher's warning); the episode completes either way.
+add_test(NAME demo_rt_over_lcm
+  COMMAND ${CMAKE_SOURCE_DIR}/tools/demo.sh --rt --lcm-url "udpm://239.255.76.67:7825?ttl=0")
+set_tests_properties(demo_rt_over_lcm PROPERTIES
+  ENVIRONMENT "DAVIL_SKIP_SETUP=1;DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
+  PASS_REGULAR_EXPRESSION "(real time: SCHED_FIFO|warning: --rt)[^\n]*\n(.*\n)*tracking error: 0\\.0[0-4][0-9]+[^\n]*\n[^\n]*: placed" TIMEOUT 120 RUN_SERIAL TRUE)

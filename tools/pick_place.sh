@@ -4,14 +4,16 @@
 # process down - also on Ctrl-C, and at once if any process dies.
 # usage: tools/pick_place.sh [--lockstep] [--object chair] [--mass 1] [--seed 1] [--grasp 0]
 #                            [--mode qp|ic] [--solver dual|slsqp] [--k kx,ky,kz,kr,kp,kyaw]
-#                            [--policy FILE|fixed|uniform] [--lcm-url URL] [--log FILE] [--timeout S]
+#                            [--policy FILE|fixed|uniform] [--lcm-url URL] [--log FILE] [--timeout S] [--rt]
 # --policy FILE: the trained stiffness policy served by policy_server (with --lockstep the
 # controller waits for each decision, so the run equals run_episodes --policy FILE).
+# --rt: sim_server and controller under SCHED_FIFO with memory locked, pinned to CPUs 0 and 1,
+# when this machine allows it (else a warning, and the group runs at normal priority).
 set -uo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${DAVIL_BUILD_DIR:-$here/build}"
 url="udpm://239.255.76.67:7667?ttl=0"
-object=chair mass=1 seed=1 grasp=0 mode=qp solver=dual k="" log="" lockstep="" timeout=120 policy=
+object=chair mass=1 seed=1 grasp=0 mode=qp solver=dual k="" log="" lockstep="" timeout=120 policy= rt=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --lockstep) lockstep=--lockstep; shift ;;
@@ -26,7 +28,8 @@ while [ $# -gt 0 ]; do
     --lcm-url) url="$2"; shift 2 ;;
     --log) log="$2"; shift 2 ;;
     --timeout) timeout="$2"; shift 2 ;;
-    -h|--help) sed -n '2,7p' "$0" | cut -c3-; exit 0 ;;
+    --rt) rt=1; shift ;;
+    -h|--help) sed -n '2,12p' "$0" | cut -c3-; exit 0 ;;
     *) echo "pick_place.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -58,9 +61,19 @@ start() {  # name command...
   pids+=($!)
 }
 kflag=()
+sim_rt=() ctl_rt=()
+if [ "$rt" = 1 ]; then
+  if chrt -f 1 true 2>/dev/null; then
+    cpus=$(nproc)
+    sim_rt=(--rt) ctl_rt=(--rt)
+    [ "$cpus" -ge 2 ] && sim_rt+=(--cpu 0) && ctl_rt+=(--cpu 1)
+  else
+    echo "pick_place.sh: warning: --rt: real-time scheduling is not permitted here (chrt -f fails: run as root or grant CAP_SYS_NICE); running at normal priority" >&2
+  fi
+fi
 [ -n "$k" ] && kflag=(--k "$k")
 [ -n "$log" ] && start lcm-logger lcm-logger --lcm-url="$url" --quiet --force "$log"
-start sim_server "$bin/sim_server/sim_server" --lcm-url "$url" --object "$object" --mass "$mass" $lockstep --timeout-ms 30000
+start sim_server "$bin/sim_server/sim_server" --lcm-url "$url" --object "$object" --mass "$mass" $lockstep --timeout-ms 30000 "${sim_rt[@]}"
 start trajectory "$bin/trajectory/trajectory" --lcm-url "$url"
 await=()
 if [ -n "$policy" ] && [ "$policy" != fixed ] && [ "$policy" != uniform ]; then
@@ -70,7 +83,7 @@ if [ -n "$policy" ] && [ "$policy" != fixed ] && [ "$policy" != uniform ]; then
   [ -n "$rate" ] || { echo "pick_place.sh: '$policy' is not a policy file (no rate_hz line)" >&2; exit 2; }
   [ -n "$lockstep" ] && await=(--await-stiffness "$(awk -v r="$rate" 'BEGIN { printf "%d", 1000 / r + 0.5 }')")
 fi
-start controller "$bin/controller/controller" --lcm-url "$url" --mode "$mode" --solver "$solver" "${kflag[@]}" "${await[@]}"
+start controller "$bin/controller/controller" --lcm-url "$url" --mode "$mode" --solver "$solver" "${kflag[@]}" "${await[@]}" "${ctl_rt[@]}"
 healthy=sim_server,trajectory,controller
 if [ -n "$policy" ]; then
   if [ "$policy" = fixed ] || [ "$policy" = uniform ]; then

@@ -1,0 +1,17 @@
+// Real-time scheduling for a 1 kHz process (--rt): SCHED_FIFO at `priority`, all memory locked
+// (no page faults in the loop), optionally pinned to one CPU. Each step that is not permitted
+// (no CAP_SYS_NICE / RLIMIT_RTPRIO, RLIMIT_MEMLOCK too small, no such CPU) is skipped with a
+// warning naming it and what to do; the process runs on, best effort. Returns what was applied.
+#pragma once
+#include <string>
+
+namespace davil {
+
+struct RealtimeOptions {
+  int priority = 50;  // SCHED_FIFO 1..99 (below the kernel's own threaded IRQs at 50 is usual)
+  int cpu = -1;       // pin to this CPU; -1: no pinning
+};
+
+std::string enable_realtime(const char* process, const RealtimeOptions& o);
+
+}  // namespace davil
