@@ -156,3 +156,8 @@ add_test(NAME demo_rt_over_lcm
 set_tests_properties(demo_rt_over_lcm PROPERTIES
   ENVIRONMENT "DAVIL_SKIP_SETUP=1;DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
   PASS_REGULAR_EXPRESSION "(real time: SCHED_FIFO|warning: --rt)[^\n]*\n(.*\n)*tracking error: 0\\.0[0-4][0-9]+[^\n]*\n[^\n]*: placed" TIMEOUT 120 RUN_SERIAL TRUE)
+
+# A second group on a live URL is refused by the launcher and by replay.sh, naming the live one.
+add_test(NAME launchers_refuse_a_live_bus COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/live_bus_refused.sh)
+set_tests_properties(launchers_refuse_a_live_bus PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
+  PASS_REGULAR_EXPRESSION "another process group is alive on [^\n]*: sim_server[^\n]*\n[^\n]*choose another URL[^\n]*\npick_place exit 2\nreplay.sh: a process group is alive[^\n]*sim_server[^\n]*\nreplay exit 2" TIMEOUT 30 RUN_SERIAL TRUE)

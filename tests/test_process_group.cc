@@ -236,7 +236,7 @@ TEST(ProcessGroup, FarAheadAndBackwardStatesAreRejectedAndTheEpisodeIsUnchanged)
   cfg.task = make_task("laptop", 2.5, 8, 0, 1);
   FixedStiffness K(default_stiffness());
   EpisodeResult local = runner.run(cfg, K);
-  const std::string url = "udpm://239.255.76.67:7852?ttl=0";
+  const std::string url = "udpm://239.255.76.67:7853?ttl=0";
   Group g(url, true, "laptop", 2.5);
   Client c(url);
   lcm::LCM intruder(url);
@@ -367,7 +367,7 @@ TEST(ProcessGroup, KilledControllerMakesTheSimFallBackWithin25ms) {
 // and the episode completes when the controller resumes. (Not yet smooth: the resumed
 // controller catches up with a reference 300 ms ahead, printed below; README.)
 TEST(ProcessGroup, AControllerPausedMidCarryIsHeldAndTheEpisodeCompletes) {
-  const std::string url = "udpm://239.255.76.67:7851?ttl=0";
+  const std::string url = "udpm://239.255.76.67:7854?ttl=0";
   Group g(url, false, "stool", 5.0);
   Client c(url);
   ASSERT_TRUE(c.wait([&] { return all_healthy(c); }, 20));

@@ -16,3 +16,6 @@ target_link_libraries(measure_workspace PRIVATE davil_env davil_node)
 
 add_executable(train train.cc)
 target_link_libraries(train PRIVATE davil_env davil_node)
+
+add_executable(bus_probe bus_probe.cc)
+target_link_libraries(bus_probe PRIVATE davil_node)

@@ -36,6 +36,17 @@ done
 . "$here/tools/lcm_url.sh"
 require_local_url "$url" pick_place.sh
 
+# A live group on this URL (HEALTH heard) would hear ours and we theirs: refuse, naming it.
+if [ -z "${DAVIL_ALLOW_SHARED_BUS:-}" ]; then
+  if alive=$("$bin/tools/bus_probe" --lcm-url "$url" --ms 600); then :; else
+    if [ -n "$alive" ]; then
+      echo "pick_place.sh: another process group is alive on $url: $(echo $alive | tr '\n' ' ')" >&2
+      echo "pick_place.sh: choose another URL, e.g. --lcm-url 'udpm://239.255.76.67:$((7668 + RANDOM % 200))?ttl=0' (or stop that group)" >&2
+      exit 2
+    fi
+  fi
+fi
+
 pids=() names=() client=""
 cleanup() {
   trap - EXIT INT TERM
