@@ -1,7 +1,5 @@
 // controller: joint torque commands for both arms from ARM_STATE, over LCM.
 #include "controller/controller_node.h"
-#include <stdexcept>
-
 #include "node/flags.h"
 #include "node/process.h"
 #include "node/realtime.h"
@@ -16,19 +14,11 @@ int main(int argc, char** argv) {
   flags.add("duration", "0", "hold mode: stop after this many simulated seconds (0: until SIGINT/SIGTERM)");
   flags.add("await-stiffness", "0", "lockstep with a policy: at every N-th tick wait for the STIFFNESS decided from that state (N = the policy's period in ticks; 0: never)");
   flags.add("state-timeout-ms", "0", "exit with an error when no ARM_STATE arrives for this long (0: wait)");
-  flags.add_bool("rt", "real-time scheduling: SCHED_FIFO, memory locked (a warning names what is not permitted)");
-  flags.add("rt-priority", "50", "--rt: SCHED_FIFO priority 1..99");
-  flags.add("cpu", "-1", "--rt: pin to this CPU (-1: no pinning)");
+  davil::add_realtime_flags(flags);
   int code = 0;
   if (!flags.parse(argc, argv, &code)) return code;
   return davil::run_process("controller", [&](const std::atomic<bool>& stop) {
-    if (flags.on("rt")) {
-      davil::RealtimeOptions rt;
-      rt.priority = int(flags.integer("rt-priority"));
-      rt.cpu = int(flags.integer("cpu"));
-      if (rt.priority < 1 || rt.priority > 99) throw std::invalid_argument("--rt-priority must be in 1..99");
-      davil::enable_realtime("controller", rt);
-    }
+    davil::realtime_from_flags(flags, "controller");
     o.lcm_url = flags.str("lcm-url");
     o.mode = flags.str("mode");
     o.solver = flags.str("solver");

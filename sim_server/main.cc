@@ -1,7 +1,5 @@
 // sim_server: MuJoCo physics for the two arms and the object, over LCM.
 
-#include <stdexcept>
-
 #include "node/flags.h"
 #include "node/process.h"
 #include "node/realtime.h"
@@ -21,19 +19,11 @@ int main(int argc, char** argv) {
   flags.add("timeout-ms", "10000", "lockstep: exit with an error after this long without a valid command");
   flags.add("stale-ms", "20", "real-time: fall back to gravity compensation + damping after this command age");
   flags.add("duration", "0", "stop after this many simulated seconds (0: run until SIGINT/SIGTERM)");
-  flags.add_bool("rt", "real-time scheduling: SCHED_FIFO, memory locked (a warning names what is not permitted)");
-  flags.add("rt-priority", "50", "--rt: SCHED_FIFO priority 1..99");
-  flags.add("cpu", "-1", "--rt: pin to this CPU (-1: no pinning)");
+  davil::add_realtime_flags(flags);
   int code = 0;
   if (!flags.parse(argc, argv, &code)) return code;
   return davil::run_process("sim_server", [&](const std::atomic<bool>& stop) {
-    if (flags.on("rt")) {
-      davil::RealtimeOptions rt;
-      rt.priority = int(flags.integer("rt-priority"));
-      rt.cpu = int(flags.integer("cpu"));
-      if (rt.priority < 1 || rt.priority > 99) throw std::invalid_argument("--rt-priority must be in 1..99");
-      davil::enable_realtime("sim_server", rt);
-    }
+    davil::realtime_from_flags(flags, "sim_server");
     o.lcm_url = flags.str("lcm-url");
     o.scene.object = flags.str("object");
     o.scene.mass = flags.num("mass");

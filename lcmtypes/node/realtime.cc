@@ -6,6 +6,9 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <stdexcept>
+
+#include "node/flags.h"
 
 namespace davil {
 
@@ -37,6 +40,21 @@ std::string enable_realtime(const char* process, const RealtimeOptions& o) {
   }
   if (!applied.empty()) std::fprintf(stderr, "%s: real time: %s\n", process, applied.c_str());
   return applied;
+}
+
+void add_realtime_flags(Flags& flags) {
+  flags.add_bool("rt", "real-time scheduling: SCHED_FIFO, memory locked (a warning names what is not permitted)");
+  flags.add("rt-priority", "50", "--rt: SCHED_FIFO priority 1..99");
+  flags.add("cpu", "-1", "--rt: pin to this CPU (-1: no pinning)");
+}
+
+void realtime_from_flags(const Flags& flags, const char* process) {
+  if (!flags.on("rt")) return;
+  RealtimeOptions rt;
+  rt.priority = int(flags.integer("rt-priority"));
+  rt.cpu = int(flags.integer("cpu"));
+  if (rt.priority < 1 || rt.priority > 99) throw std::invalid_argument("--rt-priority must be in 1..99");
+  enable_realtime(process, rt);
 }
 
 }  // namespace davil

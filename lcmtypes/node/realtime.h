@@ -14,4 +14,10 @@ struct RealtimeOptions {
 
 std::string enable_realtime(const char* process, const RealtimeOptions& o);
 
+class Flags;
+// The --rt, --rt-priority and --cpu flags of the 1 kHz processes, and acting on them (throws
+// std::invalid_argument for a priority outside 1..99).
+void add_realtime_flags(Flags& flags);
+void realtime_from_flags(const Flags& flags, const char* process);
+
 }  // namespace davil
