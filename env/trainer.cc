@@ -98,6 +98,9 @@ Trainer::Trainer(const TrainOptions& options, const TrainPaths& paths, const std
   ArmCondition::by_name(opt_.condition);  // throws naming the valid conditions
   if (opt_.object != "all") GraspTable::load(GraspTable::default_path()).pairs(opt_.object);  // throws naming the valid objects
   if (opt_.jobs < 1) throw std::invalid_argument("--jobs must be at least 1");
+  if (opt_.steps < 1) throw std::invalid_argument("--steps must be at least 1");
+  for (double m : opt_.masses)
+    if (!(m > 0 && m <= 10)) throw std::invalid_argument("training masses must be in (0, 10] kg");
   cfg_ = TrainConfig::load(opt_.config_path.empty() ? default_train_config_path() : opt_.config_path);
   if (opt_.no_ema) cfg_.reward.w_ema = 0;
   if (resume.empty()) {
