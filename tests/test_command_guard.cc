@@ -118,7 +118,7 @@ TEST(CommandGuard, FallbackHoldsThePostureWhereTheCommandsStopped) {
   EXPECT_EQ(g.held_posture(), q2);
 }
 
-TEST(CommandGuard, StaleCommandFallsBackToGravityAndDamping) {
+TEST(CommandGuard, StaleCommandFallsBackToTheHold) {
   CommandGuard g(limits());
   Vector14 bias = Vector14::Constant(3.0), qd = Vector14::Constant(0.1);
   // No command yet: fallback from the first tick.
@@ -133,7 +133,9 @@ TEST(CommandGuard, StaleCommandFallsBackToGravityAndDamping) {
   EXPECT_FALSE(g.fallback());
   in = g.input(31, bias, Vector14::Zero(), qd);  // 21 ticks old: stale
   EXPECT_TRUE(g.fallback());
-  EXPECT_TRUE(in.tau.isApprox(Vector14::Constant(2.0)));
+  // Held at the same posture: C qd + g, plus the load the last command carried (2.5 - 3), minus
+  // the damping.
+  EXPECT_TRUE(in.tau.isApprox(Vector14::Constant(3.0 - 0.5 - 1.0)));
 }
 
 TEST(CommandGuard, OlderCommandDoesNotReplaceNewer) {
