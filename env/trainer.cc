@@ -154,7 +154,7 @@ rl::PolicyFile new_policy_file(const TrainConfig& cfg, uint64_t seed) {
 
 Task Trainer::draw_task(int64_t update, int episode, Slot& slot) const {
   std::mt19937_64 rng(mix(opt_.seed, uint64_t(update), uint64_t(episode)));
-  std::vector<std::string> objs = opt_.object == "all" ? all_objects() : std::vector<std::string>{opt_.object};
+  const std::vector<std::string> objs = objects();
   std::string object = objs[rng() % objs.size()];
   double mass = opt_.masses[rng() % opt_.masses.size()];
   int pair = int(rng() % slot.runner.grasps().pairs(object).size());
@@ -171,42 +171,50 @@ struct EpisodeOut {
 };
 }  // namespace
 
-double Trainer::validate(bool oic) {
-  const int n = opt_.eval_episodes;
-  std::vector<double> err(n, 0);
-  Policy policy(file_);
+// Runs episode(slot, i) for i in [0, n) on every slot's thread; the first error is rethrown.
+void Trainer::parallel_episodes(int n, const std::function<void(Slot&, int)>& episode) {
   std::atomic<int> next{0};
   std::vector<std::thread> th;
   std::string error;
   std::mutex mu;
-  for (auto& slot : slots_) {
+  for (auto& slot : slots_)
     th.emplace_back([&, s = slot.get()] {
       try {
-        Policy local = policy;
-        PolicyStiffness learned(local, true, cfg_.reward);
-        UniformStiffness uniform = oic_stiffness();
-        for (int i = next++; i < n; i = next++) {
-          std::vector<std::string> objs = opt_.object == "all" ? all_objects() : std::vector<std::string>{opt_.object};
-          const std::string& object = objs[size_t(i) % objs.size()];
-          double mass = opt_.masses[size_t(i / int(objs.size())) % opt_.masses.size()];
-          EpisodeConfig c;
-          c.task = make_task(s->workspace, s->boxes.at(object), object, mass, kValidationSeedBase + i, 0, i);
-          c.condition = ArmCondition::by_name(opt_.condition);
-          c.controller.law = opt_.law;
-          StiffnessSource& src = oic ? static_cast<StiffnessSource&>(uniform) : learned;
-          err[size_t(i)] = s->runner.run(c, src).metrics.tracking_error();
-        }
+        for (int i = next++; i < n; i = next++) episode(*s, i);
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> l(mu);
         error = e.what();
+        next = n;
       }
     });
-  }
   for (auto& t : th) t.join();
   if (!error.empty()) throw std::runtime_error(error);
-  double s = 0;
-  for (double e : err) s += e / n;
-  return s;
+}
+
+std::vector<std::string> Trainer::objects() const {
+  return opt_.object == "all" ? all_objects() : std::vector<std::string>{opt_.object};
+}
+
+double Trainer::validate(bool oic) {
+  const int n = opt_.eval_episodes;
+  std::vector<double> err(size_t(n), 0);
+  const Policy policy(file_);
+  const std::vector<std::string> objs = objects();
+  parallel_episodes(n, [&](Slot& s, int i) {
+    const std::string& object = objs[size_t(i) % objs.size()];
+    double mass = opt_.masses[size_t(i / int(objs.size())) % opt_.masses.size()];
+    EpisodeConfig c;
+    c.task = make_task(s.workspace, s.boxes.at(object), object, mass, kValidationSeedBase + i, 0, i);
+    c.condition = ArmCondition::by_name(opt_.condition);
+    c.controller.law = opt_.law;
+    PolicyStiffness learned(policy, true, cfg_.reward);  // its own copy: one per thread
+    UniformStiffness uniform = oic_stiffness();
+    StiffnessSource& src = oic ? static_cast<StiffnessSource&>(uniform) : learned;
+    err[size_t(i)] = s.runner.run(c, src).metrics.tracking_error();
+  });
+  double sum = 0;
+  for (double e : err) sum += e / n;
+  return sum;
 }
 
 UpdateRow Trainer::run(const std::function<void(const UpdateRow&)>& progress) {
@@ -217,43 +225,26 @@ UpdateRow Trainer::run(const std::function<void(const UpdateRow&)>& progress) {
   while (env_steps_ < opt_.steps) {
     const int E = cfg_.episodes_per_update;
     std::vector<EpisodeOut> outs(static_cast<size_t>(E));
-    Policy policy(file_);
-    std::atomic<int> next{0};
-    std::vector<std::thread> th;
-    std::string error;
-    std::mutex mu;
+    const Policy policy(file_);
     const int64_t u = update_;
-    for (auto& slot : slots_) {
-      th.emplace_back([&, s = slot.get()] {
-        try {
-          Policy local = policy;
-          PolicyStiffness src(local, false, cfg_.reward);
-          for (int j = next++; j < E; j = next++) {
-            EpisodeOut& o = outs[size_t(j)];
-            EpisodeConfig c;
-            c.task = draw_task(u, j, *s);
-            c.condition = ArmCondition::by_name(opt_.condition);
-            c.controller.law = opt_.law;
-            c.stop_when_dropped = true;
-            src.record_into(&o.rollout, &o.raw);
-            EpisodeResult r = s->runner.run(c, src);
-            src.finish(r.metrics);
-            src.record_into(nullptr, nullptr);
-            o.metrics = r.metrics;
-            o.ret = src.reward().total();
-            for (const Vector6d& k : src.k_trace()) {
-              o.mean_kt += k.head<3>().mean() / double(src.k_trace().size());
-              o.mean_kr += k.tail<3>().mean() / double(src.k_trace().size());
-            }
-          }
-        } catch (const std::exception& e) {
-          std::lock_guard<std::mutex> l(mu);
-          error = e.what();
-        }
-      });
-    }
-    for (auto& t : th) t.join();
-    if (!error.empty()) throw std::runtime_error("training episode failed: " + error);
+    parallel_episodes(E, [&](Slot& s, int j) {
+      EpisodeOut& o = outs[size_t(j)];
+      EpisodeConfig c;
+      c.task = draw_task(u, j, s);
+      c.condition = ArmCondition::by_name(opt_.condition);
+      c.controller.law = opt_.law;
+      c.stop_when_dropped = true;
+      PolicyStiffness src(policy, false, cfg_.reward);  // its own copy: one per thread
+      src.record_into(&o.rollout, &o.raw);
+      EpisodeResult r = s.runner.run(c, src);
+      src.finish(r.metrics);
+      o.metrics = r.metrics;
+      o.ret = src.reward().total();
+      for (const Vector6d& k : src.k_trace()) {
+        o.mean_kt += k.head<3>().mean() / double(src.k_trace().size());
+        o.mean_kr += k.tail<3>().mean() / double(src.k_trace().size());
+      }
+    });
 
     rl::Rollout batch;
     std::vector<Eigen::VectorXd> raw;

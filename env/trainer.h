@@ -66,6 +66,8 @@ class Trainer {
   void write_policy();
   void write_manifest(const UpdateRow& last);
   double validate(bool oic);
+  void parallel_episodes(int n, const std::function<void(Slot&, int)>& episode);
+  std::vector<std::string> objects() const;  // the run's objects
   Task draw_task(int64_t update, int episode, Slot& slot) const;
 
   TrainOptions opt_;
