@@ -15,3 +15,6 @@ if(Torch_FOUND)
   add_executable(torch_mlp_bench torch_mlp_bench.cc)
   target_link_libraries(torch_mlp_bench PRIVATE davil_rl ${TORCH_LIBRARIES})
 endif()
+
+add_executable(episode_time_bench episode_time_bench.cc)
+target_link_libraries(episode_time_bench PRIVATE davil_env)
