@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "env/workspace.h"
+
 namespace davil {
 
 const std::string& episode_csv_header() {
@@ -20,6 +22,36 @@ std::string EpisodeRow::key() const {
   char buf[200];
   std::snprintf(buf, sizeof buf, "%s|%s|%g|%s|%lld|%d", method.c_str(), object.c_str(), mass, condition.c_str(), seed, grasp);
   return buf;
+}
+
+EpisodeRow episode_row(const std::string& method, const std::string& condition, const Task& task,
+                       const EpisodeResult& result) {
+  const EpisodeMetrics& m = result.metrics;
+  EpisodeRow row;
+  row.method = method;
+  row.object = task.object;
+  row.mass = task.mass;
+  row.condition = condition;
+  row.seed = task.seed;
+  row.grasp = task.grasp_pair;
+  row.goal_x = task.goal.p.x();
+  row.goal_y = task.goal.p.y();
+  row.goal_z = task.goal.p.z();
+  row.goal_yaw = yaw_about(task.start, task.goal);
+  row.waypoint_z = task.waypoint_z;
+  row.tracking_error = m.tracking_error();
+  row.carry_error = m.carry_error();
+  row.ee_error_l = m.ee_error(0);
+  row.ee_error_r = m.ee_error(1);
+  row.max_object_error = m.max_object_error();
+  row.success = m.success();
+  row.dropped = m.dropped();
+  row.infeasible_ticks = m.infeasible_ticks();
+  row.max_abs_torque = m.max_abs_torque();
+  row.max_internal_force = m.max_internal_force();
+  row.wall_s = result.wall_s;
+  for (int i = 0; i < 6; ++i) row.k[i] = result.mean_k[i];
+  return row;
 }
 
 std::string to_csv(const EpisodeRow& r) {

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "env/episode_runner.h"
+
 namespace davil {
 
 struct EpisodeRow {
@@ -25,6 +27,10 @@ struct EpisodeRow {
   // resumed run skips.
   std::string key() const;
 };
+
+// The row of one finished episode: the task's identity and goal, the metrics, the mean K.
+EpisodeRow episode_row(const std::string& method, const std::string& condition, const Task& task,
+                       const EpisodeResult& result);
 
 const std::string& episode_csv_header();  // no trailing newline
 std::string to_csv(const EpisodeRow& row);  // one line, no trailing newline

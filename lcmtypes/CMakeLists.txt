@@ -32,6 +32,10 @@ add_library(davil_lcmtypes INTERFACE)
 add_dependencies(davil_lcmtypes davil_lcmtypes_cpp)
 target_include_directories(davil_lcmtypes SYSTEM INTERFACE ${GEN_DIR})
 target_link_libraries(davil_lcmtypes INTERFACE ${LCM_LIBRARY})
+# lcm-gen's code reads and writes doubles through int64_t pointers (lcm_coretypes.h), which C++'s
+# aliasing rules forbid: at -O2 GCC 12 keeps a value-initialised message's zeros instead of the
+# decoded doubles (tests/test_log_trace.cc). Everything that includes the message headers opts out.
+target_compile_options(davil_lcmtypes INTERFACE -fno-strict-aliasing)
 
 # Node runtime shared by every process: LCM subscription helpers and the real-time loop clock.
 add_library(davil_node STATIC node/rt_clock.cc node/stats.cc node/flags.cc node/process.cc node/realtime.cc)

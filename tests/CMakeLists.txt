@@ -116,6 +116,10 @@ target_link_libraries(test_plan_msg PRIVATE davil_trajectory_node GTest::gtest_m
 target_compile_options(test_plan_msg PRIVATE -Wno-maybe-uninitialized)
 gtest_discover_tests(test_plan_msg PROPERTIES TIMEOUT 60)
 
+add_executable(test_log_trace test_log_trace.cc)
+target_link_libraries(test_log_trace PRIVATE davil_log_trace GTest::gtest_main)
+gtest_discover_tests(test_log_trace PROPERTIES TIMEOUT 60)
+
 add_executable(test_no_alloc test_no_alloc.cc)
 target_link_libraries(test_no_alloc PRIVATE davil_env GTest::gtest_main)
 gtest_discover_tests(test_no_alloc PROPERTIES TIMEOUT 120)
@@ -161,3 +165,13 @@ set_tests_properties(demo_rt_over_lcm PROPERTIES
 add_test(NAME launchers_refuse_a_live_bus COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/live_bus_refused.sh)
 set_tests_properties(launchers_refuse_a_live_bus PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
   PASS_REGULAR_EXPRESSION "another process group is alive on [^\n]*: sim_server[^\n]*\n[^\n]*choose another URL[^\n]*\npick_place exit 2\nreplay.sh: a process group is alive[^\n]*sim_server[^\n]*\nreplay exit 2" TIMEOUT 30 RUN_SERIAL TRUE)
+
+# The evaluation protocol: 1 run == 2 shards (GNU parallel) merged == killed and resumed; the
+# quick protocol end to end with its report and figures; log2csv of a live lockstep run equals
+# the in-process trace (port 7827).
+add_test(NAME evaluate_shards_merge_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_evaluate_shards.sh $<TARGET_FILE:evaluate>)
+set_tests_properties(evaluate_shards_merge_resume PROPERTIES PASS_REGULAR_EXPRESSION "evaluate shards ok" TIMEOUT 300)
+add_test(NAME evaluate_quick COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_evaluate_quick.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(evaluate_quick PROPERTIES PASS_REGULAR_EXPRESSION "evaluate quick ok" TIMEOUT 900)
+add_test(NAME log2csv_live_equals_in_process COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_log2csv.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(log2csv_live_equals_in_process PROPERTIES PASS_REGULAR_EXPRESSION "log2csv ok" TIMEOUT 300)

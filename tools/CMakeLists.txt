@@ -19,3 +19,14 @@ target_link_libraries(train PRIVATE davil_env davil_node)
 
 add_executable(bus_probe bus_probe.cc)
 target_link_libraries(bus_probe PRIVATE davil_node)
+
+add_executable(evaluate evaluate.cc)
+target_compile_definitions(evaluate PRIVATE DAVIL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(evaluate PRIVATE davil_env davil_node)
+
+# A live run's trace from its lcm-logger file.
+add_library(davil_log_trace STATIC log_trace.cc)
+target_include_directories(davil_log_trace PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(davil_log_trace PUBLIC davil_env davil_node)
+add_executable(log2csv log2csv.cc)
+target_link_libraries(log2csv PRIVATE davil_log_trace)

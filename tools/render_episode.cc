@@ -5,10 +5,12 @@
 #include <mujoco/mujoco.h>
 
 #include <cstdio>
+#include <memory>
 #include <set>
 #include <sstream>
 
 #include "env/episode_runner.h"
+#include "env/policy_stiffness.h"
 #include "env/workspace.h"
 #include "node/flags.h"
 #include "png_writer.h"
@@ -23,6 +25,9 @@ int main(int argc, char** argv) {
   flags.add("grasp", "0", "grasp pair");
   flags.add("law", "qp", "qp | ic");
   flags.add("ticks", "1,2500,3400,4700,6300,9600", "comma-separated ticks to render (from 1: the state after each physics step)");
+  flags.add("every", "0", "render every N-th tick instead of --ticks (40: 25 frames per simulated second, a video)");
+  flags.add("policy", "", "a trained policy file: K from the policy (greedy), instead of the default fixed K");
+  flags.add("condition", "ideal", "ideal | real");
   flags.add("out", "frames", "output directory (must exist)");
   flags.add("width", "800", "pixels");
   flags.add("height", "600", "pixels");
@@ -44,7 +49,13 @@ int main(int argc, char** argv) {
     glfwMakeContextCurrent(window);
 
     EpisodeRunner runner;
-    Scene& scene = runner.scene(flags.str("object"), flags.num("mass"));
+    const ArmCondition condition = ArmCondition::by_name(flags.str("condition"));
+    Scene& scene = runner.scene(flags.str("object"), flags.num("mass"), condition.joint_friction);
+    FixedStiffness fixed(default_stiffness());
+    std::unique_ptr<PolicyStiffness> learned;
+    if (!flags.str("policy").empty())
+      learned = std::make_unique<PolicyStiffness>(Policy::load(flags.str("policy")), true, RewardConfig());
+    StiffnessSource& K = learned ? static_cast<StiffnessSource&>(*learned) : fixed;
     mjvCamera cam;
     mjvOption opt;
     mjvScene scn;
@@ -69,14 +80,16 @@ int main(int argc, char** argv) {
     EpisodeConfig c;
     c.task = make_task(scene.config().object, scene.config().mass, flags.integer("seed"), int(flags.integer("grasp")));
     c.controller.law = flags.str("law");
+    c.condition = condition;
+    const int64_t every = flags.integer("every");
     int written = 0;
     c.on_tick = [&](int64_t tick, const PlanSample& ref, const Scene& s) {
-      if (!ticks.count(tick)) return;
+      if (every > 0 ? (tick - 1) % every != 0 : !ticks.count(tick)) return;
       mjv_updateScene(s.model(), const_cast<mjData*>(s.data()), &opt, nullptr, &cam, mjCAT_ALL, &scn);
       mjr_render(viewport, &scn, &con);
       char label[128];
-      std::snprintf(label, sizeof label, "%s %.1f kg  t = %.2f s  %s", s.config().object.c_str(), s.config().mass,
-                    double(tick) * 0.001, stage_name(ref.stage));
+      std::snprintf(label, sizeof label, "%s %.1f kg  t = %.2f s  %s  %s", s.config().object.c_str(), s.config().mass,
+                    double(tick) * 0.001, stage_name(ref.stage), learned ? "K: policy" : "K: fixed");
       mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, label, nullptr, &con);
       mjr_readPixels(rgb.data(), nullptr, viewport, &con);
       const size_t row = size_t(viewport.width) * 3;
@@ -90,7 +103,6 @@ int main(int argc, char** argv) {
       std::printf("%s\n", path);
       ++written;
     };
-    FixedStiffness K(default_stiffness());
     EpisodeResult r = runner.run(c, K);
     std::printf("tracking error: %.6f (%d frames)\n", r.metrics.tracking_error(), written);
     mjr_freeContext(&con);

@@ -17,6 +17,7 @@
 #include "env/episode_csv.h"
 #include "env/episode_runner.h"
 #include "env/policy_stiffness.h"
+#include "env/tick_trace.h"
 #include "env/workspace.h"
 #include "node/flags.h"
 
@@ -63,6 +64,7 @@ int main(int argc, char** argv) {
   flags.add("k-source", "fixed", "fixed (--k) or uniform (OIC: each axis drawn per episode, uniformly over the policy's bins: 100..25600 N/m, 20..2560 Nm/rad)");
   flags.add("policy", "", "a trained policy file: K from the learned policy (greedy: each axis' most likely bin), instead of --k-source");
   flags.add("k-trace", "", "with --policy: append every decision (object, mass, seed, tick, stage, K) to this CSV");
+  flags.add("trace", "", "append every tick of every episode (stage, K, torques, object error: env/tick_trace.h) to this CSV");
   flags.add("episodes", "1", "episodes per object and mass (goal i from seed + i)");
   flags.add("seed", "1", "first seed");
   flags.add("grasp", "0", "grasp pair");
@@ -143,6 +145,20 @@ int main(int argc, char** argv) {
       if (!trace_out) throw std::runtime_error("cannot open --k-trace '" + flags.str("k-trace") + "'");
       if (new_trace) std::fprintf(trace_out, "object,mass,seed,tick,stage,k_x,k_y,k_z,k_phi,k_theta,k_psi\n");
     }
+    std::FILE* tick_out = nullptr;
+    if (!flags.str("trace").empty() && !flags.str("k-trace").empty())
+      throw std::invalid_argument("--trace and --k-trace: choose one (--trace holds K at every tick)");
+    if (!flags.str("trace").empty()) {
+      std::ifstream existing(flags.str("trace"));
+      const bool new_trace = !existing.good();
+      std::string first;
+      if (!new_trace && std::getline(existing, first) && first != trace_csv_header())
+        throw std::runtime_error("--trace '" + flags.str("trace") + "' holds something else than a trace CSV (its first line differs)");
+      tick_out = std::fopen(flags.str("trace").c_str(), "a");
+      if (!tick_out) throw std::runtime_error("cannot open --trace '" + flags.str("trace") + "'");
+      if (new_trace) std::fprintf(tick_out, "%s\n", trace_csv_header().c_str());
+    }
+    std::vector<std::string> tick_traces(list.size());
     std::vector<EpisodeMetrics> results(list.size());
     std::vector<char> ready(list.size(), 0);
     std::atomic<size_t> next{0};
@@ -170,7 +186,11 @@ int main(int argc, char** argv) {
           std::vector<int> stages;  // the plan stage at each tick, for the K trace
           if (learned && !flags.str("k-trace").empty())
             c.on_command = [&](int64_t, const PlanSample& ref, ControlOutput&) { stages.push_back(ref.stage); };
+          std::vector<TraceRow> ticks;
+          if (tick_out) record_trace(c, runner.scene(job.object, job.mass, condition.joint_friction), &ticks);
           EpisodeResult r = runner.run(c, K);
+          std::string tick_trace;
+          for (const auto& t : ticks) tick_trace += to_csv(t) + "\n";
           std::string trace;
           if (learned && !flags.str("k-trace").empty())
             for (size_t d = 0; d < learned->k_trace().size(); ++d) {
@@ -191,33 +211,11 @@ int main(int argc, char** argv) {
                         m.ee_error(0), m.ee_error(1), m.max_object_error(), m.final_goal_error(),
                         m.success() ? "success" : "FAIL", m.dropped() ? " dropped" : "", (long long)m.infeasible_ticks(),
                         m.max_internal_force(), r.qp_solve_us_mean, r.qp_solve_us_max, r.wall_s);
-          EpisodeRow row;
-          row.method = method;
-          row.object = c.task.object;
-          row.mass = c.task.mass;
-          row.condition = condition.name;
-          row.seed = c.task.seed;
-          row.grasp = c.task.grasp_pair;
-          row.goal_x = c.task.goal.p.x();
-          row.goal_y = c.task.goal.p.y();
-          row.goal_z = c.task.goal.p.z();
-          row.goal_yaw = yaw_about(c.task.start, c.task.goal);
-          row.waypoint_z = c.task.waypoint_z;
-          row.tracking_error = m.tracking_error();
-          row.carry_error = m.carry_error();
-          row.ee_error_l = m.ee_error(0);
-          row.ee_error_r = m.ee_error(1);
-          row.max_object_error = m.max_object_error();
-          row.success = m.success();
-          row.dropped = m.dropped();
-          row.infeasible_ticks = m.infeasible_ticks();
-          row.max_abs_torque = m.max_abs_torque();
-          row.max_internal_force = m.max_internal_force();
-          row.wall_s = r.wall_s;
-          for (int i = 0; i < 6; ++i) row.k[i] = r.mean_k[i];
+          const EpisodeRow row = episode_row(method, condition.name, c.task, r);
           std::lock_guard<std::mutex> lock(mu);
           lines[j] = line;
           traces[j] = trace;
+          tick_traces[j] = std::move(tick_trace);
           rows[j] = to_csv(row);
           results[j] = m;
           ready[j] = 1;
@@ -225,6 +223,7 @@ int main(int argc, char** argv) {
             std::fputs(lines[printed].c_str(), stdout);
             if (out) std::fprintf(out, "%s\n", rows[printed].c_str());
             if (trace_out) std::fputs(traces[printed].c_str(), trace_out);
+            if (tick_out) std::fputs(tick_traces[printed].c_str(), tick_out), std::fflush(tick_out);
             ++printed;
           }
           std::fflush(stdout);
@@ -241,6 +240,7 @@ int main(int argc, char** argv) {
     for (auto& t : threads) t.join();
     if (out) std::fclose(out);
     if (trace_out) std::fclose(trace_out);
+    if (tick_out) std::fclose(tick_out);
     if (!error.empty()) throw std::runtime_error(error);
     double sum = 0, carry = 0;
     int placed = 0, dropped = 0;

@@ -1,0 +1,95 @@
+#include "env/evaluation_runner.h"
+
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "env/episode_runner.h"
+#include "env/policy_stiffness.h"
+#include "env/workspace.h"
+
+namespace davil {
+
+// A thread's simulator, model, workspace and goal boxes (scenes are reused while the object and
+// mass stay the same: the protocol's order keeps them so).
+struct EvaluationRunner::Worker {
+  EpisodeRunner runner;
+  Workspace workspace;
+  std::map<std::string, WorkspaceBox> boxes = load_workspace(default_workspace_path());
+};
+
+EvaluationRunner::EvaluationRunner(const Protocol& protocol) : protocol_(protocol) {
+  const std::string root = protocol.options().root.empty() ? "." : protocol.options().root;
+  for (const auto& e : protocol.episodes()) {
+    const EvalMethod& m = protocol.method(e);
+    if (m.source == EvalMethod::Source::policy && !policies_.count(m.policy))
+      policies_[m.policy] = std::make_unique<Policy>(Policy::load(root + "/" + m.policy));
+  }
+}
+
+namespace {
+EpisodeRow run_on(EpisodeRunner& runner, Workspace& ws, const std::map<std::string, WorkspaceBox>& boxes,
+                  const Protocol& protocol, const std::map<std::string, std::unique_ptr<Policy>>& policies,
+                  const EvalEpisode& e, std::vector<TraceRow>* trace) {
+  const EvalMethod& m = protocol.method(e);
+  auto box = boxes.find(e.object);
+  if (box == boxes.end()) throw std::runtime_error("evaluation: object '" + e.object + "' has no workspace");
+  EpisodeConfig c;
+  c.task = make_task(ws, box->second, e.object, e.mass, e.seed, e.grasp);
+  c.condition = ArmCondition::by_name(e.condition);
+  c.controller.law = m.law;
+  FixedStiffness fixed(m.k);
+  UniformStiffness uniform = oic_stiffness();
+  std::unique_ptr<PolicyStiffness> learned;
+  if (m.source == EvalMethod::Source::policy)
+    learned = std::make_unique<PolicyStiffness>(*policies.at(m.policy), true, RewardConfig());
+  StiffnessSource& K = learned                                      ? static_cast<StiffnessSource&>(*learned)
+                       : m.source == EvalMethod::Source::uniform ? static_cast<StiffnessSource&>(uniform)
+                                                                 : fixed;
+  if (trace) record_trace(c, runner.scene(e.object, e.mass, c.condition.joint_friction), trace);
+  EpisodeResult r = runner.run(c, K);
+  return episode_row(e.method, e.condition, c.task, r);
+}
+}  // namespace
+
+EpisodeRow EvaluationRunner::run(const EvalEpisode& e, std::vector<TraceRow>* trace) const {
+  static thread_local std::unique_ptr<Worker> w;
+  if (!w) w = std::make_unique<Worker>();
+  return run_on(w->runner, w->workspace, w->boxes, protocol_, policies_, e, trace);
+}
+
+void EvaluationRunner::run_all(const std::vector<EvalEpisode>& list, int jobs,
+                               const std::function<void(size_t, const EpisodeRow&)>& on_row) const {
+  std::vector<EpisodeRow> rows(list.size());
+  std::vector<char> ready(list.size(), 0);
+  std::atomic<size_t> next{0};
+  std::mutex mu;
+  size_t emitted = 0;
+  std::exception_ptr error;
+  auto work = [&] {
+    try {
+      Worker w;
+      for (size_t j = next++; j < list.size(); j = next++) {
+        EpisodeRow row = run_on(w.runner, w.workspace, w.boxes, protocol_, policies_, list[j], nullptr);
+        std::lock_guard<std::mutex> lock(mu);
+        rows[j] = std::move(row);
+        ready[j] = 1;
+        while (emitted < list.size() && ready[emitted]) {
+          on_row(emitted, rows[emitted]);
+          ++emitted;
+        }
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mu);
+      if (!error) error = std::current_exception();
+      next = list.size();
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int t = 0; t < std::max(1, jobs); ++t) threads.emplace_back(work);
+  for (auto& t : threads) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
+}  // namespace davil

@@ -1,0 +1,50 @@
+#include "env/tick_trace.h"
+
+#include <cstdio>
+#include <memory>
+
+namespace davil {
+
+const std::string& trace_csv_header() {
+  static const std::string h = [] {
+    std::string s = "object,mass,seed,tick,stage,k_x,k_y,k_z,k_phi,k_theta,k_psi";
+    for (int j = 0; j < 14; ++j) s += ",tau_" + std::to_string(j);
+    return s + ",object_error";
+  }();
+  return h;
+}
+
+std::string to_csv(const TraceRow& r) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%s,%g,%lld,%lld,%d", r.object.c_str(), r.mass, r.seed, r.tick, r.stage);
+  std::string s = buf;
+  for (int i = 0; i < 6; ++i) {
+    std::snprintf(buf, sizeof buf, ",%g", r.k[i]);
+    s += buf;
+  }
+  for (int j = 0; j < 14; ++j) {
+    std::snprintf(buf, sizeof buf, ",%.4f", r.tau[j]);
+    s += buf;
+  }
+  std::snprintf(buf, sizeof buf, ",%.6f", r.object_error);
+  return s + buf;
+}
+
+void record_trace(EpisodeConfig& c, const Scene& scene, std::vector<TraceRow>* out) {
+  auto row = std::make_shared<TraceRow>();
+  row->object = c.task.object;
+  row->mass = c.task.mass;
+  row->seed = c.task.seed;
+  c.input_hook = [row](ControlInput& in) { row->k = in.K[0]; };
+  // The scene still holds the state the command answers: the runner steps it after on_command.
+  c.on_command = [row, &scene, out](int64_t tick, const PlanSample& ref, ControlOutput& o) {
+    row->tick = tick;
+    row->stage = ref.stage;
+    row->tau = o.tau;
+    const double* p = scene.data()->qpos + scene.object_qpos();
+    row->object_error = (ref.object.pose.p - Eigen::Vector3d(p[0], p[1], p[2])).norm();
+    out->push_back(*row);
+  };
+}
+
+}  // namespace davil

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# tools/evaluate.sh --quick end to end (what CI runs): every method of the protocol on one goal
+# per object, mass and condition (282 episodes), then the report and the figures. The report
+# must hold a number for every method and object in Table I, the all-objects row and the real
+# table, and the paper's numbers beside them.
+set -euo pipefail
+here="$(cd "$(dirname "$0")/.." && pwd)"
+build="$1"
+dir="$(mktemp -d)"
+trap 'rm -rf "$dir"' EXIT
+DAVIL_SKIP_SETUP=1 DAVIL_BUILD_DIR="$build" "$here/tools/evaluate.sh" --quick --out "$dir" > "$dir/log" 2>&1 || { tail -20 "$dir/log"; exit 1; }
+n=$(($(wc -l < "$dir/episodes.csv") - 1))
+[ "$n" = 282 ] || { echo "quick run: $n episodes, expected 282"; exit 1; }
+for f in report.md spread.png k_chair_5kg.png torque_chair.png trace_chair.csv; do test -s "$dir/$f" || { echo "no $f"; exit 1; }; done
+/usr/bin/python3 - "$dir/report.md" <<'PY'
+import re, sys
+text = open(sys.argv[1]).read()
+table = text.split("## Table I")[1].split("\n## ")[0]
+rows = [l for l in table.splitlines() if l.startswith("| ") and not l.startswith("| object")]
+assert len(rows) == 7, rows  # six objects and the all-objects row
+for l in rows:
+    cells = [c.strip() for c in l.strip("|").split("|")]
+    assert cells[1] in ("4", "6"), l  # goals x masses shared by every method (all-objects: 6 objects at 1 kg)
+    nums = [c for c in cells[2:9] if re.match(r"^\**\d+\.\d{4} ± \d+\.\d{4}\**$", c)]
+    assert len(nums) == 7, l      # the seven methods
+    assert len(cells) == 14, l    # and the paper's five
+real = text.split("## Real condition")[1].split("\n## ")[0]
+assert sum(1 for l in real.splitlines() if re.match(r"^\| (chair|monitor|laptop|stockpot|stool|crate) \| 4 \|", l)) >= 6, real
+print("evaluate quick ok: 282 episodes, report and figures")
+PY

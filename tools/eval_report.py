@@ -1,0 +1,216 @@
+#!/usr/bin/python3
+"""The evaluation report (tools/evaluate.sh): our Table I beside the paper's, from DIR/episodes.csv.
+
+Every figure is a mean over the episodes all methods of its table share (same object, mass,
+goal), so a partial run compares like with like and says how many goals it holds. Writes
+DIR/report.md and DIR/spread.png (the paper's Fig. 5: spread of tracking error per method and
+mass)."""
+import argparse
+import collections
+import csv
+import math
+import os
+
+OBJECTS = ["chair", "monitor", "laptop", "stockpot", "stool", "crate"]  # Table I's order
+MASSES = ["0.5", "1", "2.5", "5"]
+PAPER_METHODS = ["ours", "oic", "ic", "rl+ic", "ours-no-ema"]
+EXTRA = ["best-fixed", "ic-osc"]
+IDEAL = PAPER_METHODS + EXTRA
+REAL = ["ours", "oic", "best-fixed", "ic"]
+NAMES = {"ours": "Ours", "oic": "OIC", "ic": "IC", "rl+ic": "RL+IC", "ours-no-ema": "Ours w/o EMA",
+         "best-fixed": "best fixed K", "ic-osc": "ic-osc"}
+PAPER = {  # Table I of the paper, metres
+    "chair": [0.0131, 0.0166, 0.0598, 0.0612, 0.0227],
+    "monitor": [0.0428, 0.0712, 0.1413, 0.1085, 0.1189],
+    "laptop": [0.0406, 0.0555, 0.1564, 0.0696, 0.0721],
+    "stockpot": [0.0277, 0.0384, 0.2201, 0.0642, 0.1153],
+    "stool": [0.0172, 0.2547, 0.1451, 0.1074, 0.0444],
+    "crate": [0.0310, 0.0378, 0.1415, 0.0760, 0.0950],
+    "all": [0.0367, 0.0554, 0.1375, 0.0835, 0.0780],
+}
+# The all-objects row: the all-objects policies; the non-learned methods are their 1 kg episodes.
+ALL_ROW = {"ours": "ours-all", "oic": "oic", "ic": "ic", "rl+ic": "rl+ic-all", "ours-no-ema": "ours-no-ema-all",
+           "best-fixed": "best-fixed", "ic-osc": "ic-osc"}
+
+
+def mean(xs):
+    return sum(xs) / len(xs) if xs else float("nan")
+
+
+def std(xs):
+    if len(xs) < 2:
+        return 0.0
+    m = mean(xs)
+    return math.sqrt(sum((x - m) ** 2 for x in xs) / (len(xs) - 1))
+
+
+class Data:
+    def __init__(self, rows):
+        self.by = collections.defaultdict(dict)  # (cond, obj, mass, method) -> seed -> row
+        for r in rows:
+            self.by[(r["condition"], r["object"], r["mass"], r["method"])][r["seed"]] = r
+
+    def shared(self, cond, obj, masses, methods, alias=None):
+        """{method: [rows]} over the (mass, seed) pairs every method has."""
+        alias = alias or {}
+        keys = None
+        for mth in methods:
+            k = set()
+            for m in masses:
+                k |= {(m, s) for s in self.by.get((cond, obj, m, alias.get(mth, mth)), {})}
+            keys = k if keys is None else keys & k
+        keys = sorted(keys or [])
+        return {mth: [self.by[(cond, obj, m, alias.get(mth, mth))][s] for (m, s) in keys] for mth in methods}, keys
+
+
+def col(rows, name):
+    return [float(r[name]) for r in rows]
+
+
+def cell(rows, name="tracking_error"):
+    if not rows:
+        return "-"
+    x = col(rows, name)
+    return "%.4f ± %.4f" % (mean(x), std(x))
+
+
+def rate(rows):
+    if not rows:
+        return "-"
+    return "%d %% / %d" % (round(100.0 * sum(int(r["success"]) for r in rows) / len(rows)),
+                           sum(int(r["dropped"]) for r in rows))
+
+
+def table(data, cond, methods, objects, metric, lines, with_paper=False, all_row=False):
+    head = "| object | goals × masses |" + "".join(" %s |" % NAMES[m] for m in methods)
+    if with_paper:
+        head += "".join(" paper %s |" % NAMES[m] for m in PAPER_METHODS)
+    lines += [head, "|" + "---|" * (2 + len(methods) + (len(PAPER_METHODS) if with_paper else 0))]
+    pooled = collections.defaultdict(list)
+    rows_for = []
+    for obj in objects:
+        got, keys = data.shared(cond, obj, MASSES, methods)
+        rows_for.append((obj, got, keys))
+    if all_row:
+        for_all = collections.defaultdict(list)
+        n = 0
+        for obj in OBJECTS:
+            got, keys = data.shared(cond, obj, ["1"], methods, ALL_ROW)
+            for m in methods:
+                for_all[m] += got[m]
+            n += len(keys)
+        rows_for.append(("all objects, 1 kg", for_all, [None] * n))
+    for obj, got, keys in rows_for:
+        if not keys:
+            lines.append("| %s | 0 |" % obj + " - |" * len(methods))
+            continue
+        best = min(methods, key=lambda m: mean(col(got[m], metric)))
+        line = "| %s | %d |" % (obj, len(keys))
+        for m in methods:
+            c = cell(got[m], metric)
+            line += (" **%s** |" % c) if m == best else (" %s |" % c)
+            if obj != "all objects, 1 kg":
+                pooled[m] += got[m]
+        if with_paper:
+            line += "".join(" %.4f |" % v for v in PAPER["all" if obj.startswith("all") else obj])
+        lines.append(line)
+    return pooled
+
+
+def spread_figure(data, out):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, 4, figsize=(16, 4.5), sharey=True)
+    for ax, m in zip(axes, MASSES):
+        vals, labels = [], []
+        for mth in IDEAL:
+            x = []
+            for obj in OBJECTS:
+                got, _ = data.shared("ideal", obj, [m], IDEAL)
+                x += col(got[mth], "tracking_error")
+            vals.append(x if x else [float("nan")])
+            labels.append(NAMES[mth])
+        ax.boxplot(vals, labels=labels, showfliers=True, flierprops={"markersize": 2})
+        ax.set_yscale("log")
+        ax.set_title("%s kg (all objects, %d episodes per method)" % (m, len(vals[0])))
+        ax.tick_params(axis="x", rotation=60)
+        ax.grid(True, axis="y", alpha=0.3)
+    axes[0].set_ylabel("object tracking error, all T (m)")
+    fig.suptitle("Spread of tracking error per method and mass (ideal condition; paper Fig. 5)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "spread.png"), dpi=110)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("dir")
+    ap.add_argument("--no-figures", action="store_true")
+    a = ap.parse_args()
+    path = os.path.join(a.dir, "episodes.csv")
+    rows = list(csv.DictReader(open(path)))
+    data = Data(rows)
+    n_ideal = sum(r["condition"] == "ideal" for r in rows)
+    n_real = len(rows) - n_ideal
+    L = ["# Evaluation: Table I and beyond", "",
+         "Produced by `tools/evaluate.sh` from `%s` (%d episodes: %d ideal, %d real). Every cell is the mean ± "
+         "standard deviation over the episodes every method of its table shares (same object, mass and goal); "
+         "`goals × masses` is how many. **Bold**: the lowest mean in the row." % (os.path.basename(path), len(rows),
+                                                                                   n_ideal, n_real), ""]
+    L += ["## Table I: object tracking error over all T (m), ideal condition", ""]
+    pooled = table(data, "ideal", IDEAL, OBJECTS, "tracking_error", L, with_paper=True, all_row=True)
+    L += ["", "Pooled over the six objects: " + ", ".join("%s %.4f" % (NAMES[m], mean(col(pooled[m], "tracking_error")))
+                                                         for m in IDEAL if pooled[m]), ""]
+    L += ["## Carry-only tracking error (m), ideal condition", "",
+          "The object error while it is carried (pick and place stages), the metric before the Task issue.", ""]
+    table(data, "ideal", IDEAL, OBJECTS, "carry_error", L, all_row=True)
+    L += ["", "## Placed (success rate) / dropped, ideal condition", ""]
+    L += ["| object | goals × masses |" + "".join(" %s |" % NAMES[m] for m in IDEAL), "|" + "---|" * (2 + len(IDEAL))]
+    for obj in OBJECTS:
+        got, keys = data.shared("ideal", obj, MASSES, IDEAL)
+        L.append("| %s | %d |" % (obj, len(keys)) + "".join(" %s |" % rate(got[m]) for m in IDEAL))
+    L += ["", "## Per object and mass: tracking error over all T (m), ideal condition", ""]
+    L += ["| object | kg | goals |" + "".join(" %s |" % NAMES[m] for m in IDEAL), "|" + "---|" * (3 + len(IDEAL))]
+    for obj in OBJECTS:
+        for m in MASSES:
+            got, keys = data.shared("ideal", obj, [m], IDEAL)
+            if not keys:
+                continue
+            best = min(IDEAL, key=lambda x: mean(col(got[x], "tracking_error")))
+            L.append("| %s | %s | %d |" % (obj, m, len(keys)) + "".join(
+                (" **%.4f** |" if x == best else " %.4f |") % mean(col(got[x], "tracking_error")) for x in IDEAL))
+    L += ["", "## Real condition (joint friction, state noise, one tick of delay): tracking error over all T (m)", ""]
+    table(data, "real", REAL, OBJECTS, "tracking_error", L)
+    L += ["", "| object | goals × masses |" + "".join(" %s placed / dropped |" % NAMES[m] for m in REAL),
+          "|" + "---|" * (2 + len(REAL))]
+    for obj in OBJECTS:
+        got, keys = data.shared("real", obj, MASSES, REAL)
+        L.append("| %s | %d |" % (obj, len(keys)) + "".join(" %s |" % rate(got[m]) for m in REAL))
+    L += ["", "## Internal force and peak torque per method (mean over episodes of each episode's maximum)", "",
+          "| condition | method | episodes | max internal force (N) | max |τ| (Nm) | infeasible ticks |",
+          "|---|---|---|---|---|---|"]
+    for cond, methods in (("ideal", IDEAL), ("real", REAL)):
+        for m in methods:
+            rs = [r for r in rows if r["condition"] == cond and r["method"] == m]
+            if rs:
+                L.append("| %s | %s | %d | %.1f | %.1f | %.1f |" % (cond, NAMES[m], len(rs), mean(col(rs, "max_internal_force")),
+                                                               mean(col(rs, "max_abs_torque")), mean(col(rs, "infeasible_ticks"))))
+    L += ["", "## The paper's orderings, checked", ""]
+    checks = [("ours", "oic"), ("ours", "ic"), ("ours", "rl+ic"), ("ours", "ours-no-ema"), ("oic", "ic"),
+              ("rl+ic", "ic"), ("ours", "best-fixed")]
+    for a_, b_ in checks:
+        wins, n = 0, 0
+        for obj in OBJECTS:
+            got, keys = data.shared("ideal", obj, MASSES, IDEAL)
+            if keys:
+                n += 1
+                wins += mean(col(got[a_], "tracking_error")) < mean(col(got[b_], "tracking_error"))
+        L.append("- %s < %s: %d of %d objects" % (NAMES[a_], NAMES[b_], wins, n))
+    open(os.path.join(a.dir, "report.md"), "w").write("\n".join(L) + "\n")
+    if not a.no_figures:
+        spread_figure(data, a.dir)
+    print("report: %s (%d episodes)" % (os.path.join(a.dir, "report.md"), len(rows)))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,79 @@
+#include "tools/log_trace.h"
+
+#include <davil/controller_status_t.hpp>
+#include <davil/task_request_t.hpp>
+#include <davil/torque_command_t.hpp>
+#include <lcm/lcm-cpp.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+#include "node/bus.h"
+
+namespace davil {
+
+namespace {
+struct LoggedTask {
+  std::string object;
+  double mass = 0;
+  long long seed = 0;
+};
+}  // namespace
+
+LogTrace trace_from_log(const std::string& path, long long episode) {
+  lcm::LogFile log(path, "r");
+  if (!log.good()) throw std::runtime_error("cannot open LCM log '" + path + "'");
+  LogTrace out;
+  std::map<long long, LoggedTask> tasks;       // by episode
+  std::set<long long> ended;             // episodes whose done status was seen
+  std::map<long long, Vector14d> tau;    // by state tick, the latest command (cleared per episode)
+  while (const lcm::LogEvent* ev = log.readNextEvent()) {
+    ++out.events;
+    if (ev->channel == channel::kTaskRequest) {
+      task_request_t m{};
+      if (m.decode(ev->data, 0, ev->datalen) < 0) { ++out.undecodable; continue; }
+      tasks[m.episode] = {m.object, m.mass, m.seed};
+    } else if (ev->channel == channel::kTorqueCmd) {
+      torque_command_t m{};
+      if (m.decode(ev->data, 0, ev->datalen) < 0 || m.num_joints != 14) { ++out.undecodable; continue; }
+      Vector14d t;
+      bool finite = true;
+      for (int j = 0; j < 14; ++j) finite = finite && std::isfinite(t[j] = m.tau[size_t(j)]);
+      if (!finite) { ++out.undecodable; continue; }
+      tau[m.state_tick] = t;
+      if (tau.size() > 64) tau.erase(tau.begin());  // a command is matched within a few ticks
+    } else if (ev->channel == channel::kControllerStatus) {
+      controller_status_t m{};
+      if (m.decode(ev->data, 0, ev->datalen) < 0) { ++out.undecodable; continue; }
+      if (episode >= 0 && m.episode != episode) continue;
+      // The episode ends at its first "done" status, as an in-process episode does; the
+      // controller's statuses while the group idles after it are not part of it.
+      if (m.stage == kDone) ended.insert(m.episode);
+      if (ended.count(m.episode)) continue;
+      auto t = tau.find(m.state_tick);
+      if (t == tau.end()) { ++out.unmatched_status; continue; }
+      TraceRow r;
+      auto task = tasks.find(m.episode);
+      if (task != tasks.end()) {
+        r.object = task->second.object;
+        r.mass = task->second.mass;
+        r.seed = task->second.seed;
+      } else {
+        r.object = "unknown";
+      }
+      r.tick = m.state_tick;
+      r.stage = m.stage;
+      for (int i = 0; i < 6; ++i) r.k[i] = m.k[0][i];
+      r.tau = t->second;
+      r.object_error = m.object_error;
+      if (!r.k.allFinite() || !std::isfinite(r.object_error)) { ++out.undecodable; continue; }
+      out.rows.push_back(r);
+    }
+  }
+  return out;
+}
+
+}  // namespace davil
