@@ -175,3 +175,6 @@ add_test(NAME evaluate_quick COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_evaluate_
 set_tests_properties(evaluate_quick PROPERTIES PASS_REGULAR_EXPRESSION "evaluate quick ok" TIMEOUT 900)
 add_test(NAME log2csv_live_equals_in_process COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_log2csv.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(log2csv_live_equals_in_process PROPERTIES PASS_REGULAR_EXPRESSION "log2csv ok" TIMEOUT 300)
+# replay.sh --check: a lockstep log through a fresh controller, bit for bit; a changed one caught.
+add_test(NAME replay_check_lockstep_log COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_replay.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(replay_check_lockstep_log PROPERTIES PASS_REGULAR_EXPRESSION "replay check ok" TIMEOUT 300)

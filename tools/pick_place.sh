@@ -83,7 +83,13 @@ if [ "$rt" = 1 ]; then
   fi
 fi
 [ -n "$k" ] && kflag=(--k "$k")
-[ -n "$log" ] && start lcm-logger lcm-logger --lcm-url="$url" --quiet --force "$log"
+# The logger asks for a 4 MB socket buffer and, where this machine allows it, runs under
+# SCHED_FIFO: at normal priority on a busy machine it is not scheduled often enough for a
+# lockstep burst and the log misses 1-3 % of the messages (the kernel caps the buffer at
+# net.core.rmem_max).
+logger_rt=()
+chrt -f 1 true 2> /dev/null && logger_rt=(chrt -f 20)
+[ -n "$log" ] && start lcm-logger "${logger_rt[@]}" lcm-logger --lcm-url="$url&recv_buf_size=4194304" --quiet --force "$log"
 start sim_server "$bin/sim_server/sim_server" --lcm-url "$url" --object "$object" --mass "$mass" $lockstep --timeout-ms 30000 "${sim_rt[@]}"
 start trajectory "$bin/trajectory/trajectory" --lcm-url "$url"
 await=()

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# replay.sh --check, the controller regression check: a lockstep log (crate 5 kg over LCM, port
+# 7832) replayed through a fresh controller gives every torque bit for bit; through a controller
+# with another default K the first differing tick is reported and the exit code is 1.
+set -euo pipefail
+here="$(cd "$(dirname "$0")/.." && pwd)"
+build="$1"
+dir="$(mktemp -d)"
+trap 'rm -rf "$dir"' EXIT
+export DAVIL_BUILD_DIR="$build" DAVIL_SKIP_SETUP=1
+"$here/tools/pick_place.sh" --lockstep --object crate --mass 5 --seed 4 --lcm-url "udpm://239.255.76.67:7832?ttl=0" \
+  --log "$dir/run.lcm" --timeout 150 > "$dir/run.out" 2>&1 || { cat "$dir/run.out"; exit 1; }
+"$here/tools/replay.sh" "$dir/run.lcm" --check > "$dir/same.out" 2>&1 || { cat "$dir/same.out"; exit 1; }
+cat "$dir/same.out"
+grep -q "every torque identical" "$dir/same.out"
+n=$(sed -n 's/.* \([0-9]*\) logged torque commands compared, \([0-9]*\) bit-identical.*/\1 \2/p' "$dir/same.out")
+read -r compared identical <<<"$n"
+[ "$compared" -ge 9000 ] && [ "$compared" = "$identical" ] || { echo "compared $compared, identical $identical"; exit 1; }
+rc=0
+"$here/tools/replay.sh" "$dir/run.lcm" --check --controller "--k 1600,1600,1600,160,160,160" > "$dir/diff.out" 2>&1 || rc=$?
+cat "$dir/diff.out"
+[ "$rc" = 1 ] || { echo "a different controller was not reported (exit $rc)"; exit 1; }
+grep -q "first difference at state tick" "$dir/diff.out"
+echo "replay check ok: $compared torques identical; a changed controller is caught"
