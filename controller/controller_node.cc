@@ -16,6 +16,7 @@
 
 #include "controller/task_controller.h"
 #include "node/bus.h"
+#include "node/run_id.h"
 #include "node/health.h"
 #include "node/stats.h"
 #include "trajectory/plan_msg.h"
@@ -26,7 +27,8 @@ namespace {
 
 class ControllerNode {
  public:
-  explicit ControllerNode(const ControllerNodeOptions& o) : opt_(o), lcm_(o.lcm_url), health_(lcm_, "controller") {
+  explicit ControllerNode(const ControllerNodeOptions& o)
+      : opt_(o), run_(o.run_id), lcm_(o.lcm_url), health_(lcm_, "controller") {
     require_good(lcm_, o.lcm_url);
     if (o.mode != "hold" && o.mode != "qp" && o.mode != "ic" && o.mode != "ic-osc")
       throw std::invalid_argument("unknown controller mode '" + o.mode + "': valid modes are qp, ic, ic-osc, hold");
@@ -55,6 +57,8 @@ class ControllerNode {
       health_.msg().latency_p50_us = compute_.percentile(0.5);
       health_.msg().latency_p99_us = compute_.percentile(0.99);
       health_.msg().latency_max_us = compute_.max();
+      health_.msg().run_id = run_.id();
+      health_.msg().foreign_messages = run_.rejected();
       health_.tick(answered_tick_);
       if (opt_.state_timeout_ms > 0 && monotonic_us() - last_state > opt_.state_timeout_ms * 1000) {
         std::fprintf(stderr, "controller: no ARM_STATE for %lld ms\n", (long long)opt_.state_timeout_ms);
@@ -72,7 +76,11 @@ class ControllerNode {
   }
 
  private:
+  // Messages of another run (a second group on this URL, a replayed log) are counted, never used.
+  bool ours(int64_t run_id) { return run_.accept(run_id, "controller"); }
+
   void on_plan(const lcm::ReceiveBuffer*, const std::string&, const plan_t* m) {
+    if (!ours(m->run_id)) return;
     if (plan_ && plan_->episode == m->episode) return;
     try {
       plan_ = from_msg(*m);
@@ -89,6 +97,7 @@ class ControllerNode {
   }
 
   void on_stiffness(const lcm::ReceiveBuffer*, const std::string&, const stiffness_t* m) {
+    if (!ours(m->run_id)) return;
     StiffnessPair k;
     for (int a = 0; a < 2; ++a)
       for (int i = 0; i < 6; ++i) {
@@ -111,7 +120,7 @@ class ControllerNode {
 
   void on_state(const lcm::ReceiveBuffer*, const std::string&, const arm_state_t* s) {
     last_state_us_ = monotonic_us();
-    if (!usable(*s)) return;
+    if (!usable(*s) || !ours(s->run_id)) return;
     if (s->episode == answered_episode_) {
       if (s->tick == answered_tick_) return;  // republished (lockstep), already answered
       // Within an episode ticks advance one at a time; a gap is lost messages only if the
@@ -190,6 +199,7 @@ class ControllerNode {
     started_ = true;
     cmd_.utime = wall_us();
     cmd_.seq = ++seq_;
+    cmd_.run_id = run_.id();
     cmd_.state_tick = s.tick;
     for (int i = 0; i < 14; ++i) cmd_.tau[i] = out.tau[i];
     for (int a = 0; a < 2; ++a) {
@@ -207,6 +217,7 @@ class ControllerNode {
     const PlanSample& ref = ctl_->ref();
     const EpisodeMetrics& m = ctl_->metrics();
     st.utime = wall_us();
+    st.run_id = run_.id();
     st.tick = seq_;
     st.state_tick = s.tick;
     st.episode = s.episode;
@@ -246,6 +257,7 @@ class ControllerNode {
   int64_t pending_since_us_ = 0, stiffness_timeouts_ = 0;
   bool policy_alive_ = true;
   ControllerNodeOptions opt_;
+  RunFilter run_;
   lcm::LCM lcm_;
   HealthReporter health_;
   DualArmModel model_;

@@ -25,6 +25,7 @@ struct ControllerNodeOptions {
   // Lockstep with a policy: at every N-th tick (the policy's period) wait for the STIFFNESS
   // decided from that state before answering it, as the in-process runner does (0: never wait).
   int64_t await_stiffness = 0;
+  int64_t run_id = 0;  // the group's run id (node/run_id.h); 0: the first run heard (the sim it serves)
 };
 
 // Returns the process exit code.

@@ -3,6 +3,7 @@
 #include "node/flags.h"
 #include "node/process.h"
 #include "node/realtime.h"
+#include "node/run_id.h"
 
 int main(int argc, char** argv) {
   davil::Flags flags("controller", "Answers every ARM_STATE with a TORQUE_CMD; reports HEALTH.");
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   flags.add("await-stiffness", "0", "lockstep with a policy: at every N-th tick wait for the STIFFNESS decided from that state (N = the policy's period in ticks; 0: never)");
   flags.add("state-timeout-ms", "0", "exit with an error when no ARM_STATE arrives for this long (0: wait)");
   davil::add_realtime_flags(flags);
+  davil::add_run_id_flag(flags);
   int code = 0;
   if (!flags.parse(argc, argv, &code)) return code;
   return davil::run_process("controller", [&](const std::atomic<bool>& stop) {
@@ -26,6 +28,7 @@ int main(int argc, char** argv) {
     o.duration_s = flags.num("duration");
     o.state_timeout_ms = flags.integer("state-timeout-ms");
     o.await_stiffness = flags.integer("await-stiffness");
+    o.run_id = davil::run_id_from_flags(flags);
     return davil::run_controller_node(o, stop);
   });
 }

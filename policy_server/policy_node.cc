@@ -17,6 +17,7 @@
 #include "env/policy.h"
 #include "node/bus.h"
 #include "node/health.h"
+#include "node/run_id.h"
 #include "node/stats.h"
 #include "trajectory/plan_msg.h"
 
@@ -26,7 +27,7 @@ namespace {
 
 class PolicyNode {
  public:
-  explicit PolicyNode(const PolicyNodeOptions& o) : lcm_(o.lcm_url), health_(lcm_, "policy_server") {
+  explicit PolicyNode(const PolicyNodeOptions& o) : run_(o.run_id), lcm_(o.lcm_url), health_(lcm_, "policy_server") {
     require_good(lcm_, o.lcm_url);
     if (o.source == "policy") {
       if (o.policy_file.empty()) throw std::invalid_argument("--source policy needs --policy FILE");
@@ -50,16 +51,20 @@ class PolicyNode {
       health_.msg().latency_p50_us = infer_.percentile(0.5);
       health_.msg().latency_p99_us = infer_.percentile(0.99);
       health_.msg().latency_max_us = infer_.max();
+      health_.msg().run_id = run_.id();
+      health_.msg().foreign_messages = run_.rejected();
       health_.tick(seq_);
     }
     return 0;
   }
 
  private:
-  void on_task(const lcm::ReceiveBuffer*, const std::string&, const task_request_t* m) { seeds_[m->episode] = m->seed; }
+  void on_task(const lcm::ReceiveBuffer*, const std::string&, const task_request_t* m) {
+    if (run_.accept(m->run_id, "policy_server")) seeds_[m->episode] = m->seed;
+  }
 
   void on_plan(const lcm::ReceiveBuffer*, const std::string&, const plan_t* m) {
-    if (!policy_ || (plan_ && plan_->episode == m->episode)) return;
+    if (!run_.accept(m->run_id, "policy_server") || !policy_ || (plan_ && plan_->episode == m->episode)) return;
     try {
       plan_ = from_msg(*m);
     } catch (const std::exception& e) {
@@ -74,7 +79,7 @@ class PolicyNode {
   }
 
   void on_state(const lcm::ReceiveBuffer*, const std::string&, const arm_state_t* s) {
-    if (!usable(*s)) return;
+    if (!usable(*s) || !run_.accept(s->run_id, "policy_server")) return;
     if (s->episode != episode_) {
       episode_ = s->episode;
       auto it = seeds_.find(s->episode);
@@ -110,6 +115,7 @@ class PolicyNode {
     }
     msg_.utime = wall_us();
     msg_.seq = ++seq_;
+    msg_.run_id = run_.id();
     msg_.episode = s.episode;
     msg_.state_tick = s.tick;
     for (int a = 0; a < 2; ++a)
@@ -117,6 +123,7 @@ class PolicyNode {
     lcm_.publish(channel::kStiffness, &msg_);
   }
 
+  RunFilter run_;  // our group: messages of any other run are ignored
   lcm::LCM lcm_;
   HealthReporter health_;
   std::unique_ptr<StiffnessSource> source_;

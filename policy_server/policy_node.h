@@ -22,6 +22,7 @@ struct PolicyNodeOptions {
   Vector6d fixed_k = default_stiffness();
   std::string policy_file;         // source policy
   double rate_hz = 50;             // fixed and uniform; a policy file names its own rate
+  int64_t run_id = 0;              // the group's run id (node/run_id.h); 0: the first run heard
 };
 
 int run_policy_node(const PolicyNodeOptions& options, const std::atomic<bool>& stop);

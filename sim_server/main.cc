@@ -3,6 +3,7 @@
 #include "node/flags.h"
 #include "node/process.h"
 #include "node/realtime.h"
+#include "node/run_id.h"
 #include "sim_server/sim_node.h"
 
 int main(int argc, char** argv) {
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
   flags.add("stale-ms", "20", "real-time: fall back to gravity compensation + damping after this command age");
   flags.add("duration", "0", "stop after this many simulated seconds (0: run until SIGINT/SIGTERM)");
   davil::add_realtime_flags(flags);
+  davil::add_run_id_flag(flags);
   int code = 0;
   if (!flags.parse(argc, argv, &code)) return code;
   return davil::run_process("sim_server", [&](const std::atomic<bool>& stop) {
@@ -33,6 +35,7 @@ int main(int argc, char** argv) {
     o.timeout_ms = flags.integer("timeout-ms");
     o.stale_ms = flags.integer("stale-ms");
     o.duration_s = flags.num("duration");
+    o.run_id = davil::run_id_from_flags(flags);
     return davil::run_sim_node(o, stop);
   });
 }

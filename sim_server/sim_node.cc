@@ -11,6 +11,7 @@
 #include <cstdio>
 
 #include "node/bus.h"
+#include "node/run_id.h"
 #include "node/stats.h"
 
 namespace davil {
@@ -19,8 +20,10 @@ namespace {
 
 class SimNode {
  public:
-  SimNode(const SimNodeOptions& o) : opt_(o), lcm_(o.lcm_url), noise_(o.condition) {
+  SimNode(const SimNodeOptions& o)
+      : opt_(o), lcm_(o.lcm_url), noise_(o.condition), run_(o.run_id ? o.run_id : random_run_id()) {
     require_good(lcm_, o.lcm_url);
+    std::fprintf(stderr, "sim_server: run id %s\n", run_id_text(run_.id()).c_str());
     load(o.scene);
     measure();
     lcm_.subscribe(channel::kTorqueCmd, &SimNode::on_command, this);
@@ -44,6 +47,7 @@ class SimNode {
   }
 
   void on_command(const lcm::ReceiveBuffer*, const std::string&, const torque_command_t* m) {
+    if (!run_.accept(m->run_id, "sim_server")) return;  // another group's controller, a replayed log
     TorqueCommand c;
     c.state_tick = m->state_tick;
     c.num_joints = m->num_joints == int(m->tau.size()) ? m->num_joints : -1;
@@ -70,6 +74,7 @@ class SimNode {
   }
 
   void on_task(const lcm::ReceiveBuffer*, const std::string&, const task_request_t* m) {
+    if (!run_.accept(m->run_id, "sim_server")) return;
     try {
       SceneConfig c = scene_->config();
       c.object = m->object;
@@ -112,6 +117,7 @@ class SimNode {
     const SimState& s = measured_;
     arm_state_t& m = state_msg_;
     m.utime = wall_us();
+    m.run_id = run_.id();
     m.tick = s.tick;
     m.episode = episode_;
     m.sim_time = s.time;
@@ -142,6 +148,8 @@ class SimNode {
     if (now_us - last_health_us_ < 100000) return;
     health_t h;
     h.utime = wall_us();
+    h.run_id = run_.id();
+    h.foreign_messages = run_.rejected();
     h.process = "sim_server";
     h.status = error_.empty() ? 1 : 2;
     h.message = error_;
@@ -232,6 +240,7 @@ class SimNode {
   std::unique_ptr<Scene> scene_;
   std::unique_ptr<CommandGuard> guard_;
   MeasurementNoise noise_;
+  RunFilter run_;  // our run: commands and task requests of any other are rejected and counted
   SimState measured_;
   arm_state_t state_msg_{};
   int64_t episode_ = 0;

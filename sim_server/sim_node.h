@@ -24,6 +24,7 @@ struct SimNodeOptions {
   int64_t timeout_ms = 10000;  // lockstep: longest wait for a command
   int64_t stale_ms = 20;       // real-time: command age that triggers the fallback
   double duration_s = 0;       // stop after this much simulated time; 0 = until signalled
+  int64_t run_id = 0;          // the group's run id (node/run_id.h); 0: a random one, printed at start
 };
 
 // Runs until `stop` is set, the duration is reached, or a lockstep timeout. Returns the

@@ -61,7 +61,7 @@ struct Client {
     lcm.subscribe(channel::kStiffness, &Client::on_stiffness, this);
   }
   void on_stiffness(const lcm::ReceiveBuffer*, const std::string&, const stiffness_t* m) {
-    if (m->episode != episode) return;
+    if (m->run_id != run_id || m->episode != episode) return;
     Vector6d k;
     for (int i = 0; i < 6; ++i) k[i] = m->k[0][i];
     stiffness[m->state_tick] = k;
@@ -71,6 +71,8 @@ struct Client {
     latest[h->process] = *h;
   }
   void on_state(const lcm::ReceiveBuffer*, const std::string&, const arm_state_t* s) {
+    if (run_id == 0) run_id = s->run_id;  // the group's run, as the sim chose it
+    if (s->run_id != run_id) return;
     if (s->episode != episode) return;
     state_us[s->tick] = monotonic_us();
     last_state = *s;
@@ -78,14 +80,14 @@ struct Client {
     if (on_state_hook) on_state_hook(*s);
   }
   void on_cmd(const lcm::ReceiveBuffer*, const std::string&, const torque_command_t* c) {
-    if (!reset_seen()) return;
+    if (c->run_id != run_id || !reset_seen()) return;
     torques[c->state_tick] = c->tau;
     last_cmd_tick = std::max(last_cmd_tick, c->state_tick);
     auto it = state_us.find(c->state_tick);
     if (it != state_us.end()) latency.add(double(monotonic_us() - it->second));
   }
   void on_status(const lcm::ReceiveBuffer*, const std::string&, const controller_status_t* s) {
-    if (s->episode != episode || done) return;
+    if (s->run_id != run_id || s->episode != episode || done) return;
     status = *s;
     done = s->stage == kDone;
   }
@@ -96,12 +98,15 @@ struct Client {
     return until();
   }
   void send(const Task& task) {
+    wait([&] { return run_id != 0; }, 5);
     episode = task.episode;
     task_request_t m = to_msg(task);
+    m.run_id = run_id;
     lcm.publish(channel::kTaskRequest, &m);
   }
 
   lcm::LCM lcm;
+  int64_t run_id = 0;
   std::map<std::string, health_t> healthy, latest;
   int64_t episode = -1, states = 0, last_cmd_tick = -1;
   std::map<int64_t, int64_t> state_us;
@@ -229,8 +234,11 @@ TEST(ProcessGroup, PolicyServerRefusesAMissingOrForeignPolicyFileAtStart) {
 
 // A second publisher floods ARM_STATE with well-formed states of the same episode, ticks far
 // ahead of (and behind) the real ones, during a lockstep episode: the controller rejects and
-// counts them, never answers them, and the episode is the in-process one to the last bit.
-TEST(ProcessGroup, FarAheadAndBackwardStatesAreRejectedAndTheEpisodeIsUnchanged) {
+// counts them, never answers them. Another run's ARM_STATE (the next tick: plausible but
+// foreign), TORQUE_CMD (the current state's tick, large torques), STIFFNESS and PLAN (a new
+// episode, which would stall the controller) are rejected and counted on HEALTH by the sim and
+// the controller. The episode is the in-process one to the last bit.
+TEST(ProcessGroup, ForeignRunsAndFarAheadOrBackwardStatesAreRejectedAndTheEpisodeIsUnchanged) {
   EpisodeRunner runner;
   EpisodeConfig cfg;
   cfg.task = make_task("laptop", 2.5, 8, 0, 1);
@@ -242,7 +250,10 @@ TEST(ProcessGroup, FarAheadAndBackwardStatesAreRejectedAndTheEpisodeIsUnchanged)
   lcm::LCM intruder(url);
   ASSERT_TRUE(c.wait([&] { return all_healthy(c); }, 20));
   c.send(cfg.task);
-  int64_t sent = 0;
+  int64_t sent = 0, foreign = 0;
+  GraspTable grasps = GraspTable::load(GraspTable::default_path());
+  Task other = make_task("laptop", 2.5, 9, 0, 77);
+  plan_t foreign_plan;
   c.on_state_hook = [&](const arm_state_t& s) {
     if (s.tick < 200 || s.tick % 7 != 0) return;
     arm_state_t fake = s;
@@ -252,6 +263,30 @@ TEST(ProcessGroup, FarAheadAndBackwardStatesAreRejectedAndTheEpisodeIsUnchanged)
       intruder.publish(channel::kArmState, &fake);
       ++sent;
     }
+    const int64_t them = s.run_id ^ 0x5a5a5a5a5a5a5a5aLL;
+    fake.tick = s.tick + 1;
+    fake.run_id = them;
+    intruder.publish(channel::kArmState, &fake);
+    torque_command_t cmd{};
+    cmd.run_id = them;
+    cmd.state_tick = s.tick;
+    cmd.num_joints = 14;
+    cmd.tau.assign(14, 30.0);
+    intruder.publish(channel::kTorqueCmd, &cmd);
+    stiffness_t k{};
+    k.run_id = them;
+    k.episode = s.episode;
+    k.state_tick = s.tick;
+    for (int a = 0; a < 2; ++a)
+      for (int i = 0; i < 6; ++i) k.k[a][i] = 100;
+    intruder.publish(channel::kStiffness, &k);
+    if (foreign_plan.stages.empty()) {
+      std::array<Pose, 2> tools{Pose::from7(s.tool_pose[0]), Pose::from7(s.tool_pose[1])};
+      foreign_plan = to_msg(make_plan(other, grasps, tools));
+      foreign_plan.run_id = them;
+    }
+    intruder.publish(channel::kPlan, &foreign_plan);
+    foreign += 4;
   };
   ASSERT_TRUE(c.wait([&] { return c.done; }, 120)) << "episode did not finish";
   c.on_state_hook = nullptr;
@@ -259,7 +294,15 @@ TEST(ProcessGroup, FarAheadAndBackwardStatesAreRejectedAndTheEpisodeIsUnchanged)
   EXPECT_EQ(int64_t(local.metrics.torque_digest()), c.status.torque_digest);
   EXPECT_EQ(local.metrics.tracking_error(), c.status.tracking_error);
   ASSERT_TRUE(c.wait([&] { return c.latest["controller"].message.find("implausible ARM_STATE") != std::string::npos; }, 2));
-  std::printf("%lld foreign states sent; controller: %s\n", (long long)sent, c.latest["controller"].message.c_str());
+  // Counted: the controller heard the foreign states, stiffness and plans; the sim the commands.
+  ASSERT_TRUE(c.wait([&] { return c.latest["controller"].foreign_messages > foreign / 2 &&
+                                   c.latest["sim_server"].foreign_messages > foreign / 8; }, 2))
+      << "controller counted " << c.latest["controller"].foreign_messages << ", sim " << c.latest["sim_server"].foreign_messages
+      << " of " << foreign;
+  EXPECT_EQ(c.latest["controller"].run_id, c.run_id);
+  std::printf("%lld implausible and %lld foreign-run messages sent; controller: %s; foreign counted: controller %lld, sim %lld\n",
+              (long long)sent, (long long)foreign, c.latest["controller"].message.c_str(),
+              (long long)c.latest["controller"].foreign_messages, (long long)c.latest["sim_server"].foreign_messages);
 }
 
 TEST(ProcessGroup, LockstepInTheRealConditionReproducesTheInProcessEpisode) {
@@ -456,6 +499,7 @@ TEST(ProcessGroup, BadMessagesAreRejectedNamedAndSurvived) {
   EXPECT_TRUE(c.wait([&] { return c.latest["sim_server"].status == 1; }, 2));
   // NaN stiffness is ignored: the controller keeps its K.
   stiffness_t k{};
+  k.run_id = c.run_id;
   for (int a = 0; a < 2; ++a)
     for (int i = 0; i < 6; ++i) k.k[a][i] = i == 2 ? std::nan("") : 500.0;
   c.lcm.publish(channel::kStiffness, &k);
@@ -465,6 +509,7 @@ TEST(ProcessGroup, BadMessagesAreRejectedNamedAndSurvived) {
   // (A stage count that disagrees with the array cannot even be encoded by lcm-gen's C++, so
   // the malformed field is a NaN pose.)
   plan_t p{};
+  p.run_id = c.run_id;
   p.episode = 8;
   p.num_stages = 1;
   p.stages.resize(1);
@@ -473,6 +518,7 @@ TEST(ProcessGroup, BadMessagesAreRejectedNamedAndSurvived) {
   EXPECT_TRUE(reports("controller", "plan rejected"));
   // A NaN torque command is counted by the sim and never applied.
   torque_command_t cmd{};
+  cmd.run_id = c.run_id;
   cmd.state_tick = c.last_state.tick;
   cmd.num_joints = 14;
   cmd.tau.assign(14, std::nan(""));

@@ -43,6 +43,7 @@ struct Client {
   void answer(const Vector14d& tau) {
     cmd.seq++;
     cmd.state_tick = last.tick;
+    cmd.run_id = last.run_id;  // the sim's run: a command of any other run is ignored
     for (int i = 0; i < 14; ++i) cmd.tau[i] = tau[i];
     lcm.publish(channel::kTorqueCmd, &cmd);
   }

@@ -14,26 +14,32 @@
 #include "env/workspace.h"
 #include "node/bus.h"
 #include "node/flags.h"
+#include "node/run_id.h"
 #include "trajectory/plan_msg.h"
 
 using namespace davil;
 
 namespace {
+// Hears only its own group (run id): another group on the same URL cannot finish its episode.
 struct Listener {
+  RunFilter run;
   std::set<std::string> healthy;
   int64_t episode = -1;
   bool reset_seen = false, done = false;
   controller_status_t last{};
   int64_t statuses = 0;
   void on_health(const lcm::ReceiveBuffer*, const std::string&, const health_t* h) {
+    // A process of another run is not ours; one that has heard no run yet (0) will lock onto ours.
+    if (h->run_id != 0 && run.id() != 0 && h->run_id != run.id()) return;
     if (h->status == 1) healthy.insert(h->process);
     else if (h->status == 2) std::fprintf(stderr, "episode: %s reports: %s\n", h->process.c_str(), h->message.c_str());
   }
   void on_state(const lcm::ReceiveBuffer*, const std::string&, const arm_state_t* s) {
+    if (!run.accept(s->run_id)) return;
     if (s->episode == episode) reset_seen = true;
   }
   void on_status(const lcm::ReceiveBuffer*, const std::string&, const controller_status_t* s) {
-    if (s->episode != episode) return;
+    if (!run.accept(s->run_id) || s->episode != episode) return;
     last = *s;
     ++statuses;
     if (s->stage == kDone) done = true;
@@ -51,6 +57,7 @@ int main(int argc, char** argv) {
   flags.add("episode", "1", "episode id (must differ from the previous episode on this bus)");
   flags.add("wait-healthy", "sim_server,trajectory,controller", "processes that must report healthy first ('' = none)");
   flags.add("timeout", "120", "seconds to wait for the episode (wall clock)");
+  add_run_id_flag(flags);
   int code = 0;
   if (!flags.parse(argc, argv, &code)) return code;
   try {
@@ -61,6 +68,7 @@ int main(int argc, char** argv) {
     lcm::LCM lcm(url);
     require_good(lcm, url);
     Listener l;
+    l.run = RunFilter(run_id_from_flags(flags));
     l.episode = task.episode;
     lcm.subscribe(channel::kHealth, &Listener::on_health, &l);
     lcm.subscribe(channel::kArmState, &Listener::on_state, &l);
@@ -76,14 +84,17 @@ int main(int argc, char** argv) {
         if (!l.healthy.count(n)) m += (m.empty() ? "" : ", ") + n;
       return m;
     };
-    while (!missing().empty()) {
+    while (!missing().empty() || l.run.id() == 0) {  // without --run-id: the run of the first state heard
       lcm.handleTimeout(20);
       if (monotonic_us() > deadline) {
-        std::fprintf(stderr, "episode: timeout waiting for healthy: %s\n", missing().c_str());
+        std::fprintf(stderr, "episode: timeout waiting for %s\n",
+                     missing().empty() ? "an ARM_STATE (no --run-id given: the run is taken from the sim)"
+                                       : ("healthy: " + missing()).c_str());
         return 3;
       }
     }
     task_request_t req = to_msg(task);
+    req.run_id = l.run.id();
     int64_t last_req = 0;
     while (!l.done) {
       int64_t now = monotonic_us();
@@ -102,6 +113,7 @@ int main(int argc, char** argv) {
     }
     const controller_status_t& s = l.last;
     std::printf("tracking error: %.6f\n", s.tracking_error);
+    if (l.run.rejected()) std::printf("ignored %lld messages of other runs\n", (long long)l.run.rejected());
     std::printf("object %s %.1f kg, seed %lld: %s%s, max object error %.4f m, end-effector errors %.4f / %.4f m, "
                 "infeasible QP ticks %lld, torque digest %016llx, %lld status messages\n",
                 task.object.c_str(), task.mass, (long long)task.seed, s.success ? "placed" : "NOT placed",

@@ -90,8 +90,13 @@ fi
 logger_rt=()
 chrt -f 1 true 2> /dev/null && logger_rt=(chrt -f 20)
 [ -n "$log" ] && start lcm-logger "${logger_rt[@]}" lcm-logger --lcm-url="$url&recv_buf_size=4194304" --quiet --force "$log"
-start sim_server "$bin/sim_server/sim_server" --lcm-url "$url" --object "$object" --mass "$mass" $lockstep --timeout-ms 30000 "${sim_rt[@]}"
-start trajectory "$bin/trajectory/trajectory" --lcm-url "$url"
+# The group's run id: every process gets it and rejects (and counts) messages of any other run,
+# so a second group on this URL or a stray publisher cannot drive these arms.
+run_id=$(od -An -N8 -tx8 /dev/urandom | tr -d ' \n')
+[ "$run_id" = 0000000000000000 ] && run_id=1
+echo "pick_place.sh: run id $run_id on $url" >&2
+start sim_server "$bin/sim_server/sim_server" --run-id "$run_id" --lcm-url "$url" --object "$object" --mass "$mass" $lockstep --timeout-ms 30000 "${sim_rt[@]}"
+start trajectory "$bin/trajectory/trajectory" --run-id "$run_id" --lcm-url "$url"
 await=()
 if [ -n "$policy" ] && [ "$policy" != fixed ] && [ "$policy" != uniform ]; then
   [ -f "$policy" ] || { echo "pick_place.sh: policy file '$policy' not found" >&2; exit 2; }
@@ -100,18 +105,18 @@ if [ -n "$policy" ] && [ "$policy" != fixed ] && [ "$policy" != uniform ]; then
   [ -n "$rate" ] || { echo "pick_place.sh: '$policy' is not a policy file (no rate_hz line)" >&2; exit 2; }
   [ -n "$lockstep" ] && await=(--await-stiffness "$(awk -v r="$rate" 'BEGIN { printf "%d", 1000 / r + 0.5 }')")
 fi
-start controller "$bin/controller/controller" --lcm-url "$url" --mode "$mode" --solver "$solver" "${kflag[@]}" "${await[@]}" "${ctl_rt[@]}"
+start controller "$bin/controller/controller" --run-id "$run_id" --lcm-url "$url" --mode "$mode" --solver "$solver" "${kflag[@]}" "${await[@]}" "${ctl_rt[@]}"
 healthy=sim_server,trajectory,controller
 if [ -n "$policy" ]; then
   if [ "$policy" = fixed ] || [ "$policy" = uniform ]; then
-    start policy_server "$bin/policy_server/policy_server" --lcm-url "$url" --source "$policy" "${kflag[@]}"
+    start policy_server "$bin/policy_server/policy_server" --run-id "$run_id" --lcm-url "$url" --source "$policy" "${kflag[@]}"
   else
-    start policy_server "$bin/policy_server/policy_server" --lcm-url "$url" --policy "$policy"
+    start policy_server "$bin/policy_server/policy_server" --run-id "$run_id" --lcm-url "$url" --policy "$policy"
   fi
   healthy=$healthy,policy_server
 fi
 
-"$bin/tools/episode" --lcm-url "$url" --object "$object" --mass "$mass" --seed "$seed" --grasp "$grasp" \
+"$bin/tools/episode" --run-id "$run_id" --lcm-url "$url" --object "$object" --mass "$mass" --seed "$seed" --grasp "$grasp" \
   --timeout "$timeout" --wait-healthy "$healthy" &
 client=$!
 # Watchdog: if any process of the group dies before the episode ends, stop everything.

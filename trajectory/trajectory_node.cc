@@ -8,6 +8,7 @@
 
 #include "node/bus.h"
 #include "node/health.h"
+#include "node/run_id.h"
 #include "trajectory/plan_msg.h"
 
 namespace davil {
@@ -17,7 +18,7 @@ namespace {
 class TrajectoryNode {
  public:
   explicit TrajectoryNode(const TrajectoryNodeOptions& o)
-      : lcm_(o.lcm_url), health_(lcm_, "trajectory"),
+      : run_(o.run_id), lcm_(o.lcm_url), health_(lcm_, "trajectory"),
         grasps_(GraspTable::load(o.grasps_path.empty() ? GraspTable::default_path() : o.grasps_path)) {
     require_good(lcm_, o.lcm_url);
     lcm_.subscribe(channel::kTaskRequest, &TrajectoryNode::on_task, this);
@@ -27,6 +28,8 @@ class TrajectoryNode {
   int run(const std::atomic<bool>& stop) {
     while (!stop) {
       lcm_.handleTimeout(20);
+      health_.msg().run_id = run_.id();
+      health_.msg().foreign_messages = run_.rejected();
       health_.tick(seq_);
       if (plan_ && monotonic_us() - last_publish_ > 500000) publish();
     }
@@ -35,6 +38,7 @@ class TrajectoryNode {
 
  private:
   void on_task(const lcm::ReceiveBuffer*, const std::string&, const task_request_t* m) {
+    if (!run_.accept(m->run_id, "trajectory")) return;
     if (task_ && task_->episode == m->episode) return;  // repeated request
     Task t = from_msg(*m);
     try {
@@ -52,7 +56,7 @@ class TrajectoryNode {
   void on_state(const lcm::ReceiveBuffer*, const std::string&, const arm_state_t* s) {
     // The first state of the episode (tick 0 unless it was lost in real-time mode) gives the
     // hands' start poses.
-    if (!task_ || plan_ || s->episode != task_->episode) return;
+    if (!run_.accept(s->run_id, "trajectory") || !task_ || plan_ || s->episode != task_->episode) return;
     try {
       std::array<Pose, 2> tools{Pose::from7(s->tool_pose[0]), Pose::from7(s->tool_pose[1])};
       plan_ = to_msg(make_plan(*task_, grasps_, tools));
@@ -70,10 +74,12 @@ class TrajectoryNode {
   void publish() {
     plan_->utime = wall_us();
     plan_->seq = ++seq_;
+    plan_->run_id = run_.id();
     lcm_.publish(channel::kPlan, &*plan_);
     last_publish_ = monotonic_us();
   }
 
+  RunFilter run_;  // our group: task requests and states of any other run are ignored
   lcm::LCM lcm_;
   HealthReporter health_;
   GraspTable grasps_;

@@ -11,6 +11,7 @@ namespace davil {
 struct TrajectoryNodeOptions {
   std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
   std::string grasps_path;  // default: <models dir>/grasps.txt
+  int64_t run_id = 0;       // the group's run id (node/run_id.h); 0: the first run heard
 };
 
 int run_trajectory_node(const TrajectoryNodeOptions& options, const std::atomic<bool>& stop);
