@@ -35,7 +35,7 @@ url2="udpm://239.255.76.67:7882?ttl=0"
 "$here/tools/pick_place.sh" --lcm-url "$url2" --object crate > /tmp/launcher_$$.log 2>&1 &
 launcher=$!
 sleep 4
-pkill -KILL -f "controller/controller --lcm-url udpm://239.255.76.67:7882" || fail "no controller to kill" 7882
+pkill -KILL -f "controller/controller --run-id [0-9a-f]* --lcm-url udpm://239.255.76.67:7882" || fail "no controller to kill" 7882
 start=$(date +%s)
 wait "$launcher"; code=$?
 took=$(( $(date +%s) - start ))
