@@ -122,22 +122,39 @@ class ControllerNode {
     last_state_us_ = monotonic_us();
     if (!usable(*s) || !ours(s->run_id)) return;
     if (s->episode == answered_episode_) {
-      if (s->tick == answered_tick_) return;  // republished (lockstep), already answered
+      if (s->tick == answered_tick_) {  // republished (lockstep): the same state, already answered
+        if (state_hash(*s) != answered_hash_) {
+          ++conflicting_states_;
+          char b[200];
+          std::snprintf(b, sizeof b, "%s: ARM_STATE tick %lld arrived twice with different joint states (%lld times)",
+                        kSecondPublisher, (long long)s->tick, (long long)conflicting_states_);
+          health_.error(b);
+        }
+        return;
+      }
       // Within an episode ticks advance one at a time; a gap is lost messages only if the
       // wall clock allows it (1 kHz, generous margin). A tick that goes back or jumps ahead
       // (another publisher, a replayed log) is rejected and counted, never answered.
       const int64_t gap = s->tick - answered_tick_;
       const int64_t elapsed_ms = (monotonic_us() - answered_us_) / 1000;
-      if (gap < 0 || (gap > 1 && gap > 2 * elapsed_ms + 5)) {
-        ++implausible_states_;
-        char b[200];
-        std::snprintf(b, sizeof b, "rejected %lld implausible ARM_STATE (last: tick %lld after %lld, episode %lld)",
-                      (long long)implausible_states_, (long long)s->tick, (long long)answered_tick_, (long long)s->episode);
-        health_.error(b);
-        return;
-      }
+      if (gap < 0 || (gap > 1 && gap > 2 * elapsed_ms + 5)) return reject_implausible(*s);
+    } else if (started_ && s->episode < answered_episode_) {
+      return reject_implausible(*s);  // episodes only advance within a run
     }
     try_answer(*s);
+  }
+
+  // A state that goes back, or jumps ahead further than the wall clock allows, is counted and
+  // never answered. A few can be a glitch; more are another publisher of this run's states (a
+  // duplicated sim, this run's own log replayed): the launcher stops the group on that message.
+  void reject_implausible(const arm_state_t& s) {
+    ++implausible_states_;
+    char b[300];
+    std::snprintf(b, sizeof b, "rejected %lld implausible ARM_STATE (last: tick %lld episode %lld after tick %lld episode %lld)%s%s",
+                  (long long)implausible_states_, (long long)s.tick, (long long)s.episode, (long long)answered_tick_,
+                  (long long)answered_episode_, implausible_states_ >= 3 ? ": " : "",
+                  implausible_states_ >= 3 ? kSecondPublisher : "");
+    health_.error(b);
   }
 
   // Answers s unless it must wait: for its episode's plan, or (--await-stiffness N, lockstep
@@ -172,6 +189,7 @@ class ControllerNode {
     bool new_episode = s.episode != answered_episode_ || !started_;
     answered_episode_ = s.episode;
     answered_tick_ = s.tick;
+    answered_hash_ = state_hash(s);
     answered_us_ = monotonic_us();
     ControlOutput out;
     if (opt_.mode == "hold") {
@@ -268,7 +286,21 @@ class ControllerNode {
   torque_command_t cmd_{};
   controller_status_t status_{};
   int64_t k_episode_ = -1, k_tick_ = -1;
-  int64_t answered_us_ = 0, implausible_states_ = 0;
+  int64_t answered_us_ = 0, implausible_states_ = 0, conflicting_states_ = 0;
+  uint64_t answered_hash_ = 0;
+  static constexpr const char* kSecondPublisher = "a second ARM_STATE publisher on this run";
+  // What a republished state repeats exactly and another publisher's state would not.
+  static uint64_t state_hash(const arm_state_t& s) {
+    uint64_t h = 1469598103934665603ULL;
+    auto mix = [&](const double* p, size_t n) {
+      const unsigned char* b = reinterpret_cast<const unsigned char*>(p);
+      for (size_t i = 0; i < n * sizeof(double); ++i) h = (h ^ b[i]) * 1099511628211ULL;
+    };
+    mix(s.q.data(), s.q.size());
+    mix(s.qd.data(), s.qd.size());
+    mix(s.object_pose, 7);
+    return h;
+  }
   int64_t seq_ = 0, answered_tick_ = -1, answered_episode_ = -1, last_state_us_ = 0, rejected_stiffness_ = 0;
   bool started_ = false, have_first_ = false, finished_ = false;
   int64_t hold_applied_ = 0, hold_rejected_ = 0, hold_ticks_ = 0, hold_fallback_ticks_ = 0;

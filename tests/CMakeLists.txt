@@ -182,3 +182,7 @@ set_tests_properties(replay_check_lockstep_log PROPERTIES PASS_REGULAR_EXPRESSIO
 add_test(NAME two_groups_on_one_url COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/two_groups_one_url.sh)
 set_tests_properties(two_groups_on_one_url PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
   PASS_REGULAR_EXPRESSION "two groups ok" TIMEOUT 150 RUN_SERIAL TRUE)
+# A second publisher of the run's ARM_STATE: the launcher stops the group saying so (port 7834).
+add_test(NAME second_arm_state_publisher_stops_the_group COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/second_publisher.sh)
+set_tests_properties(second_arm_state_publisher_stops_the_group PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
+  PASS_REGULAR_EXPRESSION "second publisher ok" TIMEOUT 90 RUN_SERIAL TRUE)

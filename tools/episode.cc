@@ -1,7 +1,8 @@
 // episode: runs one pick-and-place episode on a running process group over LCM. Waits until the
 // named processes report healthy, sends the TASK_REQUEST, waits for the controller to report the
 // episode done, and prints the episode's metrics, first of all "tracking error: <metres>".
-// Exit codes: 0 episode completed, 2 bad flags/task, 3 timeout (what was missing is printed).
+// Exit codes: 0 episode completed, 2 bad flags/task, 3 timeout (what was missing is printed),
+// 5 a second publisher of this run's ARM_STATE (the controller says so on HEALTH).
 #include <davil/arm_state_t.hpp>
 #include <davil/controller_status_t.hpp>
 #include <davil/health_t.hpp>
@@ -24,6 +25,7 @@ namespace {
 struct Listener {
   RunFilter run;
   std::set<std::string> healthy;
+  std::string stop_reason;
   int64_t episode = -1;
   bool reset_seen = false, done = false;
   controller_status_t last{};
@@ -33,6 +35,9 @@ struct Listener {
     if (h->run_id != 0 && run.id() != 0 && h->run_id != run.id()) return;
     if (h->status == 1) healthy.insert(h->process);
     else if (h->status == 2) std::fprintf(stderr, "episode: %s reports: %s\n", h->process.c_str(), h->message.c_str());
+    // Another publisher of this run's states: the episode cannot be trusted; stop the group.
+    if (h->status == 2 && h->message.find("second ARM_STATE publisher") != std::string::npos && h->run_id == run.id())
+      stop_reason = h->process + " reports " + h->message;
   }
   void on_state(const lcm::ReceiveBuffer*, const std::string&, const arm_state_t* s) {
     if (!run.accept(s->run_id)) return;
@@ -104,6 +109,10 @@ int main(int argc, char** argv) {
         last_req = now;
       }
       lcm.handleTimeout(20);
+      if (!l.stop_reason.empty()) {
+        std::fprintf(stderr, "episode: stopping the group: %s\n", l.stop_reason.c_str());
+        return 5;
+      }
       if (now > deadline) {
         std::fprintf(stderr, "episode: timeout: %s\n",
                      !l.reset_seen ? "sim_server never reset to this episode"

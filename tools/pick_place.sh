@@ -131,4 +131,6 @@ while kill -0 "$client" 2>/dev/null; do
   sleep 0.1
 done
 wait "$client"
-exit $?
+code=$?
+[ $code = 5 ] && echo "pick_place.sh: stopped the group: another process publishes this run's ARM_STATE (run id $run_id on $url)" >&2
+exit $code
