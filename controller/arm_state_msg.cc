@@ -5,9 +5,11 @@
 namespace davil {
 
 namespace {
-bool finite(const double* v, int n) {
+// Finite and within `bound`: no joint, speed, pose or force of a Panda pair is near 1e3, so a
+// larger value is a corrupt or hostile message, not a state.
+bool finite(const double* v, int n, double bound = 1e3) {
   for (int k = 0; k < n; ++k)
-    if (!std::isfinite(v[k])) return false;
+    if (!std::isfinite(v[k]) || std::abs(v[k]) > bound) return false;
   return true;
 }
 }  // namespace
@@ -16,7 +18,7 @@ bool usable(const arm_state_t& s) {
   if (s.num_joints != 14 || s.q.size() != 14 || s.qd.size() != 14) return false;
   if (!finite(s.q.data(), 14) || !finite(s.qd.data(), 14)) return false;
   return finite(s.object_pose, 7) && finite(s.tool_pose[0], 7) && finite(s.tool_pose[1], 7) && finite(s.wrench[0], 6) &&
-         finite(s.wrench[1], 6) && finite(s.finger_width, 2);
+         finite(s.wrench[1], 6) && finite(s.finger_width, 2) && s.tick >= 0 && s.episode >= 0;
 }
 
 ArmStateView view_of(const arm_state_t& s) {

@@ -8,7 +8,8 @@
 
 namespace davil {
 
-// True when every field the controller reads is finite and the joint count is 14.
+// True when every field the controller reads is finite and below 1e3 in magnitude, the joint
+// count is 14 and tick and episode are not negative.
 bool usable(const arm_state_t& s);
 ArmStateView view_of(const arm_state_t& s);
 

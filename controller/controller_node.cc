@@ -39,9 +39,9 @@ class ControllerNode {
       ctl_.emplace(model_, c);
     }
     k_ = {o.default_k, o.default_k};
-    lcm_.subscribe(channel::kArmState, &ControllerNode::on_state, this);
-    lcm_.subscribe(channel::kPlan, &ControllerNode::on_plan, this);
-    lcm_.subscribe(channel::kStiffness, &ControllerNode::on_stiffness, this);
+    subs_.add(lcm_, channel::kArmState, this, &ControllerNode::on_state);
+    subs_.add(lcm_, channel::kPlan, this, &ControllerNode::on_plan);
+    subs_.add(lcm_, channel::kStiffness, this, &ControllerNode::on_stiffness);
     cmd_.num_joints = 14;
     cmd_.tau.resize(14);
   }
@@ -59,6 +59,7 @@ class ControllerNode {
       health_.msg().latency_max_us = compute_.max();
       health_.msg().run_id = run_.id();
       health_.msg().foreign_messages = run_.rejected();
+      health_.msg().undecodable_messages = subs_.undecodable();
       health_.tick(answered_tick_);
       if (opt_.state_timeout_ms > 0 && monotonic_us() - last_state > opt_.state_timeout_ms * 1000) {
         std::fprintf(stderr, "controller: no ARM_STATE for %lld ms\n", (long long)opt_.state_timeout_ms);
@@ -86,8 +87,10 @@ class ControllerNode {
       plan_ = from_msg(*m);
       health_.ok();
     } catch (const std::exception& e) {
-      health_.error(std::string("plan rejected: ") + e.what());
-      std::fprintf(stderr, "controller: plan for episode %lld rejected: %s\n", (long long)m->episode, e.what());
+      health_.warn(std::string("plan rejected: ") + e.what());
+      if (++rejected_plans_ <= 10 || rejected_plans_ % 1000 == 0)
+        std::fprintf(stderr, "controller: plan for episode %lld rejected: %s (%lld so far)\n", (long long)m->episode, e.what(),
+                     (long long)rejected_plans_);
       return;
     }
     if (pending_ && pending_->episode == m->episode) {
@@ -154,7 +157,8 @@ class ControllerNode {
                   (long long)implausible_states_, (long long)s.tick, (long long)s.episode, (long long)answered_tick_,
                   (long long)answered_episode_, implausible_states_ >= 3 ? ": " : "",
                   implausible_states_ >= 3 ? kSecondPublisher : "");
-    health_.error(b);
+    if (implausible_states_ >= 3) health_.error(b);
+    else health_.warn(b);
   }
 
   // Answers s unless it must wait: for its episode's plan, or (--await-stiffness N, lockstep
@@ -277,6 +281,7 @@ class ControllerNode {
   ControllerNodeOptions opt_;
   RunFilter run_;
   lcm::LCM lcm_;
+  Subscriptions subs_;
   HealthReporter health_;
   DualArmModel model_;
   std::optional<TaskController> ctl_;
@@ -286,7 +291,7 @@ class ControllerNode {
   torque_command_t cmd_{};
   controller_status_t status_{};
   int64_t k_episode_ = -1, k_tick_ = -1;
-  int64_t answered_us_ = 0, implausible_states_ = 0, conflicting_states_ = 0;
+  int64_t answered_us_ = 0, implausible_states_ = 0, conflicting_states_ = 0, rejected_plans_ = 0;
   uint64_t answered_hash_ = 0;
   static constexpr const char* kSecondPublisher = "a second ARM_STATE publisher on this run";
   // What a republished state repeats exactly and another publisher's state would not.

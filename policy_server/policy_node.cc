@@ -40,9 +40,9 @@ class PolicyNode {
       if (!(o.rate_hz > 0 && o.rate_hz <= 1000)) throw std::invalid_argument("rate must be in (0, 1000] Hz");
       period_ = std::max<int64_t>(1, std::llround(1000.0 / o.rate_hz));
     }
-    lcm_.subscribe(channel::kTaskRequest, &PolicyNode::on_task, this);
-    lcm_.subscribe(channel::kArmState, &PolicyNode::on_state, this);
-    lcm_.subscribe(channel::kPlan, &PolicyNode::on_plan, this);
+    subs_.add(lcm_, channel::kTaskRequest, this, &PolicyNode::on_task);
+    subs_.add(lcm_, channel::kArmState, this, &PolicyNode::on_state);
+    subs_.add(lcm_, channel::kPlan, this, &PolicyNode::on_plan);
   }
 
   int run(const std::atomic<bool>& stop) {
@@ -53,6 +53,7 @@ class PolicyNode {
       health_.msg().latency_max_us = infer_.max();
       health_.msg().run_id = run_.id();
       health_.msg().foreign_messages = run_.rejected();
+      health_.msg().undecodable_messages = subs_.undecodable();
       health_.tick(seq_);
     }
     return 0;
@@ -68,7 +69,7 @@ class PolicyNode {
     try {
       plan_ = from_msg(*m);
     } catch (const std::exception& e) {
-      health_.error(std::string("plan rejected: ") + e.what());
+      health_.warn(std::string("plan rejected: ") + e.what());
       return;
     }
     if (pending_ && pending_->episode == m->episode) {
@@ -125,6 +126,7 @@ class PolicyNode {
 
   RunFilter run_;  // our group: messages of any other run are ignored
   lcm::LCM lcm_;
+  Subscriptions subs_;
   HealthReporter health_;
   std::unique_ptr<StiffnessSource> source_;
   std::optional<Policy> policy_;

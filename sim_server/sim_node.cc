@@ -26,8 +26,8 @@ class SimNode {
     std::fprintf(stderr, "sim_server: run id %s\n", run_id_text(run_.id()).c_str());
     load(o.scene);
     measure();
-    lcm_.subscribe(channel::kTorqueCmd, &SimNode::on_command, this);
-    lcm_.subscribe(channel::kTaskRequest, &SimNode::on_task, this);
+    subs_.add(lcm_, channel::kTorqueCmd, this, &SimNode::on_command);
+    subs_.add(lcm_, channel::kTaskRequest, this, &SimNode::on_task);
     state_msg_.num_joints = kDof;
     state_msg_.q.resize(kDof);
     state_msg_.qd.resize(kDof);
@@ -75,6 +75,7 @@ class SimNode {
 
   void on_task(const lcm::ReceiveBuffer*, const std::string&, const task_request_t* m) {
     if (!run_.accept(m->run_id, "sim_server")) return;
+    if (has_task_ && m->episode == episode_) return;  // a repeated request (resent until answered)
     try {
       SceneConfig c = scene_->config();
       c.object = m->object;
@@ -89,13 +90,15 @@ class SimNode {
       noise_.reset(uint64_t(m->seed));
       measure();
       episode_ = m->episode;
+      has_task_ = true;
       error_.clear();
       answered_ = false;
       reset_pending_ = true;
       std::fprintf(stderr, "sim_server: episode %lld: %s at %g kg\n", (long long)episode_, c.object.c_str(), c.mass);
     } catch (const std::exception& e) {
       error_ = std::string("task request rejected: ") + e.what();
-      std::fprintf(stderr, "sim_server: %s\n", error_.c_str());
+      if (++rejected_tasks_ <= 10 || rejected_tasks_ % 1000 == 0)
+        std::fprintf(stderr, "sim_server: %s (%lld so far)\n", error_.c_str(), (long long)rejected_tasks_);
     }
   }
 
@@ -150,8 +153,9 @@ class SimNode {
     h.utime = wall_us();
     h.run_id = run_.id();
     h.foreign_messages = run_.rejected();
+    h.undecodable_messages = subs_.undecodable();
     h.process = "sim_server";
-    h.status = error_.empty() ? 1 : 2;
+    h.status = 1;  // a rejected task is named, not an error of the sim: it goes on serving
     h.message = error_;
     h.tick = scene_->tick();
     h.late_ticks = late_ticks_;
@@ -237,13 +241,15 @@ class SimNode {
 
   SimNodeOptions opt_;
   lcm::LCM lcm_;
+  Subscriptions subs_;
   std::unique_ptr<Scene> scene_;
   std::unique_ptr<CommandGuard> guard_;
   MeasurementNoise noise_;
   RunFilter run_;  // our run: commands and task requests of any other are rejected and counted
   SimState measured_;
   arm_state_t state_msg_{};
-  int64_t episode_ = 0;
+  int64_t episode_ = 0, rejected_tasks_ = 0;
+  bool has_task_ = false;
   bool answered_ = false, reset_pending_ = false, rejected_since_publish_ = false;
   int64_t published_us_[1024]{};
   int64_t last_health_us_ = 0, late_ticks_ = 0;

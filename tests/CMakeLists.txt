@@ -186,3 +186,8 @@ set_tests_properties(two_groups_on_one_url PROPERTIES ENVIRONMENT "DAVIL_BUILD_D
 add_test(NAME second_arm_state_publisher_stops_the_group COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/second_publisher.sh)
 set_tests_properties(second_arm_state_publisher_stops_the_group PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
   PASS_REGULAR_EXPRESSION "second publisher ok" TIMEOUT 90 RUN_SERIAL TRUE)
+# Fuzz: a flood of > 10,000 hostile messages/s on every channel during a real-time 5 kg carry
+# (port 7835): nothing dies, the object is placed, tracking within 10 % of the calm run.
+add_test(NAME fuzz_flood_during_a_5kg_carry COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_flood.sh)
+set_tests_properties(fuzz_flood_during_a_5kg_carry PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
+  PASS_REGULAR_EXPRESSION "fuzz flood ok" TIMEOUT 200 RUN_SERIAL TRUE)

@@ -479,7 +479,8 @@ TEST(ProcessGroup, BadMessagesAreRejectedNamedAndSurvived) {
   auto reports = [&](const std::string& process, const std::string& text) {
     return c.wait([&] {
       auto it = c.latest.find(process);
-      return it != c.latest.end() && it->second.status == 2 && it->second.message.find(text) != std::string::npos;
+      // Named on HEALTH; the process stays healthy (it rejected an input and goes on).
+      return it != c.latest.end() && it->second.status == 1 && it->second.message.find(text) != std::string::npos;
     }, 3);
   };
   // Unknown object: sim_server and trajectory both say so, naming it, and keep running.

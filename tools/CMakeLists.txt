@@ -3,7 +3,7 @@ find_package(Threads REQUIRED)
 target_link_libraries(run_episodes PRIVATE davil_env davil_node Threads::Threads)
 
 add_executable(episode episode.cc)
-target_link_libraries(episode PRIVATE davil_env davil_trajectory_node davil_node)
+target_link_libraries(episode PRIVATE davil_env davil_trajectory_node davil_controller_node davil_node)
 
 # Frames of an episode (off-screen OpenGL through GLFW).
 find_package(glfw3 REQUIRED)
@@ -32,3 +32,8 @@ add_executable(log2csv log2csv.cc)
 target_link_libraries(log2csv PRIVATE davil_log_trace)
 add_executable(replay_check replay_check.cc)
 target_link_libraries(replay_check PRIVATE davil_log_trace)
+
+# Hostile traffic for the fuzz test.
+add_executable(bus_fuzz bus_fuzz.cc fuzz_traffic.cc)
+target_include_directories(bus_fuzz PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(bus_fuzz PRIVATE davil_node)

@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "controller/arm_state_msg.h"
 #include "env/episode_runner.h"
 #include "env/workspace.h"
 #include "node/bus.h"
@@ -40,7 +41,7 @@ struct Listener {
       stop_reason = h->process + " reports " + h->message;
   }
   void on_state(const lcm::ReceiveBuffer*, const std::string&, const arm_state_t* s) {
-    if (!run.accept(s->run_id)) return;
+    if (!usable(*s) || !run.accept(s->run_id)) return;  // a corrupt state says nothing
     if (s->episode == episode) reset_seen = true;
   }
   void on_status(const lcm::ReceiveBuffer*, const std::string&, const controller_status_t* s) {
@@ -75,9 +76,10 @@ int main(int argc, char** argv) {
     Listener l;
     l.run = RunFilter(run_id_from_flags(flags));
     l.episode = task.episode;
-    lcm.subscribe(channel::kHealth, &Listener::on_health, &l);
-    lcm.subscribe(channel::kArmState, &Listener::on_state, &l);
-    lcm.subscribe(channel::kControllerStatus, &Listener::on_status, &l);
+    Subscriptions subs;
+    subs.add(lcm, channel::kHealth, &l, &Listener::on_health);
+    subs.add(lcm, channel::kArmState, &l, &Listener::on_state);
+    subs.add(lcm, channel::kControllerStatus, &l, &Listener::on_status);
     const int64_t deadline = monotonic_us() + int64_t(flags.num("timeout") * 1e6);
     std::set<std::string> need;
     std::stringstream names(flags.str("wait-healthy"));
@@ -103,7 +105,9 @@ int main(int argc, char** argv) {
     int64_t last_req = 0;
     while (!l.done) {
       int64_t now = monotonic_us();
-      if (!l.reset_seen && now - last_req > 500000) {
+      // Resent until the controller reports the episode: a request lost on a flooded bus is not
+      // fatal, and the sim and trajectory ignore repeats of the episode they run.
+      if (l.statuses == 0 && now - last_req > 500000) {
         req.utime = wall_us();
         lcm.publish(channel::kTaskRequest, &req);
         last_req = now;

@@ -21,8 +21,8 @@ class TrajectoryNode {
       : run_(o.run_id), lcm_(o.lcm_url), health_(lcm_, "trajectory"),
         grasps_(GraspTable::load(o.grasps_path.empty() ? GraspTable::default_path() : o.grasps_path)) {
     require_good(lcm_, o.lcm_url);
-    lcm_.subscribe(channel::kTaskRequest, &TrajectoryNode::on_task, this);
-    lcm_.subscribe(channel::kArmState, &TrajectoryNode::on_state, this);
+    subs_.add(lcm_, channel::kTaskRequest, this, &TrajectoryNode::on_task);
+    subs_.add(lcm_, channel::kArmState, this, &TrajectoryNode::on_state);
   }
 
   int run(const std::atomic<bool>& stop) {
@@ -30,6 +30,7 @@ class TrajectoryNode {
       lcm_.handleTimeout(20);
       health_.msg().run_id = run_.id();
       health_.msg().foreign_messages = run_.rejected();
+      health_.msg().undecodable_messages = subs_.undecodable();
       health_.tick(seq_);
       if (plan_ && monotonic_us() - last_publish_ > 500000) publish();
     }
@@ -44,9 +45,14 @@ class TrajectoryNode {
     try {
       grasps_.pair(t.object, t.grasp_pair);  // unknown object or pair: say so now
       if (!std::isfinite(t.mass) || t.mass <= 0) throw std::invalid_argument("mass is not a positive number");
+      for (int k = 0; k < 7; ++k)
+        if (!std::isfinite(m->start_pose[k]) || !std::isfinite(m->goal_pose[k]))
+          throw std::invalid_argument("start or goal pose is not finite");
     } catch (const std::exception& e) {
-      health_.error(std::string("task rejected: ") + e.what());
-      std::fprintf(stderr, "trajectory: task for episode %lld rejected: %s\n", (long long)t.episode, e.what());
+      health_.warn(std::string("task rejected: ") + e.what());
+      if (++rejected_tasks_ <= 10 || rejected_tasks_ % 1000 == 0)
+        std::fprintf(stderr, "trajectory: task for episode %lld rejected: %s (%lld so far)\n", (long long)t.episode, e.what(),
+                     (long long)rejected_tasks_);
       return;
     }
     task_ = t;
@@ -57,6 +63,10 @@ class TrajectoryNode {
     // The first state of the episode (tick 0 unless it was lost in real-time mode) gives the
     // hands' start poses.
     if (!run_.accept(s->run_id, "trajectory") || !task_ || plan_ || s->episode != task_->episode) return;
+    if (!plausible_tools(*s)) {  // a corrupt or hostile state: wait for a real one, keep the task
+      health_.warn("ignored an ARM_STATE whose tool poses are not finite unit-quaternion poses within 10 m");
+      return;
+    }
     try {
       std::array<Pose, 2> tools{Pose::from7(s->tool_pose[0]), Pose::from7(s->tool_pose[1])};
       plan_ = to_msg(make_plan(*task_, grasps_, tools));
@@ -65,10 +75,19 @@ class TrajectoryNode {
                    task_->object.c_str(), plan_->stages.back().t_end);
       publish();
     } catch (const std::exception& e) {
-      health_.error(std::string("task rejected: ") + e.what());
+      health_.warn(std::string("task rejected: ") + e.what());
       std::fprintf(stderr, "trajectory: task for episode %lld rejected: %s\n", (long long)task_->episode, e.what());
       task_.reset();
     }
+  }
+
+  static bool plausible_tools(const arm_state_t& s) {
+    for (const auto& p : s.tool_pose) {
+      for (int k = 0; k < 7; ++k)
+        if (!std::isfinite(p[k]) || std::abs(p[k]) > 10) return false;
+      if (std::abs(p[3] * p[3] + p[4] * p[4] + p[5] * p[5] + p[6] * p[6] - 1) > 1e-3) return false;
+    }
+    return true;
   }
 
   void publish() {
@@ -80,7 +99,9 @@ class TrajectoryNode {
   }
 
   RunFilter run_;  // our group: task requests and states of any other run are ignored
+  int64_t rejected_tasks_ = 0;
   lcm::LCM lcm_;
+  Subscriptions subs_;
   HealthReporter health_;
   GraspTable grasps_;
   std::optional<Task> task_;

@@ -5,8 +5,10 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "node/rt_clock.h"
 
@@ -33,6 +35,45 @@ class Latest {
   T msg_{};
   int64_t count_ = 0;
   int64_t received_us_ = 0;
+};
+
+// The subscriptions of one process, decoded here rather than by lcm-cpp: a message that does
+// not decode (random bytes, truncated, another type on the channel) is counted, where lcm-cpp
+// would print a line to stderr for each - thousands a second under a flood, on the 1 kHz path.
+class Subscriptions {
+ public:
+  template <class M, class Owner>
+  void add(lcm::LCM& lcm, const std::string& channel, Owner* owner,
+           void (Owner::*fn)(const lcm::ReceiveBuffer*, const std::string&, const M*)) {
+    auto t = std::make_unique<Thunk<M, Owner>>();
+    t->owner = owner;
+    t->fn = fn;
+    t->undecodable = &undecodable_;
+    lcm.subscribeFunction(channel, &Thunk<M, Owner>::on, t.get());
+    thunks_.push_back(std::move(t));
+  }
+  int64_t undecodable() const { return undecodable_; }
+
+ private:
+  struct Base {
+    virtual ~Base() = default;
+  };
+  template <class M, class Owner>
+  struct Thunk : Base {
+    Owner* owner = nullptr;
+    void (Owner::*fn)(const lcm::ReceiveBuffer*, const std::string&, const M*) = nullptr;
+    int64_t* undecodable = nullptr;
+    M msg{};
+    static void on(const lcm::ReceiveBuffer* rb, const std::string& ch, Thunk* t) {
+      if (t->msg.decode(rb->data, 0, int(rb->data_size)) < 0) {
+        ++*t->undecodable;
+        return;
+      }
+      (t->owner->*(t->fn))(rb, ch, &t->msg);
+    }
+  };
+  std::vector<std::unique_ptr<Base>> thunks_;
+  int64_t undecodable_ = 0;
 };
 
 // Opens an LCM bus and fails loudly if the URL is unusable.

@@ -1,5 +1,8 @@
 // HealthReporter: publishes a process's HEALTH message at 10 Hz (call tick() from its loop).
 // A launcher waits for every process to report healthy before it starts an episode.
+// error(): the process cannot do its job as asked (status 2). warn(): it rejected an input and
+// goes on (a malformed task or plan, an implausible state): status stays healthy, the message
+// names the last rejection - so hostile traffic cannot make a working group look broken.
 #pragma once
 #include <davil/health_t.hpp>
 #include <lcm/lcm-cpp.hpp>
@@ -13,8 +16,9 @@ namespace davil {
 class HealthReporter {
  public:
   HealthReporter(lcm::LCM& lcm, std::string process) : lcm_(lcm) { msg_.process = std::move(process); }
-  void error(const std::string& message) { msg_.message = message; }
-  void ok() { msg_.message.clear(); }
+  void error(const std::string& message) { error_ = message; }
+  void warn(const std::string& message) { warning_ = message; }
+  void ok() { error_.clear(), warning_.clear(); }
   health_t& msg() { return msg_; }  // loop statistics, filled in by the owner
   void tick(int64_t tick) {
     int64_t now = monotonic_us();
@@ -22,13 +26,15 @@ class HealthReporter {
     last_ = now;
     msg_.utime = wall_us();
     msg_.tick = tick;
-    msg_.status = msg_.message.empty() ? 1 : 2;
+    msg_.status = error_.empty() ? 1 : 2;
+    msg_.message = error_.empty() ? warning_ : error_;
     lcm_.publish(channel::kHealth, &msg_);
   }
 
  private:
   lcm::LCM& lcm_;
   health_t msg_{};
+  std::string error_, warning_;
   int64_t last_ = 0;
 };
 

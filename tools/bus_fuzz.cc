@@ -1,0 +1,64 @@
+// bus_fuzz: floods an LCM URL with hostile traffic (tools/fuzz_traffic.h) at --rate messages per
+// second for --duration seconds, then prints how many of each kind it sent. For the fuzz test:
+// a live group must survive it, place its object and count what it rejected.
+#include <lcm/lcm-cpp.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <map>
+#include <stdexcept>
+#include <thread>
+
+#include "node/flags.h"
+#include "node/run_id.h"
+#include "tools/fuzz_traffic.h"
+
+namespace {
+std::atomic<bool> stop{false};
+}
+
+int main(int argc, char** argv) {
+  std::signal(SIGTERM, [](int) { stop = true; });  // stopped early: still print what was sent
+  std::signal(SIGINT, [](int) { stop = true; });
+  davil::Flags flags("bus_fuzz", "Floods an LCM bus with malformed and foreign messages on every channel.");
+  flags.add("lcm-url", "", "the bus to flood (ttl=0)");
+  flags.add("rate", "12000", "messages per second");
+  flags.add("duration", "10", "seconds");
+  flags.add("seed", "1", "random seed");
+  davil::add_run_id_flag(flags);
+  int code = 0;
+  if (!flags.parse(argc, argv, &code)) return code;
+  try {
+    if (flags.str("lcm-url").empty()) throw std::invalid_argument("--lcm-url is required");
+    lcm::LCM bus(flags.str("lcm-url"));
+    if (!bus.good()) throw std::runtime_error("cannot open LCM URL '" + flags.str("lcm-url") + "'");
+    davil::FuzzTraffic traffic(uint64_t(flags.integer("seed")), davil::run_id_from_flags(flags));
+    const double rate = flags.num("rate");
+    using Clock = std::chrono::steady_clock;
+    const auto t0 = Clock::now();
+    const auto end = t0 + std::chrono::duration<double>(flags.num("duration"));
+    std::map<std::string, long long> sent;
+    long long n = 0;
+    while (Clock::now() < end && !stop) {
+      // Keep to the rate: send what is due, then sleep a millisecond.
+      const double due = rate * std::chrono::duration<double>(Clock::now() - t0).count();
+      while (double(n) < due) {
+        davil::FuzzMessage m = traffic.next();
+        bus.publish(m.channel, m.bytes.data(), unsigned(m.bytes.size()));
+        ++sent[m.kind];
+        ++n;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+    std::printf("bus_fuzz: %lld messages in %.1f s (%.0f/s):", n, s, double(n) / s);
+    for (const auto& [k, v] : sent) std::printf(" %s %lld,", k.c_str(), v);
+    std::printf("\n");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bus_fuzz: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
