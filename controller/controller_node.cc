@@ -272,6 +272,8 @@ class ControllerNode {
     st.success = m.success();
     st.torque_digest = int64_t(m.torque_digest());
     lcm_.publish(channel::kControllerStatus, &st);
+    if (seq_ % 100 == 0 || st.stage != last_stage_) lcm_.publish(channel::kControllerStatus10Hz, &st);
+    last_stage_ = st.stage;
   }
 
   static constexpr double kMaxGrip = 70.0;
@@ -291,6 +293,7 @@ class ControllerNode {
   torque_command_t cmd_{};
   controller_status_t status_{};
   int64_t k_episode_ = -1, k_tick_ = -1;
+  int8_t last_stage_ = -1;
   int64_t answered_us_ = 0, implausible_states_ = 0, conflicting_states_ = 0, rejected_plans_ = 0;
   uint64_t answered_hash_ = 0;
   static constexpr const char* kSecondPublisher = "a second ARM_STATE publisher on this run";

@@ -79,7 +79,8 @@ int main(int argc, char** argv) {
     Subscriptions subs;
     subs.add(lcm, channel::kHealth, &l, &Listener::on_health);
     subs.add(lcm, channel::kArmState, &l, &Listener::on_state);
-    subs.add(lcm, channel::kControllerStatus, &l, &Listener::on_status);
+    // The decimated status: the result and the done stage, without a wake-up every tick.
+    subs.add(lcm, channel::kControllerStatus10Hz, &l, &Listener::on_status);
     const int64_t deadline = monotonic_us() + int64_t(flags.num("timeout") * 1e6);
     std::set<std::string> need;
     std::stringstream names(flags.str("wait-healthy"));
@@ -128,7 +129,7 @@ int main(int argc, char** argv) {
     std::printf("tracking error: %.6f\n", s.tracking_error);
     if (l.run.rejected()) std::printf("ignored %lld messages of other runs\n", (long long)l.run.rejected());
     std::printf("object %s %.1f kg, seed %lld: %s%s, max object error %.4f m, end-effector errors %.4f / %.4f m, "
-                "infeasible QP ticks %lld, torque digest %016llx, %lld status messages\n",
+                "infeasible QP ticks %lld, torque digest %016llx, %lld status messages (10 Hz)\n",
                 task.object.c_str(), task.mass, (long long)task.seed, s.success ? "placed" : "NOT placed",
                 s.dropped ? " (dropped)" : "", s.max_object_error, s.ee_tracking_error[0], s.ee_tracking_error[1],
                 (long long)s.infeasible_ticks, (unsigned long long)s.torque_digest, (long long)l.statuses);

@@ -94,6 +94,9 @@ inline const char* kTorqueCmd = "TORQUE_CMD";
 inline const char* kPlan = "PLAN";
 inline const char* kStiffness = "STIFFNESS";
 inline const char* kControllerStatus = "CONTROLLER_STATUS";
+// The same messages decimated: every 100th tick and every change of stage (so the done stage
+// arrives at once). For processes that want the episode's progress and result, not every tick.
+inline const char* kControllerStatus10Hz = "CONTROLLER_STATUS_10HZ";
 inline const char* kTaskRequest = "TASK_REQUEST";
 inline const char* kHealth = "HEALTH";
 }  // namespace channel
