@@ -191,6 +191,9 @@ class ControllerNode {
     auto t_in = std::chrono::steady_clock::now();
     ArmStateView v = view_of(s);
     bool new_episode = s.episode != answered_episode_ || !started_;
+    // States missed for longer than the driver's staleness limit: the driver held the arms
+    // (its fallback), so the plan waits for them (TaskController::delay_plan).
+    const int64_t missed = new_episode ? 0 : s.tick - answered_tick_ - 1;
     answered_episode_ = s.episode;
     answered_tick_ = s.tick;
     answered_hash_ = state_hash(s);
@@ -216,6 +219,7 @@ class ControllerNode {
       if (opt_.duration_s > 0 && s.sim_time - t0_ >= opt_.duration_s - 1e-9) finished_ = true;
     } else {
       if (new_episode) ctl_->start(*plan_, v);
+      if (missed > kHeldTicks) ctl_->resume_after_outage(s.tick);
       ctl_->step(v, k_, &out);
     }
     started_ = true;
@@ -278,6 +282,7 @@ class ControllerNode {
 
   static constexpr double kMaxGrip = 70.0;
   static constexpr int64_t kAwaitStiffnessMs = 2000;
+  static constexpr int64_t kHeldTicks = 20;  // sim_server --stale-ms default: beyond it the driver holds
   int64_t pending_since_us_ = 0, stiffness_timeouts_ = 0;
   bool policy_alive_ = true;
   ControllerNodeOptions opt_;

@@ -1,5 +1,7 @@
 #include "controller/task_controller.h"
 
+#include <algorithm>
+
 #include <stdexcept>
 
 #include "controller/dual_active_set_solver.h"
@@ -26,7 +28,14 @@ void TaskController::start(const Plan& plan, const ArmStateView& first) {
   metrics_.reset();
   law_->set_posture(first.q);
   contact_posture_set_ = false;
+  resume_tick_ = -1;
+  resume_plan_ = plan_tick_ = 0;
   in_.ref = PlanSample();
+}
+
+void TaskController::resume_after_outage(int64_t state_tick) {
+  resume_plan_ = plan_tick_;
+  resume_tick_ = state_tick;
 }
 
 void TaskController::step(const ArmStateView& s, const std::array<Vector6d, 2>& K, ControlOutput* out) {
@@ -34,7 +43,19 @@ void TaskController::step(const ArmStateView& s, const std::array<Vector6d, 2>& 
   in_.qd = s.qd;
   in_.finger_width = s.finger_width;
   in_.K = K;
-  plan_.sample(double(s.tick) * cfg_.dt, &in_.ref);
+  double rate = 1;
+  if (resume_tick_ < 0) {
+    plan_tick_ = double(s.tick);
+  } else {
+    const double u = double(s.tick - resume_tick_), R = kResumeRampTicks;
+    rate = std::min(1.0, u / R);
+    plan_tick_ = resume_plan_ + (u < R ? u * u / (2 * R) : R / 2 + (u - R));
+  }
+  plan_.sample(plan_tick_ * cfg_.dt, &in_.ref);
+  if (rate < 1) {  // the reference moves at the ramped speed
+    in_.ref.object.twist *= rate;
+    for (auto& e : in_.ref.ee) e.twist *= rate;
+  }
   if (!contact_posture_set_ && in_.ref.stage == kGrasp && in_.ref.phase == kClose) {
     law_->set_posture(s.q);  // the posture at contact, kept while the object is carried
     contact_posture_set_ = true;

@@ -41,6 +41,13 @@ class TaskController {
   void start(const Plan& plan, const ArmStateView& first);
   // Computes the command for state s with stiffness K.
   void step(const ArmStateView& s, const std::array<Vector6d, 2>& K, ControlOutput* out);
+  // After an outage in which the driver held the arms (its fallback), call with the first state
+  // after it: the plan resumes from where it stopped - not as far ahead as the outage lasted -
+  // and its time speeds up from standstill to normal over kResumeRampTicks (reference velocity
+  // scaled alike), so the arms leave the hold without a jump.
+  void resume_after_outage(int64_t state_tick);
+  static constexpr double kResumeRampTicks = 300;
+  double plan_tick() const { return plan_tick_; }  // the plan time of the last step, in ticks
   const PlanSample& ref() const { return in_.ref; }
   const Plan& plan() const { return plan_; }
   const EpisodeMetrics& metrics() const { return metrics_; }
@@ -57,6 +64,9 @@ class TaskController {
   ControlInput in_;
   EpisodeMetrics metrics_;
   bool contact_posture_set_ = false;
+  // Plan time = state tick until an outage; after one, resume_plan_ + the ramp (see above).
+  int64_t resume_tick_ = -1;
+  double resume_plan_ = 0, plan_tick_ = 0;
   std::function<void(ControlInput&)> hook_;
 };
 

@@ -407,8 +407,9 @@ TEST(ProcessGroup, KilledControllerMakesTheSimFallBackWithin25ms) {
 // The controller paused for 300 ms (SIGSTOP) mid-carry of a 5 kg object, in real time: the
 // driver's fallback holds the posture the arms had when the commands stopped (and the load they
 // carried), so the object sags less than 1 cm, no joint moves faster than 0.5 rad/s while held,
-// and the episode completes when the controller resumes. (Not yet smooth: the resumed
-// controller catches up with a reference 300 ms ahead, printed below; README.)
+// and the episode completes when the controller resumes. The plan waits for the held arms
+// (TaskController::delay_plan), so after the resume no joint is faster than 0.5 rad/s either:
+// the carry goes on from where it stopped instead of catching up 300 ms.
 TEST(ProcessGroup, AControllerPausedMidCarryIsHeldAndTheEpisodeCompletes) {
   const std::string url = "udpm://239.255.76.67:7854?ttl=0";
   Group g(url, false, "stool", 5.0);
@@ -448,6 +449,7 @@ TEST(ProcessGroup, AControllerPausedMidCarryIsHeldAndTheEpisodeCompletes) {
   EXPECT_GT(held_ticks, 100);  // the pause really put the driver in its fallback (~280 ticks; the client may miss some)
   EXPECT_LT(z0 - z_min, 0.01);
   EXPECT_LT(max_qd_held, 0.5);
+  EXPECT_LT(max_qd_resume, 0.5);
   EXPECT_FALSE(c.status.dropped);
 }
 
