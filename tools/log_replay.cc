@@ -40,7 +40,10 @@ ReplayReport replay_check(const std::string& log_path, lcm::LCM& bus, int answer
       if (ch == channel::kArmState) {
         arm_state_t s;
         if (s.decode(ev->data, 0, ev->datalen) >= 0) {
-          if (last_state >= 0 && s.tick > last_state + 1) r.state_gaps += s.tick - last_state - 1;
+          if (last_state >= 0 && s.tick > last_state + 1) {
+            if (r.first_gap_tick < 0) r.first_gap_tick = last_state + 1;
+            r.state_gaps += s.tick - last_state - 1;
+          }
           if (s.tick < last_state) last_state = -1;  // a new episode
           last_state = s.tick;
           fed[s.tick] = true;

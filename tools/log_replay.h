@@ -25,6 +25,7 @@ struct ReplayReport {
   double first_logged = 0, first_replayed = 0;
   double max_abs_diff = 0;        // Nm, over every compared command
   long long state_gaps = 0;       // ticks missing between consecutive logged states (logger loss)
+  long long first_gap_tick = -1;  // the first state tick missing from the log
 };
 
 // Throws std::runtime_error naming the file when it cannot be read as an LCM log.

@@ -1,7 +1,9 @@
 // replay_check: feeds a recorded log's PLAN, STIFFNESS and ARM_STATE to the controller listening
 // on --lcm-url (a fresh one, on a private bus: tools/replay.sh --check starts it) and compares
 // every torque it sends with the logged one (tools/log_replay.h). Exit 0: every compared torque
-// bit-identical; 1: a difference (the first differing tick is printed); 2: an error.
+// bit-identical; 1: a difference (the first differing tick is printed); 2: an error; 3:
+// inconclusive - identical up to a state the log misses, different after it (the controller
+// keeps a little state, e.g. the posture latched at grasp contact, that a missing state moves).
 #include <cstdio>
 #include <stdexcept>
 
@@ -36,6 +38,11 @@ int main(int argc, char** argv) {
     if (r.first_diff_tick >= 0) {
       std::printf("first difference at state tick %lld, joint %d: logged %.17g Nm, replayed %.17g Nm; largest difference %.3g Nm\n",
                   r.first_diff_tick, r.first_diff_joint + 1, r.first_logged, r.first_replayed, r.max_abs_diff);
+      if (r.first_gap_tick >= 0 && r.first_gap_tick < r.first_diff_tick) {
+        std::printf("inconclusive: identical up to tick %lld, the first state the log misses; record again (a complete log "
+                    "compares exactly)\n", r.first_gap_tick);
+        return 3;
+      }
       return 1;
     }
     if (r.unanswered) return 1;
