@@ -149,6 +149,11 @@ add_executable(test_rl test_rl.cc)
 target_link_libraries(test_rl PRIVATE davil_rl GTest::gtest_main)
 gtest_discover_tests(test_rl PROPERTIES TIMEOUT 300)
 
+add_executable(test_evaluation test_evaluation.cc)
+target_link_libraries(test_evaluation PRIVATE davil_env GTest::gtest_main)
+target_compile_definitions(test_evaluation PRIVATE DAVIL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(test_evaluation PROPERTIES TIMEOUT 60)
+
 add_executable(test_learning test_learning.cc)
 target_link_libraries(test_learning PRIVATE davil_env GTest::gtest_main)
 gtest_discover_tests(test_learning PROPERTIES TIMEOUT 300)
