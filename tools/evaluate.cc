@@ -65,6 +65,15 @@ void write_rows(const std::string& path, const std::vector<EpisodeRow>& rows) {
   fs::rename(tmp, path);
 }
 
+// The rows of an episode CSV; an error names the file as well as the line.
+std::vector<EpisodeRow> read_rows(const std::string& path) {
+  try {
+    return read_episode_csv(path);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": " + e.what() + " (fix or remove the line; every other row is kept)");
+  }
+}
+
 std::vector<std::string> split(const std::string& text) {
   std::vector<std::string> out;
   std::stringstream ss(text);
@@ -113,7 +122,7 @@ int main(int argc, char** argv) {
       std::vector<std::vector<EpisodeRow>> inputs;
       for (const auto& f : split(flags.str("merge"))) {
         if (!fs::exists(f)) throw std::runtime_error("--merge: no file '" + f + "'");
-        inputs.push_back(read_episode_csv(f));
+        inputs.push_back(read_rows(f));
       }
       size_t missing = 0;
       const auto rows = merge_episode_rows(protocol, inputs, &missing);
@@ -131,7 +140,7 @@ int main(int argc, char** argv) {
     std::set<std::string> done;
     const bool fresh = !fs::exists(csv);
     if (!fresh) {
-      for (const auto& r : read_episode_csv(csv)) {
+      for (const auto& r : read_rows(csv)) {
         if (protocol.index_of(r) < 0) throw std::runtime_error(csv + ": episode " + r.key() + " is not part of this protocol");
         done.insert(r.key());
       }
