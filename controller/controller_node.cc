@@ -30,6 +30,11 @@ class ControllerNode {
   explicit ControllerNode(const ControllerNodeOptions& o)
       : opt_(o), run_(o.run_id), lcm_(o.lcm_url), health_(lcm_, "controller") {
     require_good(lcm_, o.lcm_url);
+    if (!o.fast_url.empty()) {
+      fast_owned_ = std::make_unique<lcm::LCM>(o.fast_url);
+      require_good(*fast_owned_, o.fast_url);
+      fast_ = fast_owned_.get();
+    }
     if (o.mode != "hold" && o.mode != "qp" && o.mode != "ic" && o.mode != "ic-osc")
       throw std::invalid_argument("unknown controller mode '" + o.mode + "': valid modes are qp, ic, ic-osc, hold");
     if (o.mode != "hold") {
@@ -39,7 +44,7 @@ class ControllerNode {
       ctl_.emplace(model_, c);
     }
     k_ = {o.default_k, o.default_k};
-    subs_.add(lcm_, channel::kArmState, this, &ControllerNode::on_state);
+    subs_.add(*fast_, channel::kArmState, this, &ControllerNode::on_state);
     subs_.add(lcm_, channel::kPlan, this, &ControllerNode::on_plan);
     subs_.add(lcm_, channel::kStiffness, this, &ControllerNode::on_stiffness);
     cmd_.num_joints = 14;
@@ -49,7 +54,7 @@ class ControllerNode {
   int run(const std::atomic<bool>& stop) {
     int64_t last_state = monotonic_us();
     while (!stop && !finished_) {
-      if (lcm_.handleTimeout(10) > 0) last_state = std::max(last_state, last_state_us_);
+      if (handle_either(lcm_, *fast_, 10000)) last_state = std::max(last_state, last_state_us_);
       if (pending_) {  // re-checks the stiffness deadline while nothing arrives
         arm_state_t s = *pending_;
         try_answer(s);
@@ -232,7 +237,7 @@ class ControllerNode {
       cmd_.finger_width[a] = out.finger_width[a];
       cmd_.finger_force[a] = out.finger_force[a];
     }
-    lcm_.publish(channel::kTorqueCmd, &cmd_);
+    fast_->publish(channel::kTorqueCmd, &cmd_);
     double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t_in).count();
     compute_.add(us);
     if (opt_.mode != "hold") publish_status(s, out, us);
@@ -275,7 +280,7 @@ class ControllerNode {
     st.dropped = m.dropped();
     st.success = m.success();
     st.torque_digest = int64_t(m.torque_digest());
-    lcm_.publish(channel::kControllerStatus, &st);
+    fast_->publish(channel::kControllerStatus, &st);
     if (seq_ % 100 == 0 || st.stage != last_stage_) lcm_.publish(channel::kControllerStatus10Hz, &st);
     last_stage_ = st.stage;
   }
@@ -288,6 +293,8 @@ class ControllerNode {
   ControllerNodeOptions opt_;
   RunFilter run_;
   lcm::LCM lcm_;
+  std::unique_ptr<lcm::LCM> fast_owned_;
+  lcm::LCM* fast_ = &lcm_;  // ControllerNodeOptions::fast_url
   Subscriptions subs_;
   HealthReporter health_;
   DualArmModel model_;

@@ -26,6 +26,9 @@ struct ControllerNodeOptions {
   // decided from that state before answering it, as the in-process runner does (0: never wait).
   int64_t await_stiffness = 0;
   int64_t run_id = 0;  // the group's run id (node/run_id.h); 0: the first run heard (the sim it serves)
+  // The sim's --fast-url: ARM_STATE in, TORQUE_CMD and the full-rate CONTROLLER_STATUS out on
+  // it; PLAN, STIFFNESS, the 10 Hz status and HEALTH stay on lcm_url. Empty: all on lcm_url.
+  std::string fast_url;
 };
 
 // Returns the process exit code.

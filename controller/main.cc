@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   flags.add("state-timeout-ms", "0", "exit with an error when no ARM_STATE arrives for this long (0: wait)");
   davil::add_realtime_flags(flags);
   davil::add_run_id_flag(flags);
+  flags.add("fast-url", "", "the sim's --fast-url: ARM_STATE in, TORQUE_CMD and the full-rate CONTROLLER_STATUS out on it");
   int code = 0;
   if (!flags.parse(argc, argv, &code)) return code;
   return davil::run_process("controller", [&](const std::atomic<bool>& stop) {
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
     o.state_timeout_ms = flags.integer("state-timeout-ms");
     o.await_stiffness = flags.integer("await-stiffness");
     o.run_id = davil::run_id_from_flags(flags);
+    o.fast_url = flags.str("fast-url");
     return davil::run_controller_node(o, stop);
   });
 }

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   flags.add("duration", "0", "stop after this many simulated seconds (0: run until SIGINT/SIGTERM)");
   davil::add_realtime_flags(flags);
   davil::add_run_id_flag(flags);
+  flags.add("fast-url", "", "a second bus for ARM_STATE and TORQUE_CMD at 1 kHz (the controller's --fast-url); the main bus then gets every 10th state");
   int code = 0;
   if (!flags.parse(argc, argv, &code)) return code;
   return davil::run_process("sim_server", [&](const std::atomic<bool>& stop) {
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
     o.stale_ms = flags.integer("stale-ms");
     o.duration_s = flags.num("duration");
     o.run_id = davil::run_id_from_flags(flags);
+    o.fast_url = flags.str("fast-url");
     return davil::run_sim_node(o, stop);
   });
 }

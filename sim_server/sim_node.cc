@@ -23,10 +23,15 @@ class SimNode {
   SimNode(const SimNodeOptions& o)
       : opt_(o), lcm_(o.lcm_url), noise_(o.condition), run_(o.run_id ? o.run_id : random_run_id()) {
     require_good(lcm_, o.lcm_url);
+    if (!o.fast_url.empty()) {
+      fast_owned_ = std::make_unique<lcm::LCM>(o.fast_url);
+      require_good(*fast_owned_, o.fast_url);
+      fast_ = fast_owned_.get();
+    }
     std::fprintf(stderr, "sim_server: run id %s\n", run_id_text(run_.id()).c_str());
     load(o.scene);
     measure();
-    subs_.add(lcm_, channel::kTorqueCmd, this, &SimNode::on_command);
+    subs_.add(*fast_, channel::kTorqueCmd, this, &SimNode::on_command);
     subs_.add(lcm_, channel::kTaskRequest, this, &SimNode::on_task);
     state_msg_.num_joints = kDof;
     state_msg_.q.resize(kDof);
@@ -143,7 +148,10 @@ class SimNode {
     m.commands_rejected = guard_->rejected();
     m.commands_clamped = guard_->clamped();
     published_us_[s.tick & 1023] = monotonic_us();
-    lcm_.publish(channel::kArmState, &m);
+    fast_->publish(channel::kArmState, &m);
+    // With a fast bus, the main bus (policy, trajectory, tools) gets every 10th state: enough
+    // for the policy's decision ticks (multiples of 10) and each episode's first state.
+    if (fast_ != &lcm_ && m.tick % kMainStateEvery == 0) lcm_.publish(channel::kArmState, &m);
     rejected_since_publish_ = false;
   }
 
@@ -177,7 +185,7 @@ class SimNode {
     publish_state();
     int64_t waiting_since = monotonic_us(), last_pub = waiting_since;
     while (!stop && !done()) {
-      lcm_.handleTimeout(5);
+      handle_either(lcm_, *fast_, 5000);
       int64_t now = monotonic_us();
       maybe_health(now);
       if (reset_pending_) {
@@ -210,6 +218,7 @@ class SimNode {
     int64_t prev = monotonic_us();
     while (!stop && !done()) {
       drain(lcm_);
+      drain(*fast_);
       if (reset_pending_) {
         reset_pending_ = false;  // this tick publishes the reset state (tick 0) instead of stepping
       } else {
@@ -220,11 +229,7 @@ class SimNode {
       maybe_health(now);
       // Handle commands as they arrive until the next deadline (they are applied at the next
       // tick either way; this only makes the latency measurement and staleness exact).
-      clock.wait_next([&](int64_t timeout_us) {
-        pollfd p{lcm_.getFileno(), POLLIN, 0};
-        timespec ts{timeout_us / 1000000, (timeout_us % 1000000) * 1000};
-        if (ppoll(&p, 1, &ts, nullptr) > 0) lcm_.handle();
-      });
+      clock.wait_next([&](int64_t timeout_us) { handle_either(lcm_, *fast_, timeout_us); });
       late_ticks_ = clock.late_ticks();
       int64_t t = monotonic_us();
       period_.add(double(t - prev));
@@ -241,6 +246,9 @@ class SimNode {
 
   SimNodeOptions opt_;
   lcm::LCM lcm_;
+  std::unique_ptr<lcm::LCM> fast_owned_;
+  lcm::LCM* fast_ = &lcm_;  // ARM_STATE and TORQUE_CMD (SimNodeOptions::fast_url)
+  static constexpr int64_t kMainStateEvery = 10;
   Subscriptions subs_;
   std::unique_ptr<Scene> scene_;
   std::unique_ptr<CommandGuard> guard_;

@@ -25,6 +25,9 @@ struct SimNodeOptions {
   int64_t stale_ms = 20;       // real-time: command age that triggers the fallback
   double duration_s = 0;       // stop after this much simulated time; 0 = until signalled
   int64_t run_id = 0;          // the group's run id (node/run_id.h); 0: a random one, printed at start
+  // A second bus for the 1 kHz traffic (ARM_STATE, TORQUE_CMD), heard only by the sim and the
+  // controller; the main bus then gets every 10th state. Empty: everything on lcm_url.
+  std::string fast_url;
 };
 
 // Runs until `stop` is set, the duration is reached, or a lockstep timeout. Returns the

@@ -8,7 +8,8 @@
 # --policy FILE: the trained stiffness policy served by policy_server (with --lockstep the
 # controller waits for each decision, so the run equals run_episodes --policy FILE).
 # --rt: sim_server and controller under SCHED_FIFO with memory locked, pinned to CPUs 0 and 1,
-# when this machine allows it (else a warning, and the group runs at normal priority).
+# and (without --log) their 1 kHz traffic on a bus of its own (port + 1000), when this machine
+# allows it (else a warning, and the group runs at normal priority on one bus).
 set -uo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${DAVIL_BUILD_DIR:-$here/build}"
@@ -78,6 +79,15 @@ if [ "$rt" = 1 ]; then
     cpus=$(nproc)
     sim_rt=(--rt) ctl_rt=(--rt)
     [ "$cpus" -ge 2 ] && sim_rt+=(--cpu 0) && ctl_rt+=(--cpu 1)
+    # The 1 kHz traffic on a bus of its own (the URL's port + 1000), heard only by the sim and
+    # the controller: every other listener on a multicast group costs the 1 kHz loop (measured:
+    # 3 idle listeners took a sim + controller pair from 43 to 403 late ticks in 10 s). Not with
+    # --log: the log must hold every message of one bus.
+    if [ -z "$log" ]; then
+      port=$(echo "$url" | sed -n 's|^udpm://[^:]*:\([0-9]*\).*|\1|p')
+      fast_url=$(echo "$url" | sed "s|:$port|:$((port + 1000))|")
+      sim_rt+=(--fast-url "$fast_url") ctl_rt+=(--fast-url "$fast_url")
+    fi
   else
     echo "pick_place.sh: warning: --rt: real-time scheduling is not permitted here (chrt -f fails: run as root or grant CAP_SYS_NICE); running at normal priority" >&2
   fi

@@ -87,6 +87,10 @@ inline void drain(lcm::LCM& lcm) {
   }
 }
 
+// Waits up to timeout_us for a message on either bus (the same one twice is fine) and handles
+// what arrived. Returns true if something was handled.
+bool handle_either(lcm::LCM& a, lcm::LCM& b, int64_t timeout_us);
+
 // Standard channel names (the message contract in the README).
 namespace channel {
 inline const char* kArmState = "ARM_STATE";
