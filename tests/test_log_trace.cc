@@ -34,7 +34,7 @@ void write(lcm::LogFile& log, const char* channel, const M& m, int64_t t) {
 }
 
 TEST(LogTrace, JoinsStatusAndCommandPerStateTick) {
-  char path[] = "/tmp/davil_log_trace_XXXXXX";
+  char path[] = "/tmp/davil_log_trace_XXXXXX";  // mkstemp fills in the Xs
   int fd = mkstemp(path);
   ASSERT_GE(fd, 0);
   close(fd);

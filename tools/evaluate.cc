@@ -147,15 +147,15 @@ int main(int argc, char** argv) {
       drop_partial_line(csv);
     }
     const std::vector<EvalEpisode> mine = protocol.shard(shard_i, shard_n);
-    std::vector<EvalEpisode> todo;
+    std::vector<EvalEpisode> to_run;
     for (const auto& e : mine)
-      if (!done.count(e.key())) todo.push_back(e);
+      if (!done.count(e.key())) to_run.push_back(e);
     std::FILE* out = std::fopen(csv.c_str(), "a");
     if (!out) throw std::runtime_error("cannot open " + csv + " for appending");
     if (fresh) std::fprintf(out, "%s\n", episode_csv_header().c_str());
     std::fflush(out);
     std::printf("evaluate: %zu episodes in this %s, %zu already in %s, %zu to run on %lld threads\n", mine.size(),
-                shard_n == 1 ? "run" : "shard", mine.size() - todo.size(), csv.c_str(), todo.size(),
+                shard_n == 1 ? "run" : "shard", mine.size() - to_run.size(), csv.c_str(), to_run.size(),
                 (long long)flags.integer("jobs"));
     std::fflush(stdout);
 
@@ -163,22 +163,22 @@ int main(int argc, char** argv) {
     auto last = t0 - std::chrono::hours(1);
     const bool tty = isatty(2);
     size_t ran = 0, placed = 0, dropped = 0;
-    runner.run_all(todo, int(flags.integer("jobs")), [&](size_t, const EpisodeRow& r) {
+    runner.run_all(to_run, int(flags.integer("jobs")), [&](size_t, const EpisodeRow& r) {
       std::fprintf(out, "%s\n", to_csv(r).c_str());
       std::fflush(out);
       ++ran;
       placed += r.success;
       dropped += r.dropped;
       const auto now = std::chrono::steady_clock::now();
-      if (ran == todo.size() || now - last > std::chrono::seconds(tty ? 1 : 60)) {
+      if (ran == to_run.size() || now - last > std::chrono::seconds(tty ? 1 : 60)) {
         last = now;
         const double s = std::chrono::duration<double>(now - t0).count();
         const double rate = ran / std::max(s, 1e-9);
-        const size_t have = mine.size() - todo.size() + ran;
+        const size_t have = mine.size() - to_run.size() + ran;
         const int bar = int(20.0 * double(have) / double(std::max<size_t>(1, mine.size())));
         std::fprintf(stderr, "%s[%s%s] %zu/%zu episodes  %.2f episodes/s  %s left  (%zu placed, %zu dropped)%s",
                      tty ? "\r" : "", std::string(size_t(bar), '#').c_str(), std::string(size_t(20 - bar), '.').c_str(),
-                     have, mine.size(), rate, hms(double(todo.size() - ran) / std::max(rate, 1e-9)).c_str(), placed,
+                     have, mine.size(), rate, hms(double(to_run.size() - ran) / std::max(rate, 1e-9)).c_str(), placed,
                      dropped, tty ? "" : "\n");
       }
     });
