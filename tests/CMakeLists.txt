@@ -178,6 +178,10 @@ add_test(NAME evaluate_shards_merge_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/c
 set_tests_properties(evaluate_shards_merge_resume PROPERTIES PASS_REGULAR_EXPRESSION "evaluate shards ok" TIMEOUT 300)
 add_test(NAME evaluate_quick COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_evaluate_quick.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(evaluate_quick PROPERTIES PASS_REGULAR_EXPRESSION "evaluate quick ok" TIMEOUT 900)
+# The README's results section is what the committed episode CSV says (tools/eval_report.py).
+add_test(NAME readme_results_match_csv COMMAND python3 ${CMAKE_SOURCE_DIR}/tools/eval_report.py
+  ${CMAKE_SOURCE_DIR}/results/eval --no-figures --check-readme ${CMAKE_SOURCE_DIR}/README.md)
+set_tests_properties(readme_results_match_csv PROPERTIES PASS_REGULAR_EXPRESSION "readme results in sync" TIMEOUT 60)
 add_test(NAME log2csv_live_equals_in_process COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_log2csv.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(log2csv_live_equals_in_process PROPERTIES PASS_REGULAR_EXPRESSION "log2csv ok" TIMEOUT 300)
 # replay.sh --check: a lockstep log through a fresh controller, bit for bit; a changed one caught.
