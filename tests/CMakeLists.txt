@@ -171,6 +171,12 @@ add_test(NAME launchers_refuse_a_live_bus COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/li
 set_tests_properties(launchers_refuse_a_live_bus PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
   PASS_REGULAR_EXPRESSION "another process group is alive on [^\n]*: sim_server[^\n]*\n[^\n]*choose another URL[^\n]*\npick_place exit 2\nreplay.sh: a process group is alive[^\n]*sim_server[^\n]*\nreplay exit 2" TIMEOUT 30 RUN_SERIAL TRUE)
 
+# --rt's fast bus: 1 kHz traffic on port + 1000 only, every 10th ARM_STATE and the 10 Hz status on
+# the main bus, read back from lcm-logger files with log_info (port 7836, fast bus 8836).
+add_test(NAME fast_bus_decimation COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fast_bus_decimation.sh)
+set_tests_properties(fast_bus_decimation PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
+  PASS_REGULAR_EXPRESSION "fast bus ok" SKIP_REGULAR_EXPRESSION "fast bus skipped" TIMEOUT 120 RUN_SERIAL TRUE)
+
 # The evaluation protocol: 1 run == 2 shards (GNU parallel) merged == killed and resumed; the
 # quick protocol end to end with its report and figures; log2csv of a live lockstep run equals
 # the in-process trace (port 7827).

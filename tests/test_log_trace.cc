@@ -5,6 +5,7 @@
 // kept the zeros of its value-initialised message (K = 0 and object error 0 on every row) until
 // everything including the message headers was built with -fno-strict-aliasing
 // (lcmtypes/CMakeLists.txt). This test fails without that flag.
+#include <davil/arm_state_t.hpp>
 #include <davil/controller_status_t.hpp>
 #include <davil/task_request_t.hpp>
 #include <davil/torque_command_t.hpp>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "node/bus.h"
+#include "tools/log_summary.h"
 #include "tools/log_trace.h"
 
 namespace davil {
@@ -88,6 +90,67 @@ TEST(LogTrace, JoinsStatusAndCommandPerStateTick) {
     EXPECT_EQ(r.object_error, 0.001 * double(tick));
   }
   EXPECT_THROW(trace_from_log("/nonexistent/run.lcm"), std::runtime_error);
+}
+
+// log_info's summary: counts, tick ranges and steps per channel, a reset (new episode) not
+// counted as a step; undecodable events counted.
+TEST(LogSummary, TicksAndStepsPerChannel) {
+  char path[] = "/tmp/davil_log_summary_XXXXXX";  // mkstemp fills in the Xs
+  int fd = mkstemp(path);
+  ASSERT_GE(fd, 0);
+  close(fd);
+  {
+    lcm::LogFile log(path, "w");
+    ASSERT_TRUE(log.good());
+    auto state = [&](int64_t episode, int64_t tick) {
+      arm_state_t st{};
+      st.episode = episode;
+      st.tick = tick;
+      st.num_joints = 14;
+      st.q.assign(14, 0.0);
+      st.qd.assign(14, 0.0);
+      st.tau.assign(14, 0.0);
+      write(log, channel::kArmState, st, 1000 * tick);
+    };
+    state(0, 490);  // idle before the first task, then the reset to tick 0
+    state(0, 500);
+    for (int64_t tick = 0; tick < 40; ++tick) {
+      torque_command_t c{};
+      c.state_tick = tick;
+      c.num_joints = 14;
+      c.tau.assign(14, 0.0);
+      write(log, channel::kTorqueCmd, c, 1000 * tick);
+      if (tick % 10 == 0) state(1, tick);
+    }
+    lcm::LogEvent junk;
+    junk.eventnum = 0;
+    junk.timestamp = 50000;
+    junk.channel = channel::kArmState;
+    uint8_t bytes[3] = {1, 2, 3};
+    junk.datalen = 3;
+    junk.data = bytes;
+    log.writeEvent(&junk);
+  }
+  const LogSummary s = summarise_log(path);
+  unlink(path);
+  EXPECT_EQ(s.events, 47);
+  const ChannelSummary& a = s.channels.at(channel::kArmState);
+  EXPECT_EQ(a.messages, 7);
+  EXPECT_EQ(a.undecodable, 1);
+  EXPECT_EQ(a.episodes, 2);
+  EXPECT_EQ(a.first_tick, 490);
+  EXPECT_EQ(a.last_tick, 30);
+  EXPECT_EQ(a.min_step, 10);
+  EXPECT_EQ(a.max_step, 10);
+  EXPECT_EQ(a.last_us, 50000);
+  const ChannelSummary& c = s.channels.at(channel::kTorqueCmd);
+  EXPECT_EQ(c.messages, 40);
+  EXPECT_EQ(c.min_step, 1);
+  EXPECT_EQ(c.max_step, 1);
+  EXPECT_EQ(c.last_tick, 39);
+  const std::string text = to_text(s);
+  EXPECT_NE(text.find("ticks 490..30 step 10..10 in 2 episodes"), std::string::npos) << text;
+  EXPECT_THROW(summarise_log("/nonexistent/run.lcm"), std::runtime_error);
 }
 
 }  // namespace
