@@ -18,3 +18,7 @@ endif()
 
 add_executable(episode_time_bench episode_time_bench.cc)
 target_link_libraries(episode_time_bench PRIVATE davil_env)
+
+# The messaging floor of the 1 kHz loop (bench/latency_floor.sh).
+add_executable(lcm_pingpong lcm_pingpong.cc)
+target_link_libraries(lcm_pingpong PRIVATE davil_node)

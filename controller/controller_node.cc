@@ -59,9 +59,12 @@ class ControllerNode {
         arm_state_t s = *pending_;
         try_answer(s);
       }
-      health_.msg().latency_p50_us = compute_.percentile(0.5);
-      health_.msg().latency_p99_us = compute_.percentile(0.99);
-      health_.msg().latency_max_us = compute_.max();
+      if (health_.due() && compute_.count() > 0) {  // compute time per command over the last 100 ms
+        health_.msg().latency_p50_us = compute_.percentile(0.5);
+        health_.msg().latency_p99_us = compute_.percentile(0.99);
+        health_.msg().latency_max_us = compute_.max();
+        compute_.clear();
+      }
       health_.msg().run_id = run_.id();
       health_.msg().foreign_messages = run_.rejected();
       health_.msg().undecodable_messages = subs_.undecodable();
@@ -71,6 +74,10 @@ class ControllerNode {
         return 3;
       }
     }
+    if (run_compute_.count() > 0)
+      std::fprintf(stderr, "controller: compute per command over %zu commands: p50 %.0f us, p99 %.0f us, p99.9 %.0f us, max %.0f us\n",
+                   run_compute_.count(), run_compute_.percentile(0.5), run_compute_.percentile(0.99),
+                   run_compute_.percentile(0.999), run_compute_.max());
     if (opt_.mode == "hold" && have_first_) {
       double drift = (last_q_ - q0_).cwiseAbs().maxCoeff();
       std::printf("joint drift: %.3e rad (max over 14 joints after %.3f s)\n", drift, last_time_ - t0_);
@@ -240,6 +247,7 @@ class ControllerNode {
     fast_->publish(channel::kTorqueCmd, &cmd_);
     double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t_in).count();
     compute_.add(us);
+    run_compute_.add(us);
     if (opt_.mode != "hold") publish_status(s, out, us);
   }
 
@@ -327,6 +335,7 @@ class ControllerNode {
   Vector14d q0_ = Vector14d::Zero(), last_q_ = Vector14d::Zero();
   double t0_ = 0, last_time_ = 0;
   SampleStats compute_{2000};
+  SampleStats run_compute_{2000000};  // whole run, reported at exit
 };
 
 }  // namespace

@@ -48,9 +48,12 @@ class PolicyNode {
   int run(const std::atomic<bool>& stop) {
     while (!stop) {
       lcm_.handleTimeout(20);
-      health_.msg().latency_p50_us = infer_.percentile(0.5);
-      health_.msg().latency_p99_us = infer_.percentile(0.99);
-      health_.msg().latency_max_us = infer_.max();
+      if (health_.due()) {  // inference time over the last (up to) 2000 decisions
+        health_.msg().latency_p50_us = infer_.percentile(0.5);
+        health_.msg().latency_p99_us = infer_.percentile(0.99);
+        health_.msg().latency_max_us = infer_.max();
+        if (infer_.count() >= 2000) infer_.clear();  // a full buffer takes no more samples
+      }
       health_.msg().run_id = run_.id();
       health_.msg().foreign_messages = run_.rejected();
       health_.msg().undecodable_messages = subs_.undecodable();

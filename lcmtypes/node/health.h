@@ -20,6 +20,9 @@ class HealthReporter {
   void warn(const std::string& message) { warning_ = message; }
   void ok() { error_.clear(), warning_.clear(); }
   health_t& msg() { return msg_; }  // loop statistics, filled in by the owner
+  // True when the next tick() publishes: fill in (and then restart) the loop statistics only
+  // then, off the 1 kHz path (percentiles sort a copy).
+  bool due() const { return monotonic_us() - last_ >= 100000; }
   void tick(int64_t tick) {
     int64_t now = monotonic_us();
     if (now - last_ < 100000) return;
