@@ -219,6 +219,7 @@ class SimNode {
     while (!stop && !done()) {
       drain(lcm_);
       drain(*fast_);
+      const int64_t woke = monotonic_us();
       if (reset_pending_) {
         reset_pending_ = false;  // this tick publishes the reset state (tick 0) instead of stepping
       } else {
@@ -226,11 +227,13 @@ class SimNode {
       }
       publish_state();
       int64_t now = monotonic_us();
+      run_work_.add(double(now - woke));
       maybe_health(now);
       // Handle commands as they arrive until the next deadline (they are applied at the next
       // tick either way; this only makes the latency measurement and staleness exact).
       clock.wait_next([&](int64_t timeout_us) { handle_either(lcm_, *fast_, timeout_us); });
       late_ticks_ = clock.late_ticks();
+      run_wake_.add(double(clock.last_wake_delay_ns()) * 1e-3);
       int64_t t = monotonic_us();
       period_.add(double(t - prev));
       prev = t;
@@ -241,6 +244,13 @@ class SimNode {
                  (long long)scene_->tick(), (long long)late_ticks_, (long long)guard_->rejected(), run_latency_.count(),
                  run_latency_.percentile(0.5), run_latency_.percentile(0.99), run_latency_.percentile(0.999),
                  run_latency_.max());
+    // What late ticks are made of: the scheduler waking us late (cyclictest's measure) or the
+    // tick's own work (drain, physics step, publish) running long.
+    std::fprintf(stderr,
+                 "sim_server: wake-up delay p50 %.0f us, p99.9 %.0f us, max %.0f us; work per tick p50 %.0f us, "
+                 "p99 %.0f us, p99.9 %.0f us, max %.0f us\n",
+                 run_wake_.percentile(0.5), run_wake_.percentile(0.999), run_wake_.max(), run_work_.percentile(0.5),
+                 run_work_.percentile(0.99), run_work_.percentile(0.999), run_work_.max());
     return 0;
   }
 
@@ -263,6 +273,7 @@ class SimNode {
   int64_t last_health_us_ = 0, late_ticks_ = 0;
   SampleStats period_{2000}, latency_{2000};
   SampleStats run_latency_{2000000};  // whole run (real-time mode), reported at exit
+  SampleStats run_wake_{2000000}, run_work_{2000000};
   std::string error_;
 };
 

@@ -1,5 +1,7 @@
 #include "node/rt_clock.h"
 
+#include <sched.h>
+
 #include <cerrno>
 
 namespace davil {
@@ -26,7 +28,9 @@ int64_t wall_us() {
   return to_ns(t) / 1000;
 }
 
-RtClock::RtClock(int64_t period_ns) : period_ns_(period_ns) {
+RtClock::RtClock(int64_t period_ns)
+    : period_ns_(period_ns),
+      idle_margin_ns_(sched_getscheduler(0) == SCHED_FIFO || sched_getscheduler(0) == SCHED_RR ? 30000 : 200000) {
   clock_gettime(CLOCK_MONOTONIC, &next_);
 }
 
@@ -37,23 +41,32 @@ bool RtClock::wait_next() {
   if (to_ns(now) > next) {
     ++late_;
     next_ = now;
+    wake_delay_ns_ = 0;
     return false;
   }
   next_ = from_ns(next);
   while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next_, nullptr) == EINTR) {
   }
+  clock_gettime(CLOCK_MONOTONIC, &now);
+  wake_delay_ns_ = to_ns(now) - next;
   return true;
 }
 
 bool RtClock::wait_next(const std::function<void(int64_t)>& idle) {
-  int64_t next = to_ns(next_) + period_ns_;
+  const int64_t next = to_ns(next_) + period_ns_;
+  timespec now;
+  clock_gettime(CLOCK_MONOTONIC, &now);
+  if (to_ns(now) > next) return wait_next();  // the work overran: a late tick
   while (true) {
-    timespec now;
+    const int64_t left = next - to_ns(now);
+    if (left <= idle_margin_ns_) break;
+    idle((left - idle_margin_ns_) / 1000);
     clock_gettime(CLOCK_MONOTONIC, &now);
-    int64_t left = next - to_ns(now);
-    // Keep the last 200 us for clock_nanosleep: poll-style waits overshoot by the timer slack.
-    if (left <= 200000) break;
-    idle((left - 200000) / 1000);
+  }
+  if (to_ns(now) >= next) {  // idle returned late: start the next tick now, on the same grid
+    next_ = from_ns(next);
+    wake_delay_ns_ = to_ns(now) - next;
+    return true;
   }
   return wait_next();
 }
