@@ -1,11 +1,7 @@
 #include "env/evaluation_runner.h"
 
-#include <atomic>
-#include <exception>
-#include <mutex>
-#include <thread>
-
 #include "env/episode_runner.h"
+#include "env/ordered_pool.h"
 #include "env/policy_stiffness.h"
 #include "env/workspace.h"
 
@@ -61,35 +57,12 @@ EpisodeRow EvaluationRunner::run(const EvalEpisode& e, std::vector<TraceRow>* tr
 
 void EvaluationRunner::run_all(const std::vector<EvalEpisode>& list, int jobs,
                                const std::function<void(size_t, const EpisodeRow&)>& on_row) const {
-  std::vector<EpisodeRow> rows(list.size());
-  std::vector<char> ready(list.size(), 0);
-  std::atomic<size_t> next{0};
-  std::mutex mu;
-  size_t emitted = 0;
-  std::exception_ptr error;
-  auto work = [&] {
-    try {
-      Worker w;
-      for (size_t j = next++; j < list.size(); j = next++) {
-        EpisodeRow row = run_on(w.runner, w.workspace, w.boxes, protocol_, policies_, list[j], nullptr);
-        std::lock_guard<std::mutex> lock(mu);
-        rows[j] = std::move(row);
-        ready[j] = 1;
-        while (emitted < list.size() && ready[emitted]) {
-          on_row(emitted, rows[emitted]);
-          ++emitted;
-        }
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mu);
-      if (!error) error = std::current_exception();
-      next = list.size();
-    }
-  };
-  std::vector<std::thread> threads;
-  for (int t = 0; t < std::max(1, jobs); ++t) threads.emplace_back(work);
-  for (auto& t : threads) t.join();
-  if (error) std::rethrow_exception(error);
+  run_in_order(
+      list.size(), jobs, [] { return std::make_unique<Worker>(); },
+      [&](std::unique_ptr<Worker>& w, size_t j) {
+        return run_on(w->runner, w->workspace, w->boxes, protocol_, policies_, list[j], nullptr);
+      },
+      on_row);
 }
 
 }  // namespace davil

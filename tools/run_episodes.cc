@@ -3,19 +3,17 @@
 // episodes a CSV already holds, so a killed sweep continues where it stopped. --jobs N runs N
 // episodes at a time, each worker with its own scene and model (episodes are independent and
 // deterministic, so the lines and rows do not depend on N).
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
-#include <mutex>
 #include <set>
 #include <sstream>
-#include <thread>
 
 #include "env/episode_csv.h"
 #include "env/episode_runner.h"
+#include "env/ordered_pool.h"
 #include "env/policy_stiffness.h"
 #include "env/tick_trace.h"
 #include "env/workspace.h"
@@ -136,7 +134,6 @@ int main(int argc, char** argv) {
     }
     if (skipped) std::printf("resume: %zu episodes already in %s\n", skipped, csv.c_str());
 
-    std::vector<std::string> lines(list.size()), rows(list.size()), traces(list.size());
     std::FILE* trace_out = nullptr;
     if (!flags.str("k-trace").empty()) {
       if (!policy) throw std::invalid_argument("--k-trace needs --policy");
@@ -158,28 +155,37 @@ int main(int argc, char** argv) {
       if (!tick_out) throw std::runtime_error("cannot open --trace '" + flags.str("trace") + "'");
       if (new_trace) std::fprintf(tick_out, "%s\n", trace_csv_header().c_str());
     }
-    std::vector<std::string> tick_traces(list.size());
-    std::vector<EpisodeMetrics> results(list.size());
-    std::vector<char> ready(list.size(), 0);
-    std::atomic<size_t> next{0};
-    std::mutex mu;
-    size_t printed = 0;
-    std::string error;
-    auto worker = [&] {
-      try {
-        EpisodeRunner runner;
-        Workspace ws;
-        FixedStiffness fixed(k);
-        UniformStiffness uniform = oic_stiffness();
-        std::unique_ptr<PolicyStiffness> learned;
-        if (policy) learned = std::make_unique<PolicyStiffness>(*policy, true, RewardConfig());
-        StiffnessSource& K = learned ? static_cast<StiffnessSource&>(*learned)
-                             : ksrc == "fixed" ? static_cast<StiffnessSource&>(fixed)
-                                               : uniform;
-        for (size_t j = next++; j < list.size(); j = next++) {
+    // One episode's output, written in episode order (run_in_order), so --jobs N prints what
+    // --jobs 1 does.
+    struct Done {
+      std::string line, k_trace, tick_trace, row;
+      EpisodeMetrics metrics;
+    };
+    struct Worker {  // a thread's simulator and stiffness sources
+      EpisodeRunner runner;
+      Workspace ws;
+      FixedStiffness fixed;
+      UniformStiffness uniform = oic_stiffness();
+      std::unique_ptr<PolicyStiffness> learned;
+      explicit Worker(const Vector6d& k) : fixed(k) {}
+    };
+    std::vector<EpisodeMetrics> results;
+    run_in_order(
+        list.size(), jobs,
+        [&] {
+          auto w = std::make_unique<Worker>(k);
+          if (policy) w->learned = std::make_unique<PolicyStiffness>(*policy, true, RewardConfig());
+          return w;
+        },
+        [&](std::unique_ptr<Worker>& w, size_t j) {
+          EpisodeRunner& runner = w->runner;
+          PolicyStiffness* learned = w->learned.get();
+          StiffnessSource& K = learned ? static_cast<StiffnessSource&>(*learned)
+                               : ksrc == "fixed" ? static_cast<StiffnessSource&>(w->fixed)
+                                                 : w->uniform;
           EpisodeConfig c;
           const Job& job = list[j];
-          c.task = make_task(ws, boxes.at(job.object), job.object, job.mass, job.seed, int(flags.integer("grasp")));
+          c.task = make_task(w->ws, boxes.at(job.object), job.object, job.mass, job.seed, int(flags.integer("grasp")));
           c.condition = condition;
           c.controller.law = law;
           c.controller.solver = flags.str("solver");
@@ -212,36 +218,20 @@ int main(int argc, char** argv) {
                         m.success() ? "success" : "FAIL", m.dropped() ? " dropped" : "", (long long)m.infeasible_ticks(),
                         m.max_internal_force(), r.qp_solve_us_mean, r.qp_solve_us_max, r.wall_s);
           const EpisodeRow row = episode_row(method, condition.name, c.task, r);
-          std::lock_guard<std::mutex> lock(mu);
-          lines[j] = line;
-          traces[j] = trace;
-          tick_traces[j] = std::move(tick_trace);
-          rows[j] = to_csv(row);
-          results[j] = m;
-          ready[j] = 1;
-          while (printed < list.size() && ready[printed]) {
-            std::fputs(lines[printed].c_str(), stdout);
-            if (out) std::fprintf(out, "%s\n", rows[printed].c_str());
-            if (trace_out) std::fputs(traces[printed].c_str(), trace_out);
-            if (tick_out) std::fputs(tick_traces[printed].c_str(), tick_out), std::fflush(tick_out);
-            ++printed;
-          }
+          return Done{line, trace, std::move(tick_trace), to_csv(row), m};
+        },
+        [&](size_t, const Done& d) {
+          std::fputs(d.line.c_str(), stdout);
+          if (out) std::fprintf(out, "%s\n", d.row.c_str());
+          if (trace_out) std::fputs(d.k_trace.c_str(), trace_out);
+          if (tick_out) std::fputs(d.tick_trace.c_str(), tick_out), std::fflush(tick_out);
+          results.push_back(d.metrics);
           std::fflush(stdout);
           if (out) std::fflush(out);
-        }
-      } catch (const std::exception& e) {
-        std::lock_guard<std::mutex> lock(mu);
-        error = e.what();
-        next = list.size();
-      }
-    };
-    std::vector<std::thread> threads;
-    for (int t = 0; t < jobs; ++t) threads.emplace_back(worker);
-    for (auto& t : threads) t.join();
+        });
     if (out) std::fclose(out);
     if (trace_out) std::fclose(trace_out);
     if (tick_out) std::fclose(tick_out);
-    if (!error.empty()) throw std::runtime_error(error);
     double sum = 0, carry = 0;
     int placed = 0, dropped = 0;
     for (const auto& m : results) {
