@@ -13,6 +13,8 @@
 #include <lcm/lcm-cpp.hpp>
 #include <unistd.h>
 
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "node/bus.h"
@@ -35,11 +37,17 @@ void write(lcm::LogFile& log, const char* channel, const M& m, int64_t t) {
   ASSERT_EQ(log.writeEvent(&ev), 0);
 }
 
-TEST(LogTrace, JoinsStatusAndCommandPerStateTick) {
-  char path[] = "/tmp/davil_log_trace_XXXXXX";  // mkstemp fills in the Xs
-  int fd = mkstemp(path);
-  ASSERT_GE(fd, 0);
+// A fresh file name under /tmp (mkstemp creates it; the LCM writer truncates it).
+std::string temp_file(const char* stem) {
+  std::string path = std::string("/tmp/") + stem + "_XXXXXX";
+  const int fd = mkstemp(path.data());
+  if (fd < 0) throw std::runtime_error("mkstemp failed for " + path);
   close(fd);
+  return path;
+}
+
+TEST(LogTrace, JoinsStatusAndCommandPerStateTick) {
+  const std::string path = temp_file("davil_log_trace");
   {
     lcm::LogFile log(path, "w");
     ASSERT_TRUE(log.good());
@@ -74,7 +82,7 @@ TEST(LogTrace, JoinsStatusAndCommandPerStateTick) {
     log.writeEvent(&junk);
   }
   const LogTrace t = trace_from_log(path);
-  unlink(path);
+  unlink(path.c_str());
   ASSERT_EQ(t.rows.size(), 5u);
   EXPECT_EQ(t.undecodable, 1);
   for (int64_t tick = 0; tick < 5; ++tick) {
@@ -95,10 +103,7 @@ TEST(LogTrace, JoinsStatusAndCommandPerStateTick) {
 // log_info's summary: counts, tick ranges and steps per channel, a reset (new episode) not
 // counted as a step; undecodable events counted.
 TEST(LogSummary, TicksAndStepsPerChannel) {
-  char path[] = "/tmp/davil_log_summary_XXXXXX";  // mkstemp fills in the Xs
-  int fd = mkstemp(path);
-  ASSERT_GE(fd, 0);
-  close(fd);
+  const std::string path = temp_file("davil_log_summary");
   {
     lcm::LogFile log(path, "w");
     ASSERT_TRUE(log.good());
@@ -132,7 +137,7 @@ TEST(LogSummary, TicksAndStepsPerChannel) {
     log.writeEvent(&junk);
   }
   const LogSummary s = summarise_log(path);
-  unlink(path);
+  unlink(path.c_str());
   EXPECT_EQ(s.events, 47);
   const ChannelSummary& a = s.channels.at(channel::kArmState);
   EXPECT_EQ(a.messages, 7);
