@@ -13,6 +13,7 @@
 #include <lcm/lcm-cpp.hpp>
 #include <unistd.h>
 
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -156,6 +157,16 @@ TEST(LogSummary, TicksAndStepsPerChannel) {
   const std::string text = to_text(s);
   EXPECT_NE(text.find("ticks 490..30 step 10..10 in 2 episodes"), std::string::npos) << text;
   EXPECT_THROW(summarise_log("/nonexistent/run.lcm"), std::runtime_error);
+  // Bytes that are not a log are refused; an empty log is an empty summary.
+  const std::string junk = temp_file("davil_not_a_log");
+  std::FILE* f = std::fopen(junk.c_str(), "wb");
+  ASSERT_NE(f, nullptr);
+  std::fputs("this is not an lcm-logger file", f);
+  std::fclose(f);
+  EXPECT_THROW(summarise_log(junk), std::runtime_error);
+  std::fclose(std::fopen(junk.c_str(), "wb"));
+  EXPECT_EQ(summarise_log(junk).events, 0);
+  unlink(junk.c_str());
 }
 
 }  // namespace

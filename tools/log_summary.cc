@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 #include <stdexcept>
 
@@ -69,6 +70,9 @@ LogSummary summarise_log(const std::string& path) {
     c.last_episode = t->episode;
     c.last_tick = t->tick;
   }
+  // LCM's reader stops at the first bad sync word: bytes that never gave an event are not a log.
+  if (out.events == 0 && std::filesystem::file_size(path) > 0)
+    throw std::runtime_error("'" + path + "' holds no LCM log event: not an lcm-logger file");
   return out;
 }
 

@@ -25,7 +25,8 @@ struct LogSummary {
   long long events = 0;
 };
 
-// Throws std::runtime_error naming the file when it cannot be opened as an LCM log.
+// Throws std::runtime_error naming the file when it cannot be opened as an LCM log, or when it
+// is not empty but holds no event (not an lcm-logger file).
 LogSummary summarise_log(const std::string& path);
 std::string to_text(const LogSummary& s);
 
