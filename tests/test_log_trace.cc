@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "node/bus.h"
+#include "tools/log_replay.h"
 #include "tools/log_summary.h"
 #include "tools/log_trace.h"
 
@@ -164,6 +165,8 @@ TEST(LogSummary, TicksAndStepsPerChannel) {
   std::fputs("this is not an lcm-logger file", f);
   std::fclose(f);
   EXPECT_THROW(summarise_log(junk), std::runtime_error);
+  EXPECT_THROW(trace_from_log(junk), std::runtime_error);
+  EXPECT_THROW(stiffness_period(junk), std::runtime_error);
   std::fclose(std::fopen(junk.c_str(), "wb"));
   EXPECT_EQ(summarise_log(junk).events, 0);
   unlink(junk.c_str());

@@ -25,7 +25,7 @@ target_compile_definitions(evaluate PRIVATE DAVIL_SOURCE_DIR="${CMAKE_SOURCE_DIR
 target_link_libraries(evaluate PRIVATE davil_env davil_node)
 
 # A live run's trace from its lcm-logger file; the log-driven controller check.
-add_library(davil_log_trace STATIC log_trace.cc log_replay.cc log_summary.cc)
+add_library(davil_log_trace STATIC log_file.cc log_trace.cc log_replay.cc log_summary.cc)
 target_include_directories(davil_log_trace PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(davil_log_trace PUBLIC davil_env davil_node)
 add_executable(log2csv log2csv.cc)

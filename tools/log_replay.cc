@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "node/bus.h"
+#include "tools/log_file.h"
 
 namespace davil {
 
@@ -26,15 +27,14 @@ struct Answers {
 }  // namespace
 
 ReplayReport replay_check(const std::string& log_path, lcm::LCM& bus, int answer_timeout_ms) {
-  lcm::LogFile log(log_path, "r");
-  if (!log.good()) throw std::runtime_error("cannot open LCM log '" + log_path + "'");
+  const auto log = open_log(log_path);
   Answers answers;
   lcm::Subscription* sub = bus.subscribe(channel::kTorqueCmd, &Answers::on, &answers);
   ReplayReport r;
   long long last_state = -1, last_compared = -1;
   std::map<long long, bool> fed;  // state ticks published, recent ones
   std::vector<std::pair<std::string, std::vector<uint8_t>>> pending;  // inputs since the last answer
-  while (const lcm::LogEvent* ev = log.readNextEvent()) {
+  while (const lcm::LogEvent* ev = log->readNextEvent()) {
     const std::string& ch = ev->channel;
     if (ch == channel::kPlan || ch == channel::kStiffness || ch == channel::kArmState) {
       if (ch == channel::kArmState) {
@@ -112,16 +112,17 @@ ReplayReport replay_check(const std::string& log_path, lcm::LCM& bus, int answer
 }
 
 long long stiffness_period(const std::string& log_path) {
-  lcm::LogFile log(log_path, "r");
-  if (!log.good()) throw std::runtime_error("cannot open LCM log '" + log_path + "'");
-  long long g = 0, n = 0;
-  while (const lcm::LogEvent* ev = log.readNextEvent()) {
+  const auto log = open_log(log_path);
+  long long g = 0, n = 0, events = 0;
+  while (const lcm::LogEvent* ev = log->readNextEvent()) {
+    ++events;
     if (ev->channel != channel::kStiffness) continue;
     stiffness_t m;
     if (m.decode(ev->data, 0, ev->datalen) < 0 || m.state_tick <= 0) continue;
     g = std::gcd(g, (long long)m.state_tick);
     ++n;
   }
+  require_events(log_path, events);
   return n >= 2 ? g : 0;
 }
 

@@ -7,11 +7,11 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
 #include <optional>
 #include <stdexcept>
 
 #include "node/bus.h"
+#include "tools/log_file.h"
 
 namespace davil {
 
@@ -44,10 +44,9 @@ std::optional<Tick> tick_of(const lcm::LogEvent& ev, bool* bad) {
 }  // namespace
 
 LogSummary summarise_log(const std::string& path) {
-  lcm::LogFile log(path, "r");
-  if (!log.good()) throw std::runtime_error("cannot open LCM log '" + path + "'");
+  const auto log = open_log(path);
   LogSummary out;
-  while (const lcm::LogEvent* ev = log.readNextEvent()) {
+  while (const lcm::LogEvent* ev = log->readNextEvent()) {
     ++out.events;
     ChannelSummary& c = out.channels[ev->channel];
     if (c.messages++ == 0) c.first_us = ev->timestamp;
@@ -70,9 +69,7 @@ LogSummary summarise_log(const std::string& path) {
     c.last_episode = t->episode;
     c.last_tick = t->tick;
   }
-  // LCM's reader stops at the first bad sync word: bytes that never gave an event are not a log.
-  if (out.events == 0 && std::filesystem::file_size(path) > 0)
-    throw std::runtime_error("'" + path + "' holds no LCM log event: not an lcm-logger file");
+  require_events(path, out.events);
   return out;
 }
 

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "node/bus.h"
+#include "tools/log_file.h"
 
 namespace davil {
 
@@ -24,13 +25,12 @@ struct LoggedTask {
 }  // namespace
 
 LogTrace trace_from_log(const std::string& path, long long episode) {
-  lcm::LogFile log(path, "r");
-  if (!log.good()) throw std::runtime_error("cannot open LCM log '" + path + "'");
+  const auto log = open_log(path);
   LogTrace out;
   std::map<long long, LoggedTask> tasks;       // by episode
   std::set<long long> ended;             // episodes whose done status was seen
   std::map<long long, Vector14d> tau;    // by state tick, the latest command (cleared per episode)
-  while (const lcm::LogEvent* ev = log.readNextEvent()) {
+  while (const lcm::LogEvent* ev = log->readNextEvent()) {
     ++out.events;
     if (ev->channel == channel::kTaskRequest) {
       task_request_t m{};
@@ -73,6 +73,7 @@ LogTrace trace_from_log(const std::string& path, long long episode) {
       out.rows.push_back(r);
     }
   }
+  require_events(path, out.events);
   return out;
 }
 
