@@ -13,7 +13,14 @@ set -uo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${DAVIL_BUILD_DIR:-$here/build}"
 seconds=10
-[ "${1:-}" = "--seconds" ] && seconds="$2"
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --seconds) seconds="$2"; shift 2 ;;
+    -h|--help) sed -n '2,11p' "$0" | cut -c3-; exit 0 ;;
+    *) echo "latency_floor.sh: unknown argument $1 (usage: bench/latency_floor.sh [--seconds 10])" >&2; exit 2 ;;
+  esac
+done
+[[ "$seconds" =~ ^[1-9][0-9]*$ ]] || { echo "latency_floor.sh: --seconds must be a whole number of seconds, got '$seconds'" >&2; exit 2; }
 dir="$(mktemp -d)"
 trap 'kill $(jobs -p) 2>/dev/null; wait 2>/dev/null; rm -rf "$dir"' EXIT
 rt_ok=1

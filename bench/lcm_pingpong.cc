@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
     lcm::LCM lcm(flags.str("lcm-url"));
     if (!lcm.good()) throw std::runtime_error("cannot open LCM URL '" + flags.str("lcm-url") + "'");
     const int64_t seconds = flags.integer("seconds");
+    if (seconds < 1 || seconds > 3600) throw std::invalid_argument("--seconds must be in 1..3600");
     if (role == "pong") {
       Pong pong{&lcm};
       pong.cmd.num_joints = 14;
@@ -82,8 +83,8 @@ int main(int argc, char** argv) {
     s.q.assign(14, 0.1);
     s.qd.assign(14, 0.0);
     s.tau.assign(14, 1.0);
-    // Wait for the pong: states nobody answers would count as lost.
-    for (int i = 0; i < 3000 && ping.latency.count() == 0; ++i) {
+    // Wait (up to 5 s) for the pong: states nobody answers would count as lost.
+    for (int i = 0; i < 500 && ping.latency.count() == 0; ++i) {
       s.tick = 0;
       ping.sent_us[0] = davil::monotonic_us();
       lcm.publish(davil::channel::kArmState, &s);
