@@ -181,6 +181,11 @@ add_test(NAME fast_bus_decimation COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fast_bus_d
 set_tests_properties(fast_bus_decimation PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
   PASS_REGULAR_EXPRESSION "fast bus ok" SKIP_REGULAR_EXPRESSION "fast bus skipped" TIMEOUT 120 RUN_SERIAL TRUE)
 
+# bench/latency_floor.sh's messaging floor works: a 1 s ping-pong answers (nearly) every state (port 7865).
+add_test(NAME lcm_pingpong_answers
+  COMMAND sh -c "$<TARGET_FILE:lcm_pingpong> --role pong --seconds 2 --lcm-url 'udpm://239.255.76.67:7865?ttl=0' & $<TARGET_FILE:lcm_pingpong> --role ping --seconds 1 --lcm-url 'udpm://239.255.76.67:7865?ttl=0'; wait")
+set_tests_properties(lcm_pingpong_answers PROPERTIES PASS_REGULAR_EXPRESSION "ping-pong: 999 ticks, [0-9]+ late, 9[0-9][0-9] replies" TIMEOUT 30)
+
 # The evaluation protocol: 1 run == 2 shards (GNU parallel) merged == killed and resumed; the
 # quick protocol end to end with its report and figures; log2csv of a live lockstep run equals
 # the in-process trace (port 7827).
