@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
     lcm::LCM lcm(flags.str("lcm-url"));
     if (!lcm.good()) throw std::runtime_error("cannot open LCM URL '" + flags.str("lcm-url") + "'");
     const int64_t seconds = flags.integer("seconds");
-    if (seconds < 1 || seconds > 3600) throw std::invalid_argument("--seconds must be in 1..3600");
+    if (seconds < 1 || seconds > 200) throw std::invalid_argument("--seconds must be in 1..200 (the latency buffer holds 200,000 replies)");
     if (role == "pong") {
       Pong pong{&lcm};
       pong.cmd.num_joints = 14;
