@@ -41,7 +41,7 @@ void write(lcm::LogFile& log, const char* channel, const M& m, int64_t t) {
 
 // A fresh file name under /tmp (mkstemp creates it; the LCM writer truncates it).
 std::string temp_file(const char* stem) {
-  std::string path = std::string("/tmp/") + stem + "_XXXXXX";
+  std::string path = std::string("/tmp/") + stem + "_XXXXXX";  // mkstemp replaces the six Xs
   const int fd = mkstemp(path.data());
   if (fd < 0) throw std::runtime_error("mkstemp failed for " + path);
   close(fd);
