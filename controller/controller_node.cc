@@ -18,6 +18,7 @@
 #include "node/bus.h"
 #include "node/run_id.h"
 #include "node/health.h"
+#include "node/histogram.h"
 #include "node/stats.h"
 #include "trajectory/plan_msg.h"
 
@@ -75,8 +76,8 @@ class ControllerNode {
       }
     }
     if (run_compute_.count() > 0)
-      std::fprintf(stderr, "controller: compute per command over %zu commands: p50 %.0f us, p99 %.0f us, p99.9 %.0f us, max %.0f us\n",
-                   run_compute_.count(), run_compute_.percentile(0.5), run_compute_.percentile(0.99),
+      std::fprintf(stderr, "controller: compute per command over %llu commands: p50 %.0f us, p99 %.0f us, p99.9 %.0f us, max %.0f us\n",
+                   (unsigned long long)run_compute_.count(), run_compute_.percentile(0.5), run_compute_.percentile(0.99),
                    run_compute_.percentile(0.999), run_compute_.max());
     if (opt_.mode == "hold" && have_first_) {
       double drift = (last_q_ - q0_).cwiseAbs().maxCoeff();
@@ -335,7 +336,7 @@ class ControllerNode {
   Vector14d q0_ = Vector14d::Zero(), last_q_ = Vector14d::Zero();
   double t0_ = 0, last_time_ = 0;
   SampleStats compute_{2000};
-  SampleStats run_compute_{2000000};  // whole run, reported at exit
+  LogHistogram run_compute_;  // whole run, reported at exit
 };
 
 }  // namespace

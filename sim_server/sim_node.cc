@@ -12,6 +12,7 @@
 
 #include "node/bus.h"
 #include "node/run_id.h"
+#include "node/histogram.h"
 #include "node/stats.h"
 
 namespace davil {
@@ -239,9 +240,9 @@ class SimNode {
       prev = t;
     }
     std::fprintf(stderr,
-                 "sim_server: %lld ticks, %lld late, %lld commands rejected; state->command latency over %zu commands: "
+                 "sim_server: %lld ticks, %lld late, %lld commands rejected; state->command latency over %llu commands: "
                  "p50 %.0f us, p99 %.0f us, p99.9 %.0f us, max %.0f us\n",
-                 (long long)scene_->tick(), (long long)late_ticks_, (long long)guard_->rejected(), run_latency_.count(),
+                 (long long)scene_->tick(), (long long)late_ticks_, (long long)guard_->rejected(), (unsigned long long)run_latency_.count(),
                  run_latency_.percentile(0.5), run_latency_.percentile(0.99), run_latency_.percentile(0.999),
                  run_latency_.max());
     // What late ticks are made of: the scheduler waking us late (cyclictest's measure) or the
@@ -272,8 +273,7 @@ class SimNode {
   int64_t published_us_[1024]{};
   int64_t last_health_us_ = 0, late_ticks_ = 0;
   SampleStats period_{2000}, latency_{2000};
-  SampleStats run_latency_{2000000};  // whole run (real-time mode), reported at exit
-  SampleStats run_wake_{2000000}, run_work_{2000000};
+  LogHistogram run_latency_, run_wake_, run_work_;  // whole run (real-time mode), reported at exit
   std::string error_;
 };
 
