@@ -117,7 +117,7 @@ class ControllerNode {
     StiffnessPair k;
     for (int a = 0; a < 2; ++a)
       for (int i = 0; i < 6; ++i) {
-        if (!std::isfinite(m->k[a][i]) || m->k[a][i] < 0 || m->k[a][i] > 1e5) {
+        if (!std::isfinite(m->k[a][i]) || m->k[a][i] < 0 || m->k[a][i] > kMaxStiffness) {
           ++rejected_stiffness_;
           return;
         }

@@ -15,8 +15,9 @@ Vector6d parse_stiffness(const std::string& text) {
   Vector6d k;
   char extra = 0;
   if (std::sscanf(text.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf%c", &k[0], &k[1], &k[2], &k[3], &k[4], &k[5], &extra) != 6 ||
-      !k.allFinite() || (k.array() < 0).any())
-    throw std::invalid_argument("stiffness '" + text + "' is not six non-negative numbers kx,ky,kz,kphi,ktheta,kpsi");
+      !k.allFinite() || (k.array() < 0).any() || (k.array() > kMaxStiffness).any())
+    throw std::invalid_argument("stiffness '" + text + "' is not six numbers kx,ky,kz,kphi,ktheta,kpsi in 0.." +
+                                std::to_string(int(kMaxStiffness)));
   return k;
 }
 

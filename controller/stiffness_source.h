@@ -48,8 +48,11 @@ class UniformStiffness : public StiffnessSource {
 
 // The stiffness used when nothing else is said (controller config default, fixed-K demo).
 Vector6d default_stiffness();
+// The largest stiffness any source may ask for (N/m and Nm/rad alike): a sanity bound about 4x
+// the policy's top bin (25,600), applied to a --k flag and to STIFFNESS messages alike.
+constexpr double kMaxStiffness = 1e5;
 // "kx,ky,kz,kphi,ktheta,kpsi" -> K; throws std::invalid_argument naming the text unless it is
-// six finite non-negative numbers.
+// six finite numbers in [0, kMaxStiffness].
 Vector6d parse_stiffness(const std::string& text);
 // The OIC baseline: each axis uniform over the policy's bins (StiffnessBins::policy()).
 UniformStiffness oic_stiffness();

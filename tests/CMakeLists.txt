@@ -27,6 +27,10 @@ add_executable(test_histogram test_histogram.cc)
 target_link_libraries(test_histogram PRIVATE davil_node GTest::gtest_main)
 gtest_discover_tests(test_histogram PROPERTIES TIMEOUT 60)
 
+add_executable(test_flags test_flags.cc)
+target_link_libraries(test_flags PRIVATE davil_node GTest::gtest_main)
+gtest_discover_tests(test_flags PROPERTIES TIMEOUT 60)
+
 # Multi-process tests: each starts the real process binaries on its own LCM port (ttl=0).
 add_executable(test_sim_server_lcm test_sim_server_lcm.cc)
 target_link_libraries(test_sim_server_lcm PRIVATE davil_controller davil_node GTest::gtest_main)

@@ -52,6 +52,8 @@ TEST(Stiffness, ParserNamesBadText) {
   EXPECT_THROW(parse_stiffness("1,2,3,4,5,nan"), std::invalid_argument);
   EXPECT_THROW(parse_stiffness("1,2,3,4,5,-6"), std::invalid_argument);
   EXPECT_THROW(parse_stiffness("1,2,3,4,5,6,7"), std::invalid_argument);
+  EXPECT_THROW(parse_stiffness("1e9,2,3,4,5,6"), std::invalid_argument);  // above kMaxStiffness
+  EXPECT_EQ(parse_stiffness("100000,0,0,0,0,0")[0], kMaxStiffness);
 }
 
 }  // namespace

@@ -101,6 +101,7 @@ int main(int argc, char** argv) {
   int code = 0;
   if (!flags.parse(argc, argv, &code)) return code;
   try {
+    const int jobs = int(flags.integer("jobs", 1, 256));
     ProtocolOptions o;
     o.root = flags.str("root");
     o.goals = int(flags.integer("goals"));
@@ -154,16 +155,16 @@ int main(int argc, char** argv) {
     if (!out) throw std::runtime_error("cannot open " + csv + " for appending");
     if (fresh) std::fprintf(out, "%s\n", episode_csv_header().c_str());
     std::fflush(out);
-    std::printf("evaluate: %zu episodes in this %s, %zu already in %s, %zu to run on %lld threads\n", mine.size(),
+    std::printf("evaluate: %zu episodes in this %s, %zu already in %s, %zu to run on %d threads\n", mine.size(),
                 shard_n == 1 ? "run" : "shard", mine.size() - to_run.size(), csv.c_str(), to_run.size(),
-                (long long)flags.integer("jobs"));
+                jobs);
     std::fflush(stdout);
 
     const auto t0 = std::chrono::steady_clock::now();
     auto last = t0 - std::chrono::hours(1);
     const bool tty = isatty(2);
     size_t ran = 0, placed = 0, dropped = 0;
-    runner.run_all(to_run, int(flags.integer("jobs")), [&](size_t, const EpisodeRow& r) {
+    runner.run_all(to_run, jobs, [&](size_t, const EpisodeRow& r) {
       std::fprintf(out, "%s\n", to_csv(r).c_str());
       std::fflush(out);
       ++ran;

@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
     if (ksrc != "fixed" && ksrc != "uniform") throw std::invalid_argument("--k-source must be fixed or uniform, not '" + ksrc + "'");
     const Vector6d k = flags.str("k").empty() ? default_stiffness() : parse_stiffness(flags.str("k"));
     const ArmCondition condition = ArmCondition::by_name(flags.str("condition"));
-    const int jobs = int(std::max<int64_t>(1, flags.integer("jobs")));
+    const int jobs = int(flags.integer("jobs", 1, 256));
     const std::string policy_path = flags.str("policy");
     std::unique_ptr<Policy> policy;
     if (!policy_path.empty()) policy = std::make_unique<Policy>(Policy::load(policy_path));  // refused here, naming the mismatch
@@ -113,7 +113,7 @@ int main(int argc, char** argv) {
     size_t skipped = 0;
     for (const auto& o : objects)
       for (double m : masses)
-        for (int64_t i = 0; i < flags.integer("episodes"); ++i) {
+        for (int64_t i = 0; i < flags.integer("episodes", 1, 1000000); ++i) {
           EpisodeRow key;
           key.method = method;
           key.object = o;

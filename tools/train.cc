@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
     o.steps = flags.integer("steps");
     o.seed = uint64_t(flags.integer("seed"));
     o.no_ema = flags.on("no-ema");
-    o.jobs = int(flags.integer("jobs"));
+    o.jobs = int(flags.integer("jobs", 1, 256));
     o.eval_every = int(flags.integer("eval-every"));
     o.config_path = flags.str("config");
     if (flags.str("out").empty()) throw std::invalid_argument("--out FILE is required");

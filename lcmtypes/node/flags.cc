@@ -57,6 +57,13 @@ bool Flags::parse(int argc, char** argv, int* exit_code) {
       return false;
     }
     if (it->second.is_bool) {
+      if (has_value && value != "true" && value != "false" && value != "1" && value != "0" && value != "yes" &&
+          value != "no") {
+        std::fprintf(stderr, "%s: flag --%s takes no value or one of true, false, 1, 0, yes, no; got '%s'\n",
+                     program_.c_str(), name.c_str(), value.c_str());
+        *exit_code = 2;
+        return false;
+      }
       it->second.value = has_value ? value : "true";
       continue;
     }
@@ -104,6 +111,14 @@ int64_t Flags::integer(const std::string& name) const {
     pos = 0;
   }
   if (pos != v.size() || v.empty()) throw std::invalid_argument("flag --" + name + ": '" + v + "' is not an integer");
+  return d;
+}
+
+int64_t Flags::integer(const std::string& name, int64_t lo, int64_t hi) const {
+  int64_t d = integer(name);
+  if (d < lo || d > hi)
+    throw std::invalid_argument("flag --" + name + ": " + std::to_string(d) + " is outside " + std::to_string(lo) +
+                                ".." + std::to_string(hi));
   return d;
 }
 
