@@ -4,11 +4,14 @@
 //     and their ratio, and how often the two agree
 //  3. the in-process closed-loop tick (sim + guard + controller) against a bare simulator step
 //     (Scene::step alone on the same scene): ratio, and the real-time factor
+//  4. the same controller ticks replayed back to back and paced at 1 kHz (sleeping to each
+//     deadline, as the live controller does): what idling between ticks costs the next one
 // usage: controller_bench [every-nth-problem-for-slsqp]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <vector>
 
 #include "controller/dual_active_set_solver.h"
@@ -104,5 +107,42 @@ int main(int argc, char** argv) {
   std::printf("closed-loop tick %.1f us vs bare simulator step %.1f us on the same episode: ratio %.2f (aim <= 2); "
               "closed loop %.1fx faster than real time\n",
               loop_us, bare_us, loop_us / bare_us, 1000.0 / loop_us);
+
+  // 4. Replay the episode's states through a fresh controller twice: back to back (caches and
+  //    branch predictors warm, the CPU busy) and once per millisecond with the thread asleep in
+  //    between (the live controller's pattern: its data leaves the caches while it waits).
+  std::vector<ArmStateView> states;
+  EpisodeConfig st = plain;
+  st.on_tick = [&](int64_t, const PlanSample&, const Scene& s) { states.push_back(view_of(s.state())); };
+  sc.reset(start);
+  ArmStateView first = view_of(sc.state());
+  Plan plan = make_plan(c.task, runner.grasps(), tool_poses(sc.state()), c.timing);
+  runner.run(st, K);
+  StiffnessPair k{default_stiffness(), default_stiffness()};
+  auto replay = [&](bool paced) {
+    TaskController ctl(runner.model(), TaskControllerConfig{});
+    ctl.start(plan, first);
+    ControlOutput out;
+    std::vector<double> us;
+    us.reserve(states.size());
+    timespec next;
+    clock_gettime(CLOCK_MONOTONIC, &next);
+    for (const ArmStateView& v : states) {
+      if (paced) {
+        next.tv_nsec += 1000000;
+        if (next.tv_nsec >= 1000000000) next.tv_nsec -= 1000000000, ++next.tv_sec;
+        clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
+      }
+      auto a = Clock::now();
+      ctl.step(v, k, &out);
+      us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - a).count());
+    }
+    return us;
+  };
+  std::vector<double> hot = replay(false), paced = replay(true);
+  std::printf("controller tick replayed over %zu states: back to back p50 %.1f us, p99 %.1f us; paced at 1 kHz "
+              "(sleeping between ticks) p50 %.1f us, p99 %.1f us: %.2fx at the median, %.2fx at p99\n",
+              states.size(), pct(hot, 0.5), pct(hot, 0.99), pct(paced, 0.5), pct(paced, 0.99),
+              pct(paced, 0.5) / pct(hot, 0.5), pct(paced, 0.99) / pct(hot, 0.99));
   return 0;
 }

@@ -76,9 +76,11 @@ class ControllerNode {
       }
     }
     if (run_compute_.count() > 0)
-      std::fprintf(stderr, "controller: compute per command over %llu commands: p50 %.0f us, p99 %.0f us, p99.9 %.0f us, max %.0f us\n",
+      std::fprintf(stderr,
+                   "controller: compute per command over %llu commands: p50 %.0f us, p99 %.0f us, p99.9 %.0f us, max %.0f us "
+                   "(of which the control law: p50 %.0f us, p99 %.0f us; the rest is the TORQUE_CMD publish)\n",
                    (unsigned long long)run_compute_.count(), run_compute_.percentile(0.5), run_compute_.percentile(0.99),
-                   run_compute_.percentile(0.999), run_compute_.max());
+                   run_compute_.percentile(0.999), run_compute_.max(), run_law_.percentile(0.5), run_law_.percentile(0.99));
     if (opt_.mode == "hold" && have_first_) {
       double drift = (last_q_ - q0_).cwiseAbs().maxCoeff();
       std::printf("joint drift: %.3e rad (max over 14 joints after %.3f s)\n", drift, last_time_ - t0_);
@@ -235,6 +237,9 @@ class ControllerNode {
       if (missed > kHeldTicks) ctl_->resume_after_outage(s.tick);
       ctl_->step(v, k_, &out);
     }
+    // The law alone, so that the exit line can tell it from the publish (a multicast send is
+    // delivered to every subscriber's socket inside the sender's syscall).
+    run_law_.add(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t_in).count());
     started_ = true;
     cmd_.utime = wall_us();
     cmd_.seq = ++seq_;
@@ -336,7 +341,7 @@ class ControllerNode {
   Vector14d q0_ = Vector14d::Zero(), last_q_ = Vector14d::Zero();
   double t0_ = 0, last_time_ = 0;
   SampleStats compute_{2000};
-  LogHistogram run_compute_;  // whole run, reported at exit
+  LogHistogram run_compute_, run_law_;  // whole run, reported at exit
 };
 
 }  // namespace
