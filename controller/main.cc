@@ -26,9 +26,9 @@ int main(int argc, char** argv) {
     o.mode = flags.str("mode");
     o.solver = flags.str("solver");
     if (!flags.str("k").empty()) o.default_k = davil::parse_stiffness(flags.str("k"));
-    o.duration_s = flags.num("duration");
-    o.state_timeout_ms = flags.integer("state-timeout-ms");
-    o.await_stiffness = flags.integer("await-stiffness");
+    o.duration_s = flags.num("duration", 0, 1e9);
+    o.state_timeout_ms = flags.integer("state-timeout-ms", 0, 86400000);
+    o.await_stiffness = flags.integer("await-stiffness", 0, 1000000);
     o.run_id = davil::run_id_from_flags(flags);
     o.fast_url = flags.str("fast-url");
     return davil::run_controller_node(o, stop);

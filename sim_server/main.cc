@@ -33,9 +33,9 @@ int main(int argc, char** argv) {
     o.scene.models_dir = flags.str("models-dir");
     o.condition = davil::ArmCondition::by_name(flags.str("condition"));
     o.lockstep = flags.on("lockstep");
-    o.timeout_ms = flags.integer("timeout-ms");
-    o.stale_ms = flags.integer("stale-ms");
-    o.duration_s = flags.num("duration");
+    o.timeout_ms = flags.integer("timeout-ms", 1, 86400000);
+    o.stale_ms = flags.integer("stale-ms", 1, 60000);
+    o.duration_s = flags.num("duration", 0, 1e9);
     o.run_id = davil::run_id_from_flags(flags);
     o.fast_url = flags.str("fast-url");
     return davil::run_sim_node(o, stop);

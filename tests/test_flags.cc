@@ -77,8 +77,15 @@ TEST(Flags, NumbersAreCheckedWhereRead) {
     EXPECT_NE(std::string(e.what()).find("1..256"), std::string::npos) << e.what();
   }
   Flags h = make();
-  ASSERT_TRUE(parse(h, {"--jobs", "256"}).ok);
+  ASSERT_TRUE(parse(h, {"--jobs", "256", "--mass", "-1"}).ok);
   EXPECT_EQ(h.integer("jobs", 1, 256), 256);
+  EXPECT_DOUBLE_EQ(h.num("mass", -1, 5), -1.0);  // the bounds are inclusive
+  try {
+    h.num("mass", 0, 5);
+    FAIL() << "a negative value accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--mass: -1 is outside 0..5"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

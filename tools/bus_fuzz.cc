@@ -35,10 +35,10 @@ int main(int argc, char** argv) {
     lcm::LCM bus(flags.str("lcm-url"));
     if (!bus.good()) throw std::runtime_error("cannot open LCM URL '" + flags.str("lcm-url") + "'");
     davil::FuzzTraffic traffic(uint64_t(flags.integer("seed")), davil::run_id_from_flags(flags));
-    const double rate = flags.num("rate");
+    const double rate = flags.num("rate", 1e-3, 1e7);
     using Clock = std::chrono::steady_clock;
     const auto t0 = Clock::now();
-    const auto end = t0 + std::chrono::duration<double>(flags.num("duration"));
+    const auto end = t0 + std::chrono::duration<double>(flags.num("duration", 0, 1e6));
     std::map<std::string, long long> sent;
     long long n = 0;
     while (Clock::now() < end && !stop) {

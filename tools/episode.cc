@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
     subs.add(lcm, channel::kArmState, &l, &Listener::on_state);
     // The decimated status: the result and the done stage, without a wake-up every tick.
     subs.add(lcm, channel::kControllerStatus10Hz, &l, &Listener::on_status);
-    const int64_t deadline = monotonic_us() + int64_t(flags.num("timeout") * 1e6);
+    const int64_t deadline = monotonic_us() + int64_t(flags.num("timeout", 0.001, 1e6) * 1e6);
     std::set<std::string> need;
     std::stringstream names(flags.str("wait-healthy"));
     for (std::string n; std::getline(names, n, ',');)

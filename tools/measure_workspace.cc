@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
     if (flags.str("object") != "all" && std::ifstream(flags.str("out")).good()) boxes = load_workspace(flags.str("out"));
     for (const auto& o : objects) {
       std::vector<Pose> hits;
-      WorkspaceBox b = ws.measure(o, int(flags.integer("samples")), uint64_t(flags.integer("seed")), &hits);
+      WorkspaceBox b = ws.measure(o, int(flags.integer("samples", 1, 100000000)), uint64_t(flags.integer("seed")), &hits);
       boxes[o] = b;
       std::printf("%-8s x [%.3f, %.3f] y [%.3f, %.3f] rise [%.3f, %.3f] m, yaw [%.1f, %.1f] deg: %zu of %lld reachable\n",
                   o.c_str(), b.x[0], b.x[1], b.y[0], b.y[1], b.z[0], b.z[1], b.yaw[0] * 180 / M_PI, b.yaw[1] * 180 / M_PI,

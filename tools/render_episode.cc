@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
     std::set<int64_t> ticks;
     std::stringstream ss(flags.str("ticks"));
     for (std::string t; std::getline(ss, t, ',');) ticks.insert(std::stoll(t));
-    const int W = int(flags.integer("width")), H = int(flags.integer("height"));
+    const int W = int(flags.integer("width", 16, 8192)), H = int(flags.integer("height", 16, 8192));
 
     if (!glfwInit()) throw std::runtime_error("cannot initialise GLFW (no display? run under xvfb-run)");
     glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
     c.task = make_task(scene.config().object, scene.config().mass, flags.integer("seed"), int(flags.integer("grasp")));
     c.controller.law = flags.str("law");
     c.condition = condition;
-    const int64_t every = flags.integer("every");
+    const int64_t every = flags.integer("every", 0, 1000000);
     int written = 0;
     c.on_tick = [&](int64_t tick, const PlanSample& ref, const Scene& s) {
       if (every > 0 ? (tick - 1) % every != 0 : !ticks.count(tick)) return;

@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
     }
     o.law = flags.str("law");
     o.condition = flags.str("condition");
-    o.steps = flags.integer("steps");
+    o.steps = flags.integer("steps", 1, int64_t(1) << 40);
     o.seed = uint64_t(flags.integer("seed"));
     o.no_ema = flags.on("no-ema");
     o.jobs = int(flags.integer("jobs", 1, 256));

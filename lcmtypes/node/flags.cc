@@ -114,6 +114,16 @@ int64_t Flags::integer(const std::string& name) const {
   return d;
 }
 
+double Flags::num(const std::string& name, double lo, double hi) const {
+  double d = num(name);
+  if (d < lo || d > hi) {
+    std::ostringstream os;
+    os << "flag --" << name << ": " << d << " is outside " << lo << ".." << hi;
+    throw std::invalid_argument(os.str());
+  }
+  return d;
+}
+
 int64_t Flags::integer(const std::string& name, int64_t lo, int64_t hi) const {
   int64_t d = integer(name);
   if (d < lo || d > hi)

@@ -19,6 +19,7 @@ class Flags {
 
   std::string str(const std::string& name) const;
   double num(const std::string& name) const;   // throws std::invalid_argument naming the flag
+  double num(const std::string& name, double lo, double hi) const;  // and within [lo, hi]
   int64_t integer(const std::string& name) const;
   int64_t integer(const std::string& name, int64_t lo, int64_t hi) const;  // and within [lo, hi]
   bool on(const std::string& name) const;
