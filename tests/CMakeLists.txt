@@ -31,6 +31,10 @@ add_executable(test_flags test_flags.cc)
 target_link_libraries(test_flags PRIVATE davil_node GTest::gtest_main)
 gtest_discover_tests(test_flags PROPERTIES TIMEOUT 60)
 
+add_executable(test_bus_url test_bus_url.cc)
+target_link_libraries(test_bus_url PRIVATE davil_node GTest::gtest_main)
+gtest_discover_tests(test_bus_url PROPERTIES TIMEOUT 60)
+
 # Multi-process tests: each starts the real process binaries on its own LCM port (ttl=0).
 add_executable(test_sim_server_lcm test_sim_server_lcm.cc)
 target_link_libraries(test_sim_server_lcm PRIVATE davil_controller davil_node GTest::gtest_main)

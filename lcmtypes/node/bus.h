@@ -5,6 +5,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <cstdint>
+#include <cstdio>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -76,9 +77,32 @@ class Subscriptions {
   int64_t undecodable_ = 0;
 };
 
-// Opens an LCM bus and fails loudly if the URL is unusable.
+// The multicast TTL a udpm:// URL asks for: 0 when it names none (LCM's default), -1 when the
+// value is not a plain number.
+inline int bus_ttl(const std::string& url) {
+  size_t q = url.find('?');
+  if (url.rfind("udpm://", 0) != 0 || q == std::string::npos) return 0;
+  for (size_t i = q + 1; i < url.size();) {
+    size_t amp = url.find('&', i);
+    std::string opt = url.substr(i, amp == std::string::npos ? std::string::npos : amp - i);
+    if (opt.rfind("ttl=", 0) == 0) {
+      std::string v = opt.substr(4);
+      if (v.empty() || v.size() > 3 || v.find_first_not_of("0123456789") != std::string::npos) return -1;
+      return std::stoi(v);
+    }
+    if (amp == std::string::npos) break;
+    i = amp + 1;
+  }
+  return 0;
+}
+
+// Opens an LCM bus and fails loudly if the URL is unusable. A TTL above 0 is allowed (a hardware
+// driver may live on another host) but said out loud: the traffic then leaves this machine.
 inline void require_good(lcm::LCM& lcm, const std::string& url) {
   if (!lcm.good()) throw std::runtime_error("cannot open LCM bus '" + url + "'");
+  if (bus_ttl(url) != 0)
+    std::fprintf(stderr, "warning: LCM bus '%s' does not have ttl=0: its multicast traffic can leave this host\n",
+                 url.c_str());
 }
 
 // Handles every message already waiting, without blocking.
