@@ -1,39 +1,25 @@
 include(GoogleTest)
 
+# One GoogleTest binary from NAME.cc, linked to the given libraries, each test case a CTest test
+# with this timeout (seconds).
+function(davil_gtest name timeout)
+  add_executable(${name} ${name}.cc)
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main)
+  gtest_discover_tests(${name} PROPERTIES TIMEOUT ${timeout})
+endfunction()
+
 # Unit and in-process tests.
 foreach(t test_robot_model test_model_agreement test_gravity_hold test_objects)
-  add_executable(${t} ${t}.cc)
-  target_link_libraries(${t} PRIVATE davil_controller davil_sim davil_trajectory GTest::gtest_main)
-  gtest_discover_tests(${t} PROPERTIES TIMEOUT 300)
+  davil_gtest(${t} 300 davil_controller davil_sim davil_trajectory)
 endforeach()
 
-add_executable(test_task_fidelity test_task_fidelity.cc)
-target_link_libraries(test_task_fidelity PRIVATE davil_env GTest::gtest_main)
-gtest_discover_tests(test_task_fidelity PROPERTIES TIMEOUT 300)
-
-add_executable(test_control_laws test_control_laws.cc)
-target_link_libraries(test_control_laws PRIVATE davil_env GTest::gtest_main)
-gtest_discover_tests(test_control_laws PROPERTIES TIMEOUT 300)
-
-add_executable(test_command_guard test_command_guard.cc)
-target_link_libraries(test_command_guard PRIVATE davil_sim GTest::gtest_main)
-gtest_discover_tests(test_command_guard PROPERTIES TIMEOUT 60)
-
-add_executable(test_rt_clock test_rt_clock.cc)
-target_link_libraries(test_rt_clock PRIVATE davil_node GTest::gtest_main)
-gtest_discover_tests(test_rt_clock PROPERTIES TIMEOUT 60)
-
-add_executable(test_histogram test_histogram.cc)
-target_link_libraries(test_histogram PRIVATE davil_node GTest::gtest_main)
-gtest_discover_tests(test_histogram PROPERTIES TIMEOUT 60)
-
-add_executable(test_flags test_flags.cc)
-target_link_libraries(test_flags PRIVATE davil_node GTest::gtest_main)
-gtest_discover_tests(test_flags PROPERTIES TIMEOUT 60)
-
-add_executable(test_bus_url test_bus_url.cc)
-target_link_libraries(test_bus_url PRIVATE davil_node GTest::gtest_main)
-gtest_discover_tests(test_bus_url PROPERTIES TIMEOUT 60)
+davil_gtest(test_task_fidelity 300 davil_env)
+davil_gtest(test_control_laws 300 davil_env)
+davil_gtest(test_command_guard 60 davil_sim)
+davil_gtest(test_rt_clock 60 davil_node)
+davil_gtest(test_histogram 60 davil_node)
+davil_gtest(test_flags 60 davil_node)
+davil_gtest(test_bus_url 60 davil_node)
 
 # Multi-process tests: each starts the real process binaries on its own LCM port (ttl=0).
 add_executable(test_sim_server_lcm test_sim_server_lcm.cc)
@@ -102,17 +88,9 @@ add_test(NAME log_and_replay COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/log_replay.sh)
 set_tests_properties(log_and_replay PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
   PASS_REGULAR_EXPRESSION "log replay ok" TIMEOUT 120 RUN_SERIAL TRUE)
 
-add_executable(test_trajectory test_trajectory.cc)
-target_link_libraries(test_trajectory PRIVATE davil_trajectory GTest::gtest_main)
-gtest_discover_tests(test_trajectory PROPERTIES TIMEOUT 60)
-
-add_executable(test_qp_solver test_qp_solver.cc)
-target_link_libraries(test_qp_solver PRIVATE davil_controller GTest::gtest_main)
-gtest_discover_tests(test_qp_solver PROPERTIES TIMEOUT 300)
-
-add_executable(test_episodes test_episodes.cc)
-target_link_libraries(test_episodes PRIVATE davil_env GTest::gtest_main)
-gtest_discover_tests(test_episodes PROPERTIES TIMEOUT 600)
+davil_gtest(test_trajectory 60 davil_trajectory)
+davil_gtest(test_qp_solver 300 davil_controller)
+davil_gtest(test_episodes 600 davil_env)
 
 add_executable(test_process_group test_process_group.cc)
 target_link_libraries(test_process_group PRIVATE davil_env davil_trajectory_node davil_node GTest::gtest_main)
@@ -122,9 +100,7 @@ target_compile_definitions(test_process_group PRIVATE SIM_SERVER_BIN="$<TARGET_F
 add_dependencies(test_process_group sim_server trajectory controller policy_server)
 gtest_discover_tests(test_process_group PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 
-add_executable(test_stiffness test_stiffness.cc)
-target_link_libraries(test_stiffness PRIVATE davil_controller GTest::gtest_main)
-gtest_discover_tests(test_stiffness PROPERTIES TIMEOUT 60)
+davil_gtest(test_stiffness 60 davil_controller)
 
 add_executable(test_plan_msg test_plan_msg.cc)
 target_link_libraries(test_plan_msg PRIVATE davil_trajectory_node GTest::gtest_main)
@@ -132,13 +108,8 @@ target_link_libraries(test_plan_msg PRIVATE davil_trajectory_node GTest::gtest_m
 target_compile_options(test_plan_msg PRIVATE -Wno-maybe-uninitialized)
 gtest_discover_tests(test_plan_msg PROPERTIES TIMEOUT 60)
 
-add_executable(test_log_trace test_log_trace.cc)
-target_link_libraries(test_log_trace PRIVATE davil_log_trace GTest::gtest_main)
-gtest_discover_tests(test_log_trace PROPERTIES TIMEOUT 60)
-
-add_executable(test_no_alloc test_no_alloc.cc)
-target_link_libraries(test_no_alloc PRIVATE davil_env GTest::gtest_main)
-gtest_discover_tests(test_no_alloc PROPERTIES TIMEOUT 120)
+davil_gtest(test_log_trace 60 davil_log_trace)
+davil_gtest(test_no_alloc 120 davil_env)
 
 # The launcher cleans up on Ctrl-C and when a process of the group dies.
 add_test(NAME launcher_shutdown COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/launcher_shutdown.sh)
@@ -161,18 +132,14 @@ set_tests_properties(run_episodes_jobs_deterministic PROPERTIES TIMEOUT 180)
 add_test(NAME run_episodes_csv COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_episode_csv.sh $<TARGET_FILE:run_episodes>)
 set_tests_properties(run_episodes_csv PROPERTIES PASS_REGULAR_EXPRESSION "episode csv ok: 6 rows" TIMEOUT 120)
 
-add_executable(test_rl test_rl.cc)
-target_link_libraries(test_rl PRIVATE davil_rl GTest::gtest_main)
-gtest_discover_tests(test_rl PROPERTIES TIMEOUT 300)
+davil_gtest(test_rl 300 davil_rl)
 
 add_executable(test_evaluation test_evaluation.cc)
 target_link_libraries(test_evaluation PRIVATE davil_env GTest::gtest_main)
 target_compile_definitions(test_evaluation PRIVATE DAVIL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(test_evaluation PROPERTIES TIMEOUT 60)
 
-add_executable(test_learning test_learning.cc)
-target_link_libraries(test_learning PRIVATE davil_env GTest::gtest_main)
-gtest_discover_tests(test_learning PROPERTIES TIMEOUT 300)
+davil_gtest(test_learning 300 davil_env)
 
 # --rt: sim_server and controller under SCHED_FIFO with memory locked where permitted (else the
 # launcher's warning); the episode completes either way.
