@@ -158,6 +158,48 @@ def ordering_wins(data, cond, methods, a_, b_):
     return wins, n
 
 
+def paired(data, cond, methods, a_, b_, objects=OBJECTS, kept=False):
+    """a_ against b_ on the same episodes (object, mass, goal): the share of pairs where a_'s
+    tracking error is lower, and the mean difference a_ - b_ with its 95 % interval (normal
+    approximation of the paired mean: n is hundreds here). kept: only the pairs where neither
+    method dropped the object."""
+    d = []
+    for obj in objects:
+        got, keys = data.shared(cond, obj, MASSES, methods)
+        for ra, rb in zip(got[a_], got[b_]):
+            if not kept or (int(ra["dropped"]) == 0 and int(rb["dropped"]) == 0):
+                d.append(float(ra["tracking_error"]) - float(rb["tracking_error"]))
+    if not d:
+        return None
+    m = mean(d)
+    h = 1.96 * std(d) / math.sqrt(len(d))
+    return sum(x < 0 for x in d) / len(d), m, m - h, m + h, len(d)
+
+
+def paired_cell(p):
+    if p is None:
+        return "-"
+    share, m, lo, hi, n = p
+    return "%.0f %% of %d; %+.4f m [%+.4f, %+.4f]" % (100 * share, n, m, lo, hi)
+
+
+ORDERINGS = [("ours", "oic"), ("ours", "ic"), ("ours", "rl+ic"), ("ours", "ours-no-ema"), ("oic", "ic"),
+             ("rl+ic", "ic"), ("ours", "best-fixed")]
+
+
+def paired_table(data, L):
+    L += ["| A < B | ideal: A lower on; mean A − B [95 %] | real: A lower on; mean A − B [95 %] |", "|---|---|---|"]
+    for a_, b_ in ORDERINGS:
+        real = paired(data, "real", REAL, a_, b_) if a_ in REAL and b_ in REAL else None
+        L.append("| %s < %s | %s | %s |" % (NAMES[a_], NAMES[b_], paired_cell(paired(data, "ideal", IDEAL, a_, b_)),
+                                          paired_cell(real)))
+    # Where a drop's large error decides the mean: the same comparison without dropped episodes.
+    a_, b_ = "ours", "best-fixed"
+    L.append("| %s < %s, neither dropped | %s | %s |" % (
+        NAMES[a_], NAMES[b_], paired_cell(paired(data, "ideal", IDEAL, a_, b_, kept=True)),
+        paired_cell(paired(data, "real", REAL, a_, b_, kept=True))))
+
+
 def readme_section(data, rows, csv_name):
     """The README's results: Table I beside the paper's, the real table, the orderings and the
     figures the narrative cites, every number computed here from the CSV."""
@@ -179,14 +221,17 @@ def readme_section(data, rows, csv_name):
     pooled_real = table(data, "real", REAL, OBJECTS, "tracking_error", L)
     L += ["", "The paper's orderings, object by object (lower mean tracking error over the object's goals × masses):", "",
           "| ordering | ideal | real |", "|---|---|---|"]
-    for a_, b_ in [("ours", "oic"), ("ours", "ic"), ("ours", "rl+ic"), ("ours", "ours-no-ema"), ("oic", "ic"),
-                   ("rl+ic", "ic"), ("ours", "best-fixed")]:
+    for a_, b_ in ORDERINGS:
         w, k = ordering_wins(data, "ideal", IDEAL, a_, b_)
         real = "-"
         if a_ in REAL and b_ in REAL:
             wr, kr = ordering_wins(data, "real", REAL, a_, b_)
             real = "%d of %d" % (wr, kr)
         L.append("| %s < %s | %d of %d | %s |" % (NAMES[a_], NAMES[b_], w, k, real))
+    L += ["", "The same orderings episode by episode, pooled over the objects: on how many of the shared episodes "
+          "(same object, mass and goal) A's tracking error is lower, and the mean paired difference A − B with its "
+          "95 % interval (negative: A lower):", ""]
+    paired_table(data, L)
     L += ["", "Per method, over the same episodes as the tables above (mean of each episode's maximum; "
           "infeasible: QP ticks per episode; placed and dropped: counts):", "",
           "| condition | method | episodes | tracking error (m) | max internal force (N) | max \\|τ\\| (Nm) "
@@ -277,9 +322,7 @@ def main():
                 L.append("| %s | %s | %d | %.1f | %.1f | %.1f |" % (cond, NAMES[m], len(rs), mean(col(rs, "max_internal_force")),
                                                                mean(col(rs, "max_abs_torque")), mean(col(rs, "infeasible_ticks"))))
     L += ["", "## The paper's orderings, checked", ""]
-    checks = [("ours", "oic"), ("ours", "ic"), ("ours", "rl+ic"), ("ours", "ours-no-ema"), ("oic", "ic"),
-              ("rl+ic", "ic"), ("ours", "best-fixed")]
-    for a_, b_ in checks:
+    for a_, b_ in ORDERINGS:
         wins, n = 0, 0
         for obj in OBJECTS:
             got, keys = data.shared("ideal", obj, MASSES, IDEAL)
@@ -287,6 +330,14 @@ def main():
                 n += 1
                 wins += mean(col(got[a_], "tracking_error")) < mean(col(got[b_], "tracking_error"))
         L.append("- %s < %s: %d of %d objects" % (NAMES[a_], NAMES[b_], wins, n))
+    L += ["", "Episode by episode, pooled over the objects (A lower on what share of the shared episodes; mean "
+          "paired difference A − B, 95 % interval):", ""]
+    paired_table(data, L)
+    L += ["", "Per object, ideal condition:", "",
+          "| A < B |" + "".join(" %s |" % o for o in OBJECTS), "|" + "---|" * (1 + len(OBJECTS))]
+    for a_, b_ in ORDERINGS:
+        L.append("| %s < %s |" % (NAMES[a_], NAMES[b_]) + "".join(
+            " %s |" % paired_cell(paired(data, "ideal", IDEAL, a_, b_, [o])) for o in OBJECTS))
     open(os.path.join(a.dir, "report.md"), "w").write("\n".join(L) + "\n")
     if not a.no_figures:
         spread_figure(data, a.dir)
