@@ -184,6 +184,9 @@ set_tests_properties(log2csv_live_equals_in_process PROPERTIES PASS_REGULAR_EXPR
 # replay.sh --check: a lockstep log through a fresh controller, bit for bit; a changed one caught.
 add_test(NAME replay_check_lockstep_log COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_replay.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(replay_check_lockstep_log PROPERTIES PASS_REGULAR_EXPRESSION "replay check ok" TIMEOUT 300)
+# pick_place.sh --condition real, lockstep with a real policy, equals the in-process episode (port 7866).
+add_test(NAME pick_place_real_condition_equals_in_process COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pick_place_real.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(pick_place_real_condition_equals_in_process PROPERTIES PASS_REGULAR_EXPRESSION "pick_place real ok" TIMEOUT 180)
 # Two groups on one URL (the launcher's check bypassed): run ids keep them apart (port 7833).
 add_test(NAME two_groups_on_one_url COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/two_groups_one_url.sh)
 set_tests_properties(two_groups_on_one_url PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"

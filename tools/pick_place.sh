@@ -3,10 +3,11 @@
 # reports healthy, runs one pick-and-place episode, prints its tracking error and shuts every
 # process down - also on Ctrl-C, and at once if any process dies.
 # usage: tools/pick_place.sh [--lockstep] [--object chair] [--mass 1] [--seed 1] [--grasp 0]
-#                            [--mode qp|ic] [--solver dual|slsqp] [--k kx,ky,kz,kr,kp,kyaw]
+#                            [--condition ideal|real] [--mode qp|ic|ic-osc] [--solver dual|slsqp] [--k kx,ky,kz,kr,kp,kyaw]
 #                            [--policy FILE|fixed|uniform] [--lcm-url URL] [--log FILE] [--timeout S] [--rt]
 # --policy FILE: the trained stiffness policy served by policy_server (with --lockstep the
 # controller waits for each decision, so the run equals run_episodes --policy FILE).
+# --condition real: the sim adds joint friction, state noise and one tick of delay (policies/real/).
 # --rt: sim_server and controller under SCHED_FIFO with memory locked, pinned to CPUs 0 and 1,
 # and (without --log) their 1 kHz traffic on a bus of its own (port + 1000), when this machine
 # allows it (else a warning, and the group runs at normal priority on one bus).
@@ -14,7 +15,7 @@ set -uo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${DAVIL_BUILD_DIR:-$here/build}"
 url="udpm://239.255.76.67:7667?ttl=0"
-object=chair mass=1 seed=1 grasp=0 mode=qp solver=dual k="" log="" lockstep="" timeout=120 policy= rt=0
+object=chair mass=1 seed=1 grasp=0 condition=ideal mode=qp solver=dual k="" log="" lockstep="" timeout=120 policy= rt=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --lockstep) lockstep=--lockstep; shift ;;
@@ -22,6 +23,7 @@ while [ $# -gt 0 ]; do
     --mass) mass="$2"; shift 2 ;;
     --seed) seed="$2"; shift 2 ;;
     --grasp) grasp="$2"; shift 2 ;;
+    --condition) condition="$2"; shift 2 ;;
     --mode) mode="$2"; shift 2 ;;
     --solver) solver="$2"; shift 2 ;;
     --k) k="$2"; shift 2 ;;
@@ -30,7 +32,7 @@ while [ $# -gt 0 ]; do
     --log) log="$2"; shift 2 ;;
     --timeout) timeout="$2"; shift 2 ;;
     --rt) rt=1; shift ;;
-    -h|--help) sed -n '2,12p' "$0" | cut -c3-; exit 0 ;;
+    -h|--help) sed -n '2,13p' "$0" | cut -c3-; exit 0 ;;
     *) echo "pick_place.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -105,7 +107,7 @@ chrt -f 1 true 2> /dev/null && logger_rt=(chrt -f 20)
 run_id=$(od -An -N8 -tx8 /dev/urandom | tr -d ' \n')
 [ "$run_id" = 0000000000000000 ] && run_id=1
 echo "pick_place.sh: run id $run_id on $url" >&2
-start sim_server "$bin/sim_server/sim_server" --run-id "$run_id" --lcm-url "$url" --object "$object" --mass "$mass" $lockstep --timeout-ms 30000 "${sim_rt[@]}"
+start sim_server "$bin/sim_server/sim_server" --run-id "$run_id" --lcm-url "$url" --object "$object" --mass "$mass" --condition "$condition" $lockstep --timeout-ms 30000 "${sim_rt[@]}"
 start trajectory "$bin/trajectory/trajectory" --run-id "$run_id" --lcm-url "$url"
 await=()
 if [ -n "$policy" ] && [ "$policy" != fixed ] && [ "$policy" != uniform ]; then

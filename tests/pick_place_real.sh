@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# pick_place.sh --condition real in lockstep with a real-condition policy equals the in-process
+# episode (run_episodes --condition real): the sim's friction, noise and delay are the same
+# over LCM as in one process. A seed no other test uses; port 7866.
+set -uo pipefail
+here="$(cd "$(dirname "$0")/.." && pwd)"
+build="$1"
+dir="$(mktemp -d)"
+trap 'rm -rf "$dir"' EXIT
+args=(--policy "$here/policies/real/ours_stool.bin" --object stool --mass 5 --seed 31337)
+DAVIL_BUILD_DIR="$build" timeout 120 "$here/tools/pick_place.sh" --lockstep --condition real "${args[@]}" \
+  --lcm-url "udpm://239.255.76.67:7866?ttl=0" > "$dir/lcm.out" 2>&1
+live=$(sed -n 's/^tracking error: //p' "$dir/lcm.out")
+[ -n "$live" ] || { echo "no tracking error over LCM"; tail -20 "$dir/lcm.out"; exit 1; }
+"$build/tools/run_episodes" --condition real "${args[@]}" --csv "$dir/in.csv" > /dev/null || exit 1
+inproc=$(awk -F, 'NR == 2 { printf "%.6f", $12 }' "$dir/in.csv")
+# The ideal condition would differ: the test must see the condition reach the sim.
+"$build/tools/run_episodes" --condition ideal "${args[@]}" --csv "$dir/ideal.csv" > /dev/null || exit 1
+ideal=$(awk -F, 'NR == 2 { printf "%.6f", $12 }' "$dir/ideal.csv")
+echo "real over LCM $live, real in-process $inproc, ideal in-process $ideal"
+[ "$live" = "$inproc" ] || { echo "lockstep real run differs from the in-process one"; exit 1; }
+[ "$live" != "$ideal" ] || { echo "the real condition did not reach the sim"; exit 1; }
+echo "pick_place real ok"
