@@ -172,6 +172,9 @@ add_test(NAME evaluate_shards_merge_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/c
 set_tests_properties(evaluate_shards_merge_resume PROPERTIES PASS_REGULAR_EXPRESSION "evaluate shards ok" TIMEOUT 300)
 add_test(NAME evaluate_quick COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_evaluate_quick.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(evaluate_quick PROPERTIES PASS_REGULAR_EXPRESSION "evaluate quick ok" TIMEOUT 900)
+# tools/policy_diff.py: what a re-run may change (provenance) and what it may not (parameters, header).
+add_test(NAME policy_diff COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_policy_diff.sh)
+set_tests_properties(policy_diff PROPERTIES PASS_REGULAR_EXPRESSION "policy_diff ok" TIMEOUT 60)
 # eval_report.py's statistics (paired comparison, shared episodes, object wins) on known data.
 add_test(NAME eval_report_statistics COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_eval_report.py)
 set_tests_properties(eval_report_statistics PROPERTIES PASS_REGULAR_EXPRESSION "eval_report statistics ok" TIMEOUT 60)
