@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# The compliance-aware variant (README "A compliance-aware variant"): Ours trained with the
+# internal-force reward term on (policies/ppo_compliant.conf, w_internal = 5), on the chair,
+# then run on the evaluation's 100 chair goals x 4 masses (seeds 20001-20100, ideal condition)
+# and compared, episode by episode, with Ours, best fixed K and IC from results/eval/episodes.csv.
+# Resumable: training continues from its checkpoint, the episodes from the CSV.
+#   tools/compliant.sh [--jobs 2]
+set -euo pipefail
+here="$(cd "$(dirname "$0")/.." && pwd)"
+build="${DAVIL_BUILD_DIR:-$here/build}"
+jobs=2
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --jobs) jobs="$2"; shift 2 ;;
+    -h|--help) sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "compliant.sh: unknown flag '$1' (see --help)" >&2; exit 2 ;;
+  esac
+done
+[ -n "${DAVIL_SKIP_SETUP:-}" ] || "$here/tools/setup.sh" > /dev/null
+cd "$here"
+policy=policies/ideal/ours-compliant_chair.bin
+if [ ! -f "$policy" ]; then
+  resume=()
+  [ -f "${policy%.bin}.ckpt" ] && resume=(--resume "${policy%.bin}.ckpt")
+  "$build/tools/train" --object chair --law qp --condition ideal --steps 50000 --seed 1 \
+    --config policies/ppo_compliant.conf --out "$policy" --jobs "$jobs" "${resume[@]}"
+fi
+mkdir -p results/compliant
+"$build/tools/run_episodes" --policy "$policy" --object chair --mass all --episodes 100 --seed 20001 \
+  --jobs "$jobs" --csv results/compliant/episodes.csv --resume --method ours-compliant | tail -1
+/usr/bin/python3 "$here/tools/compliant_report.py" results/compliant/episodes.csv results/eval/episodes.csv \
+  > results/compliant/summary.md
+cat results/compliant/summary.md
