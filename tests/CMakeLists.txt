@@ -175,6 +175,9 @@ set_tests_properties(evaluate_quick PROPERTIES PASS_REGULAR_EXPRESSION "evaluate
 # tools/policy_diff.py: what a re-run may change (provenance) and what it may not (parameters, header).
 add_test(NAME policy_diff COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_policy_diff.sh)
 set_tests_properties(policy_diff PROPERTIES PASS_REGULAR_EXPRESSION "policy_diff ok" TIMEOUT 60)
+# results/compliant/summary.md is what the committed episode CSVs say (tools/compliant_report.py).
+add_test(NAME compliant_summary_matches_csv COMMAND sh -c "/usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/compliant_report.py ${CMAKE_SOURCE_DIR}/results/compliant/episodes.csv ${CMAKE_SOURCE_DIR}/results/eval/episodes.csv | diff - ${CMAKE_SOURCE_DIR}/results/compliant/summary.md && echo compliant summary in sync")
+set_tests_properties(compliant_summary_matches_csv PROPERTIES PASS_REGULAR_EXPRESSION "compliant summary in sync" TIMEOUT 60)
 # eval_report.py's statistics (paired comparison, shared episodes, object wins) on known data.
 add_test(NAME eval_report_statistics COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_eval_report.py)
 set_tests_properties(eval_report_statistics PROPERTIES PASS_REGULAR_EXPRESSION "eval_report statistics ok" TIMEOUT 60)
