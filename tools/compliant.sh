@@ -26,6 +26,14 @@ if [ ! -f "$policy" ]; then
     --config policies/ppo_compliant.conf --out "$policy" --jobs "$jobs" "${resume[@]}"
 fi
 mkdir -p results/compliant
+# The rows belong to one policy file: resume only into a CSV that this very file wrote.
+sum=$(sha256sum "$policy" | cut -d' ' -f1)
+if [ -f results/compliant/episodes.csv ] && [ -f results/compliant/policy.sha256 ] &&
+   [ "$(cat results/compliant/policy.sha256)" != "$sum" ]; then
+  echo "compliant.sh: results/compliant/episodes.csv was written by another $policy (sha256 differs): move it away to re-run" >&2
+  exit 2
+fi
+echo "$sum" > results/compliant/policy.sha256
 "$build/tools/run_episodes" --policy "$policy" --object chair --mass all --episodes 100 --seed 20001 \
   --jobs "$jobs" --csv results/compliant/episodes.csv --resume --method ours-compliant | tail -1
 /usr/bin/python3 "$here/tools/compliant_report.py" results/compliant/episodes.csv results/eval/episodes.csv \
