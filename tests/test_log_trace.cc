@@ -10,6 +10,8 @@
 #include <davil/task_request_t.hpp>
 #include <davil/torque_command_t.hpp>
 #include <gtest/gtest.h>
+
+#include <filesystem>
 #include <lcm/lcm-cpp.hpp>
 #include <unistd.h>
 
@@ -39,9 +41,10 @@ void write(lcm::LogFile& log, const char* channel, const M& m, int64_t t) {
   ASSERT_EQ(log.writeEvent(&ev), 0);
 }
 
-// A fresh file name under /tmp (mkstemp creates it; the LCM writer truncates it).
+// A fresh file in the temp directory: mkstemp creates it with a unique name (it fills in the
+// template's last six characters, which must be 'X'); the LCM writer then truncates it.
 std::string temp_file(const char* stem) {
-  std::string path = std::string("/tmp/") + stem + "_XXXXXX";  // mkstemp replaces the six Xs
+  std::string path = (std::filesystem::temp_directory_path() / stem).string() + "_" + std::string(6, 'X');
   const int fd = mkstemp(path.data());
   if (fd < 0) throw std::runtime_error("mkstemp failed for " + path);
   close(fd);
