@@ -4,8 +4,12 @@
 and drops, and episode by episode against Ours.
   tools/compliant_report.py results/compliant/episodes.csv results/eval/episodes.csv"""
 import csv
-import math
+import os
 import sys
+from statistics import median
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from eval_report import mean, paired_summary  # noqa: E402  (the evaluation's statistics)
 
 METHODS = [("ours-compliant", "Ours, compliance-aware (w_internal = 5)"), ("ours", "Ours"),
            ("best-fixed", "best fixed K"), ("ic", "IC")]
@@ -29,8 +33,6 @@ def main(argv):
         print("compliant_report: no chair episode that every method has", file=sys.stderr)
         return 1
     f = lambda m, col: [float(by[(m,) + k][col]) for k in keys]
-    mean = lambda x: sum(x) / len(x)
-    median = lambda x: sorted(x)[len(x) // 2] if len(x) % 2 else 0.5 * sum(sorted(x)[len(x) // 2 - 1:len(x) // 2 + 1])
     L = ["# A compliance-aware variant (chair, ideal condition)", "",
          "The same %d episodes (goals × masses of the evaluation) for every method. Mean of each episode's "
          "tracking error (all T) and of its maximum internal force; infeasible: QP ticks per episode." % len(keys), "",
@@ -45,11 +47,8 @@ def main(argv):
     L += ["", "Episode by episode against Ours (share of episodes where the variant is lower; mean difference "
           "variant − Ours, 95 % interval):", ""]
     for col, unit in (("tracking_error", "m"), ("max_internal_force", "N")):
-        d = [a - b for a, b in zip(f("ours-compliant", col), f("ours", col))]
-        m = mean(d)
-        h = 1.96 * math.sqrt(sum((x - m) ** 2 for x in d) / (len(d) - 1)) / math.sqrt(len(d)) if len(d) > 1 else 0.0
-        L.append("- %s: lower on %.0f %%; %+.4g %s [%+.4g, %+.4g]" % (col.replace("_", " "), 100.0 * sum(x < 0 for x in d) / len(d),
-                                                                    m, unit, m - h, m + h))
+        share, m, lo, hi, _ = paired_summary([a - b for a, b in zip(f("ours-compliant", col), f("ours", col))])
+        L.append("- %s: lower on %.0f %%; %+.4g %s [%+.4g, %+.4g]" % (col.replace("_", " "), 100.0 * share, m, unit, lo, hi))
     print("\n".join(L))
     return 0
 

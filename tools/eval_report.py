@@ -169,6 +169,11 @@ def paired(data, cond, methods, a_, b_, objects=OBJECTS, kept=False):
         for ra, rb in zip(got[a_], got[b_]):
             if not kept or (int(ra["dropped"]) == 0 and int(rb["dropped"]) == 0):
                 d.append(float(ra["tracking_error"]) - float(rb["tracking_error"]))
+    return paired_summary(d)
+
+
+def paired_summary(d):
+    """Paired differences -> (share below 0, mean, 95 % low, 95 % high, n); None when empty."""
     if not d:
         return None
     m = mean(d)
@@ -323,12 +328,7 @@ def main():
                                                                mean(col(rs, "max_abs_torque")), mean(col(rs, "infeasible_ticks"))))
     L += ["", "## The paper's orderings, checked", ""]
     for a_, b_ in ORDERINGS:
-        wins, n = 0, 0
-        for obj in OBJECTS:
-            got, keys = data.shared("ideal", obj, MASSES, IDEAL)
-            if keys:
-                n += 1
-                wins += mean(col(got[a_], "tracking_error")) < mean(col(got[b_], "tracking_error"))
+        wins, n = ordering_wins(data, "ideal", IDEAL, a_, b_)
         L.append("- %s < %s: %d of %d objects" % (NAMES[a_], NAMES[b_], wins, n))
     L += ["", "Episode by episode, pooled over the objects (A lower on what share of the shared episodes; mean "
           "paired difference A − B, 95 % interval):", ""]
