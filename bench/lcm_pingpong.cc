@@ -58,9 +58,8 @@ int main(int argc, char** argv) {
     if (role != "ping" && role != "pong") throw std::invalid_argument("--role must be ping or pong");
     davil::realtime_from_flags(flags, "lcm_pingpong");
     lcm::LCM lcm(flags.str("lcm-url"));
-    if (!lcm.good()) throw std::runtime_error("cannot open LCM URL '" + flags.str("lcm-url") + "'");
-    const int64_t seconds = flags.integer("seconds");
-    if (seconds < 1 || seconds > 200) throw std::invalid_argument("--seconds must be in 1..200 (the latency buffer holds 200,000 replies)");
+    davil::require_good(lcm, flags.str("lcm-url"));
+    const int64_t seconds = flags.integer("seconds", 1, 200);  // the latency buffer holds 200,000 replies
     if (role == "pong") {
       Pong pong{&lcm};
       pong.cmd.num_joints = 14;

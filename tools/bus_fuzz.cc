@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "node/bus.h"
 #include "node/flags.h"
 #include "node/run_id.h"
 #include "tools/fuzz_traffic.h"
@@ -33,7 +34,7 @@ int main(int argc, char** argv) {
   try {
     if (flags.str("lcm-url").empty()) throw std::invalid_argument("--lcm-url is required");
     lcm::LCM bus(flags.str("lcm-url"));
-    if (!bus.good()) throw std::runtime_error("cannot open LCM URL '" + flags.str("lcm-url") + "'");
+    davil::require_good(bus, flags.str("lcm-url"));
     davil::FuzzTraffic traffic(uint64_t(flags.integer("seed")), davil::run_id_from_flags(flags));
     const double rate = flags.num("rate", 1e-3, 1e7);
     using Clock = std::chrono::steady_clock;

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "node/bus.h"
 #include "node/flags.h"
 #include "tools/log_replay.h"
 
@@ -25,7 +26,7 @@ int main(int argc, char** argv) {
     }
     if (flags.str("log").empty() || flags.str("lcm-url").empty()) throw std::invalid_argument("--log and --lcm-url are required");
     lcm::LCM bus(flags.str("lcm-url"));
-    if (!bus.good()) throw std::runtime_error("cannot open LCM URL '" + flags.str("lcm-url") + "'");
+    davil::require_good(bus, flags.str("lcm-url"));
     const davil::ReplayReport r = davil::replay_check(flags.str("log"), bus, int(flags.integer("timeout-ms", 1, 86400000)));
     std::printf("replay check: %lld states fed, %lld logged torque commands compared, %lld bit-identical, %lld unanswered",
                 r.states, r.compared, r.identical, r.unanswered);

@@ -79,6 +79,7 @@ int main(int argc, char** argv) {
     const Vector6d k = flags.str("k").empty() ? default_stiffness() : parse_stiffness(flags.str("k"));
     const ArmCondition condition = ArmCondition::by_name(flags.str("condition"));
     const int jobs = int(flags.integer("jobs", 1, 256));
+    const int64_t episodes = flags.integer("episodes", 1, 1000000);
     const std::string policy_path = flags.str("policy");
     std::unique_ptr<Policy> policy;
     if (!policy_path.empty()) policy = std::make_unique<Policy>(Policy::load(policy_path));  // refused here, naming the mismatch
@@ -113,7 +114,7 @@ int main(int argc, char** argv) {
     size_t skipped = 0;
     for (const auto& o : objects)
       for (double m : masses)
-        for (int64_t i = 0; i < flags.integer("episodes", 1, 1000000); ++i) {
+        for (int64_t i = 0; i < episodes; ++i) {
           EpisodeRow key;
           key.method = method;
           key.object = o;

@@ -6,6 +6,16 @@
 #include <stdexcept>
 
 namespace davil {
+namespace {
+
+// The spellings a boolean flag accepts; false for anything else.
+bool bool_value(const std::string& v, bool* out) {
+  if (v == "true" || v == "1" || v == "yes") return *out = true, true;
+  if (v == "false" || v == "0" || v == "no") return *out = false, true;
+  return false;
+}
+
+}  // namespace
 
 Flags::Flags(std::string program, std::string summary)
     : program_(std::move(program)), summary_(std::move(summary)) {
@@ -57,8 +67,8 @@ bool Flags::parse(int argc, char** argv, int* exit_code) {
       return false;
     }
     if (it->second.is_bool) {
-      if (has_value && value != "true" && value != "false" && value != "1" && value != "0" && value != "yes" &&
-          value != "no") {
+      bool ignored;
+      if (has_value && !bool_value(value, &ignored)) {
         std::fprintf(stderr, "%s: flag --%s takes no value or one of true, false, 1, 0, yes, no; got '%s'\n",
                      program_.c_str(), name.c_str(), value.c_str());
         *exit_code = 2;
@@ -133,8 +143,9 @@ int64_t Flags::integer(const std::string& name, int64_t lo, int64_t hi) const {
 }
 
 bool Flags::on(const std::string& name) const {
-  const std::string& v = str(name);
-  return v == "true" || v == "1" || v == "yes";
+  bool v = false;
+  bool_value(str(name), &v);  // parse() lets no other value through
+  return v;
 }
 
 }  // namespace davil
