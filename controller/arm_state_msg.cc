@@ -14,6 +14,18 @@ bool finite(const double* v, int n, double bound = 1e3) {
 }
 }  // namespace
 
+uint64_t state_hash(const arm_state_t& s) {
+  uint64_t h = 1469598103934665603ULL;
+  auto mix = [&](const double* p, size_t n) {
+    const unsigned char* b = reinterpret_cast<const unsigned char*>(p);
+    for (size_t i = 0; i < n * sizeof(double); ++i) h = (h ^ b[i]) * 1099511628211ULL;
+  };
+  mix(s.q.data(), s.q.size());
+  mix(s.qd.data(), s.qd.size());
+  mix(s.object_pose, 7);
+  return h;
+}
+
 bool usable(const arm_state_t& s) {
   if (s.num_joints != 14 || s.q.size() != 14 || s.qd.size() != 14) return false;
   if (!finite(s.q.data(), 14) || !finite(s.qd.data(), 14)) return false;

@@ -12,5 +12,8 @@ namespace davil {
 // count is 14 and tick and episode are not negative.
 bool usable(const arm_state_t& s);
 ArmStateView view_of(const arm_state_t& s);
+// What a republished state repeats exactly and another publisher's state would not (FNV-1a over
+// the joint state and the object pose): StateKey::values.
+uint64_t state_hash(const arm_state_t& s);
 
 }  // namespace davil

@@ -11,9 +11,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <optional>
 #include <stdexcept>
 
+#include "controller/state_stream.h"
 #include "controller/task_controller.h"
 #include "node/bus.h"
 #include "node/run_id.h"
@@ -48,6 +50,7 @@ class ControllerNode {
     subs_.add(*fast_, channel::kArmState, this, &ControllerNode::on_state);
     subs_.add(lcm_, channel::kPlan, this, &ControllerNode::on_plan);
     subs_.add(lcm_, channel::kStiffness, this, &ControllerNode::on_stiffness);
+    health_.watch(&subs_);
     cmd_.num_joints = 14;
     cmd_.tau.resize(14);
   }
@@ -58,7 +61,7 @@ class ControllerNode {
       if (handle_either(lcm_, *fast_, 10000)) last_state = std::max(last_state, last_state_us_);
       if (pending_) {  // re-checks the stiffness deadline while nothing arrives
         arm_state_t s = *pending_;
-        try_answer(s);
+        try_answer(s, pending_key_);
       }
       if (health_.due() && compute_.count() > 0) {  // compute time per command over the last 100 ms
         health_.msg().latency_p50_us = compute_.percentile(0.5);
@@ -68,7 +71,14 @@ class ControllerNode {
       }
       health_.msg().run_id = run_.id();
       health_.msg().foreign_messages = run_.rejected();
-      health_.msg().undecodable_messages = subs_.undecodable();
+      health_.msg().replayed_messages = stream_.replayed() + stream_.stale() + stale_stiffness_;
+      if (health_.due() && stream_.stale() + stream_.implausible() > reported_dropped_) {
+        reported_dropped_ = stream_.stale() + stream_.implausible();
+        char b[240];
+        std::snprintf(b, sizeof b, "ARM_STATE dropped: %lld replayed or republished, %lld stale, %lld ahead of the publisher's clock, %lld contradicting",
+                      (long long)stream_.replayed(), (long long)stream_.stale(), (long long)stream_.implausible(), (long long)stream_.contradicting());
+        health_.warn(b);
+      }
       health_.tick(answered_tick_);
       if (opt_.state_timeout_ms > 0 && monotonic_us() - last_state > opt_.state_timeout_ms * 1000) {
         std::fprintf(stderr, "controller: no ARM_STATE for %lld ms\n", (long long)opt_.state_timeout_ms);
@@ -95,11 +105,14 @@ class ControllerNode {
   // Messages of another run (a second group on this URL, a replayed log) are counted, never used.
   bool ours(int64_t run_id) { return run_.accept(run_id, "controller"); }
 
+  // One plan per episode, the first that arrives (the trajectory republishes the same plan at
+  // 2 Hz; a replay or a copy is dropped). Plans of several episodes are kept, so a corrupted
+  // copy naming another episode cannot take the running one's plan away.
   void on_plan(const lcm::ReceiveBuffer*, const std::string&, const plan_t* m) {
     if (!ours(m->run_id)) return;
-    if (plan_ && plan_->episode == m->episode) return;
+    if (plans_.count(m->episode) || (started_ && m->episode < answered_episode_)) return;
     try {
-      plan_ = from_msg(*m);
+      plans_.emplace(m->episode, from_msg(*m));
       health_.ok();
     } catch (const std::exception& e) {
       health_.warn(std::string("plan rejected: ") + e.what());
@@ -108,10 +121,19 @@ class ControllerNode {
                      (long long)rejected_plans_);
       return;
     }
+    while (plans_.size() > 4) {  // keep the running episode's and the nearest ones after it
+      auto last = std::prev(plans_.end());
+      plans_.erase(last->first == answered_episode_ ? plans_.begin() : last);
+    }
     if (pending_ && pending_->episode == m->episode) {
       arm_state_t s = *pending_;
-      try_answer(s);
+      try_answer(s, pending_key_);
     }
+  }
+
+  const Plan* plan_for(int64_t episode) const {
+    auto it = plans_.find(episode);
+    return it == plans_.end() ? nullptr : &it->second;
   }
 
   void on_stiffness(const lcm::ReceiveBuffer*, const std::string&, const stiffness_t* m) {
@@ -121,70 +143,62 @@ class ControllerNode {
       for (int i = 0; i < 6; ++i) {
         if (!std::isfinite(m->k[a][i]) || m->k[a][i] < 0 || m->k[a][i] > kMaxStiffness) {
           ++rejected_stiffness_;
+          char b[200];
+          std::snprintf(b, sizeof b, "STIFFNESS rejected: arm %d axis %d is %g, outside [0, %g] (%lld rejected)", a, i, m->k[a][i],
+                        kMaxStiffness, (long long)rejected_stiffness_);
+          health_.warn(b);
           return;
         }
         k[a][i] = m->k[a][i];
       }
     if (m->episode < answered_episode_) return;  // a late decision for an episode that is over
+    // Decisions only advance: an older or repeated one (a replay, a copy) is dropped, and so is
+    // one from a state far ahead of any published (a corrupted copy would hold off the real ones).
+    if (m->episode < k_episode_ || (m->episode == k_episode_ && m->state_tick <= k_tick_)) {
+      ++stale_stiffness_;
+      return;
+    }
+    if (stream_.has_head() && (m->episode > stream_.head().episode + 1 ||
+                               (m->episode == stream_.head().episode && m->state_tick > stream_.head().tick + kAheadTicks) ||
+                               (m->episode > stream_.head().episode && m->state_tick > kAheadTicks))) {
+      ++stale_stiffness_;
+      return;
+    }
     k_ = k;
     k_episode_ = m->episode;
     k_tick_ = m->state_tick;
     policy_alive_ = true;
     if (pending_) {
       arm_state_t s = *pending_;
-      try_answer(s);
+      try_answer(s, pending_key_);
     }
   }
 
   void on_state(const lcm::ReceiveBuffer*, const std::string&, const arm_state_t* s) {
     last_state_us_ = monotonic_us();
     if (!usable(*s) || !ours(s->run_id)) return;
-    if (s->episode == answered_episode_) {
-      if (s->tick == answered_tick_) {  // republished (lockstep): the same state, already answered
-        if (state_hash(*s) != answered_hash_) {
-          ++conflicting_states_;
-          char b[200];
-          std::snprintf(b, sizeof b, "%s: ARM_STATE tick %lld arrived twice with different joint states (%lld times)",
-                        kSecondPublisher, (long long)s->tick, (long long)conflicting_states_);
-          health_.error(b);
-        }
-        return;
-      }
-      // Within an episode ticks advance one at a time; a gap is lost messages only if the
-      // wall clock allows it (1 kHz, generous margin). A tick that goes back or jumps ahead
-      // (another publisher, a replayed log) is rejected and counted, never answered.
-      const int64_t gap = s->tick - answered_tick_;
-      const int64_t elapsed_ms = (monotonic_us() - answered_us_) / 1000;
-      if (gap < 0 || (gap > 1 && gap > 2 * elapsed_ms + 5)) return reject_implausible(*s);
-    } else if (started_ && s->episode < answered_episode_) {
-      return reject_implausible(*s);  // episodes only advance within a run
+    const StateKey key{s->episode, s->tick, s->utime, state_hash(*s), last_state_us_};
+    const StateVerdict v = stream_.classify(key);
+    if (stream_.second_publisher() && !second_publisher_reported_) {
+      second_publisher_reported_ = true;
+      const std::string b = std::string(kSecondPublisher) + ": " + stream_.evidence();
+      health_.error(b);
+      std::fprintf(stderr, "controller: %s\n", b.c_str());
     }
-    try_answer(*s);
-  }
-
-  // A state that goes back, or jumps ahead further than the wall clock allows, is counted and
-  // never answered. A few can be a glitch; more are another publisher of this run's states (a
-  // duplicated sim, this run's own log replayed): the launcher stops the group on that message.
-  void reject_implausible(const arm_state_t& s) {
-    ++implausible_states_;
-    char b[300];
-    std::snprintf(b, sizeof b, "rejected %lld implausible ARM_STATE (last: tick %lld episode %lld after tick %lld episode %lld)%s%s",
-                  (long long)implausible_states_, (long long)s.tick, (long long)s.episode, (long long)answered_tick_,
-                  (long long)answered_episode_, implausible_states_ >= 3 ? ": " : "",
-                  implausible_states_ >= 3 ? kSecondPublisher : "");
-    if (implausible_states_ >= 3) health_.error(b);
-    else health_.warn(b);
+    if (v != StateVerdict::kNext) return;  // counted by the stream, reported on HEALTH
+    try_answer(*s, key);
   }
 
   // Answers s unless it must wait: for its episode's plan, or (--await-stiffness N, lockstep
   // with a policy) at every N-th tick for the STIFFNESS decided from this very state.
-  void try_answer(const arm_state_t& s) {
-    const bool need_plan = opt_.mode != "hold" && (!plan_ || plan_->episode != s.episode);
+  void try_answer(const arm_state_t& s, const StateKey& key) {
+    const bool need_plan = opt_.mode != "hold" && plan_for(s.episode) == nullptr;
     const bool need_k = opt_.mode != "hold" && opt_.await_stiffness > 0 && policy_alive_ && s.tick % opt_.await_stiffness == 0 &&
                         !(k_episode_ == s.episode && k_tick_ >= s.tick);
     if (need_plan || need_k) {
       if (!pending_ || pending_->episode != s.episode || pending_->tick != s.tick) pending_since_us_ = monotonic_us();
       pending_ = s;  // answered as soon as what it waits for arrives
+      pending_key_ = key;
       if (!need_plan && monotonic_us() - pending_since_us_ > kAwaitStiffnessMs * 1000) {
         // The policy is gone or late: go on with the K held, say so (lockstep stays alive).
         ++stiffness_timeouts_;
@@ -199,6 +213,7 @@ class ControllerNode {
       }
     }
     pending_.reset();
+    stream_.accept(key);
     answer(s);
   }
 
@@ -211,7 +226,6 @@ class ControllerNode {
     const int64_t missed = new_episode ? 0 : s.tick - answered_tick_ - 1;
     answered_episode_ = s.episode;
     answered_tick_ = s.tick;
-    answered_hash_ = state_hash(s);
     answered_us_ = monotonic_us();
     ControlOutput out;
     if (opt_.mode == "hold") {
@@ -233,7 +247,7 @@ class ControllerNode {
       hold_ticks_ = s.tick;
       if (opt_.duration_s > 0 && s.sim_time - t0_ >= opt_.duration_s - 1e-9) finished_ = true;
     } else {
-      if (new_episode) ctl_->start(*plan_, v);
+      if (new_episode) ctl_->start(*plan_for(s.episode), v);
       if (missed > kHeldTicks) ctl_->resume_after_outage(s.tick);
       ctl_->step(v, k_, &out);
     }
@@ -244,6 +258,7 @@ class ControllerNode {
     cmd_.utime = wall_us();
     cmd_.seq = ++seq_;
     cmd_.run_id = run_.id();
+    cmd_.episode = s.episode;
     cmd_.state_tick = s.tick;
     for (int i = 0; i < 14; ++i) cmd_.tau[i] = out.tau[i];
     for (int a = 0; a < 2; ++a) {
@@ -301,6 +316,7 @@ class ControllerNode {
 
   static constexpr double kMaxGrip = 70.0;
   static constexpr int64_t kAwaitStiffnessMs = 2000;
+  static constexpr int64_t kAheadTicks = 100;  // a decision may come from a state we have not answered yet
   static constexpr int64_t kHeldTicks = 20;  // sim_server --stale-ms default: beyond it the driver holds
   int64_t pending_since_us_ = 0, stiffness_timeouts_ = 0;
   bool policy_alive_ = true;
@@ -313,29 +329,20 @@ class ControllerNode {
   HealthReporter health_;
   DualArmModel model_;
   std::optional<TaskController> ctl_;
-  std::optional<Plan> plan_;
+  std::map<int64_t, Plan> plans_;  // by episode
   std::optional<arm_state_t> pending_;
   StiffnessPair k_;
   torque_command_t cmd_{};
   controller_status_t status_{};
   int64_t k_episode_ = -1, k_tick_ = -1;
   int8_t last_stage_ = -1;
-  int64_t answered_us_ = 0, implausible_states_ = 0, conflicting_states_ = 0, rejected_plans_ = 0;
-  uint64_t answered_hash_ = 0;
+  int64_t answered_us_ = 0, rejected_plans_ = 0;
+  StateStream stream_;  // which ARM_STATEs are the next of our stream, which copies or strangers
+  StateKey pending_key_;
+  bool second_publisher_reported_ = false;
+  int64_t reported_dropped_ = 0;
   static constexpr const char* kSecondPublisher = "a second ARM_STATE publisher on this run";
-  // What a republished state repeats exactly and another publisher's state would not.
-  static uint64_t state_hash(const arm_state_t& s) {
-    uint64_t h = 1469598103934665603ULL;
-    auto mix = [&](const double* p, size_t n) {
-      const unsigned char* b = reinterpret_cast<const unsigned char*>(p);
-      for (size_t i = 0; i < n * sizeof(double); ++i) h = (h ^ b[i]) * 1099511628211ULL;
-    };
-    mix(s.q.data(), s.q.size());
-    mix(s.qd.data(), s.qd.size());
-    mix(s.object_pose, 7);
-    return h;
-  }
-  int64_t seq_ = 0, answered_tick_ = -1, answered_episode_ = -1, last_state_us_ = 0, rejected_stiffness_ = 0;
+  int64_t seq_ = 0, answered_tick_ = -1, answered_episode_ = -1, last_state_us_ = 0, rejected_stiffness_ = 0, stale_stiffness_ = 0;
   bool started_ = false, have_first_ = false, finished_ = false;
   int64_t hold_applied_ = 0, hold_rejected_ = 0, hold_ticks_ = 0, hold_fallback_ticks_ = 0;
   Vector14d q0_ = Vector14d::Zero(), last_q_ = Vector14d::Zero();

@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "controller/arm_state_msg.h"
+#include "controller/state_stream.h"
 #include "env/policy.h"
 #include "node/bus.h"
 #include "node/health.h"
@@ -43,6 +44,7 @@ class PolicyNode {
     subs_.add(lcm_, channel::kTaskRequest, this, &PolicyNode::on_task);
     subs_.add(lcm_, channel::kArmState, this, &PolicyNode::on_state);
     subs_.add(lcm_, channel::kPlan, this, &PolicyNode::on_plan);
+    health_.watch(&subs_);
   }
 
   int run(const std::atomic<bool>& stop) {
@@ -56,7 +58,7 @@ class PolicyNode {
       }
       health_.msg().run_id = run_.id();
       health_.msg().foreign_messages = run_.rejected();
-      health_.msg().undecodable_messages = subs_.undecodable();
+      health_.msg().replayed_messages = stale_ + stream_.replayed() + stream_.stale() + stream_.implausible();
       health_.tick(seq_);
     }
     return 0;
@@ -64,11 +66,19 @@ class PolicyNode {
 
  private:
   void on_task(const lcm::ReceiveBuffer*, const std::string&, const task_request_t* m) {
-    if (run_.accept(m->run_id, "policy_server")) seeds_[m->episode] = m->seed;
+    // The first request of an episode gives its seed (a copy cannot change it); a few kept.
+    if (!run_.accept(m->run_id, "policy_server") || seeds_.count(m->episode)) return;
+    seeds_[m->episode] = m->seed;
+    while (seeds_.size() > 8) seeds_.erase(seeds_.begin());
   }
 
   void on_plan(const lcm::ReceiveBuffer*, const std::string&, const plan_t* m) {
-    if (!run_.accept(m->run_id, "policy_server") || !policy_ || (plan_ && plan_->episode == m->episode)) return;
+    // One plan per episode, the first to arrive; never one of an earlier episode (a replay).
+    if (!run_.accept(m->run_id, "policy_server") || !policy_) return;
+    if (plan_ && m->episode <= plan_->episode) {
+      if (m->episode < plan_->episode) ++stale_;
+      return;
+    }
     try {
       plan_ = from_msg(*m);
     } catch (const std::exception& e) {
@@ -84,6 +94,11 @@ class PolicyNode {
 
   void on_state(const lcm::ReceiveBuffer*, const std::string&, const arm_state_t* s) {
     if (!usable(*s) || !run_.accept(s->run_id, "policy_server")) return;
+    // The same judgement of the stream as the controller's (StateStream): replays, copies and
+    // corrupted states are dropped, so they cannot restart the episode's decisions.
+    const StateKey key{s->episode, s->tick, s->utime, state_hash(*s), monotonic_us()};
+    if (stream_.classify(key) != StateVerdict::kNext) return;
+    stream_.accept(key);
     if (s->episode != episode_) {
       episode_ = s->episode;
       auto it = seeds_.find(s->episode);
@@ -141,6 +156,8 @@ class PolicyNode {
   Eigen::VectorXd obs_;
   SampleStats infer_{2000};
   int64_t period_ = 20, episode_ = -1, last_tick_ = -1, seq_ = 0, decisions_ = 0;
+  int64_t stale_ = 0;
+  StateStream stream_;
   stiffness_t msg_{};
 };
 

@@ -54,6 +54,10 @@ class SimNode {
 
   void on_command(const lcm::ReceiveBuffer*, const std::string&, const torque_command_t* m) {
     if (!run_.accept(m->run_id, "sim_server")) return;  // another group's controller, a replayed log
+    if (m->episode != episode_) {  // a command answering another episode's state (a replay, a late one)
+      ++stale_messages_;
+      return;
+    }
     TorqueCommand c;
     c.state_tick = m->state_tick;
     c.num_joints = m->num_joints == int(m->tau.size()) ? m->num_joints : -1;
@@ -81,7 +85,12 @@ class SimNode {
 
   void on_task(const lcm::ReceiveBuffer*, const std::string&, const task_request_t* m) {
     if (!run_.accept(m->run_id, "sim_server")) return;
-    if (has_task_ && m->episode == episode_) return;  // a repeated request (resent until answered)
+    // Episodes only advance within a run: a repeated request (resent until answered) or one of an
+    // earlier episode (a replay) would reset the arms mid-carry; it is dropped and counted.
+    if (has_task_ && m->episode <= episode_) {
+      ++stale_messages_;
+      return;
+    }
     try {
       SceneConfig c = scene_->config();
       c.object = m->object;
@@ -163,9 +172,11 @@ class SimNode {
     h.run_id = run_.id();
     h.foreign_messages = run_.rejected();
     h.undecodable_messages = subs_.undecodable();
+    h.handler_errors = subs_.handler_errors();
+    h.replayed_messages = stale_messages_;
     h.process = "sim_server";
     h.status = 1;  // a rejected task is named, not an error of the sim: it goes on serving
-    h.message = error_;
+    h.message = error_.empty() && subs_.handler_errors() ? subs_.last_handler_error() : error_;
     h.tick = scene_->tick();
     h.late_ticks = late_ticks_;
     h.period_p50_us = period_.percentile(0.5);
@@ -267,7 +278,7 @@ class SimNode {
   RunFilter run_;  // our run: commands and task requests of any other are rejected and counted
   SimState measured_;
   arm_state_t state_msg_{};
-  int64_t episode_ = 0, rejected_tasks_ = 0;
+  int64_t episode_ = 0, rejected_tasks_ = 0, stale_messages_ = 0;
   bool has_task_ = false;
   bool answered_ = false, reset_pending_ = false, rejected_since_publish_ = false;
   int64_t published_us_[1024]{};

@@ -293,7 +293,7 @@ TEST(ProcessGroup, ForeignRunsAndFarAheadOrBackwardStatesAreRejectedAndTheEpisod
   EXPECT_GT(sent, 1000);
   EXPECT_EQ(int64_t(local.metrics.torque_digest()), c.status.torque_digest);
   EXPECT_EQ(local.metrics.tracking_error(), c.status.tracking_error);
-  ASSERT_TRUE(c.wait([&] { return c.latest["controller"].message.find("implausible ARM_STATE") != std::string::npos; }, 2));
+  ASSERT_TRUE(c.wait([&] { return c.latest["controller"].message.find("ahead of the publisher's clock") != std::string::npos; }, 2));
   // Counted: the controller heard the foreign states, stiffness and plans; the sim the commands.
   ASSERT_TRUE(c.wait([&] { return c.latest["controller"].foreign_messages > foreign / 2 &&
                                    c.latest["sim_server"].foreign_messages > foreign / 8; }, 2))
@@ -500,13 +500,16 @@ TEST(ProcessGroup, BadMessagesAreRejectedNamedAndSurvived) {
   c.send(make_task("crate", 1.0, 1, 0, 7));
   ASSERT_TRUE(c.wait([&] { return c.status.stage >= kGrasp && c.status.episode == 7 && c.status.tick > 100; }, 10));
   EXPECT_TRUE(c.wait([&] { return c.latest["sim_server"].status == 1; }, 2));
-  // NaN stiffness is ignored: the controller keeps its K.
+  // NaN stiffness for the running episode and tick (so that only the NaN can reject it) is
+  // ignored and named on HEALTH: the controller keeps its K.
   stiffness_t k{};
   k.run_id = c.run_id;
+  k.episode = c.status.episode;
+  k.state_tick = c.status.state_tick;
   for (int a = 0; a < 2; ++a)
     for (int i = 0; i < 6; ++i) k.k[a][i] = i == 2 ? std::nan("") : 500.0;
   c.lcm.publish(channel::kStiffness, &k);
-  c.wait([] { return false; }, 0.2);
+  EXPECT_TRUE(reports("controller", "STIFFNESS rejected: arm 0 axis 2 is nan"));
   EXPECT_EQ(c.status.k[0][0], default_stiffness()[0]);
   // A malformed plan is rejected and named; the running episode goes on.
   // (A stage count that disagrees with the array cannot even be encoded by lcm-gen's C++, so
@@ -522,6 +525,7 @@ TEST(ProcessGroup, BadMessagesAreRejectedNamedAndSurvived) {
   // A NaN torque command is counted by the sim and never applied.
   torque_command_t cmd{};
   cmd.run_id = c.run_id;
+  cmd.episode = c.last_state.episode;
   cmd.state_tick = c.last_state.tick;
   cmd.num_joints = 14;
   cmd.tau.assign(14, std::nan(""));

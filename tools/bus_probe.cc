@@ -27,7 +27,8 @@ int main(int argc, char** argv) {
     std::map<std::string, int64_t>* heard;
     void on(const lcm::ReceiveBuffer*, const std::string&, const davil::health_t* h) { (*heard)[h->process] = h->tick; }
   } handler{&heard};
-  lcm.subscribe(davil::channel::kHealth, &H::on, &handler);
+  davil::Subscriptions subs;
+  subs.add(lcm, davil::channel::kHealth, &handler, &H::on);
   const int64_t end = davil::monotonic_us() + int64_t(flags.num("ms", 0, 1e9) * 1000);
   while (davil::monotonic_us() < end) lcm.handleTimeout(20);
   for (const auto& [p, tick] : heard) std::printf("%s (tick %lld)\n", p.c_str(), (long long)tick);

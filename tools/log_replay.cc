@@ -1,5 +1,7 @@
 #include "tools/log_replay.h"
 
+#include "node/safe_decode.h"
+
 #include <davil/arm_state_t.hpp>
 #include <davil/stiffness_t.hpp>
 #include <davil/torque_command_t.hpp>
@@ -29,7 +31,8 @@ struct Answers {
 ReplayReport replay_check(const std::string& log_path, lcm::LCM& bus, int answer_timeout_ms) {
   const auto log = open_log(log_path);
   Answers answers;
-  lcm::Subscription* sub = bus.subscribe(channel::kTorqueCmd, &Answers::on, &answers);
+  Subscriptions subs;
+  subs.add(bus, channel::kTorqueCmd, &answers, &Answers::on);
   ReplayReport r;
   long long last_state = -1, last_compared = -1;
   std::map<long long, bool> fed;  // state ticks published, recent ones
@@ -39,7 +42,7 @@ ReplayReport replay_check(const std::string& log_path, lcm::LCM& bus, int answer
     if (ch == channel::kPlan || ch == channel::kStiffness || ch == channel::kArmState) {
       if (ch == channel::kArmState) {
         arm_state_t s;
-        if (s.decode(ev->data, 0, ev->datalen) >= 0) {
+        if (safe_decode(ev->data, ev->datalen, &s)) {
           if (last_state >= 0 && s.tick > last_state + 1) {
             if (r.first_gap_tick < 0) r.first_gap_tick = last_state + 1;
             r.state_gaps += s.tick - last_state - 1;
@@ -58,7 +61,7 @@ ReplayReport replay_check(const std::string& log_path, lcm::LCM& bus, int answer
       }
     } else if (ch == channel::kTorqueCmd) {
       torque_command_t logged;
-      if (logged.decode(ev->data, 0, ev->datalen) < 0 || logged.num_joints != 14) continue;
+      if (!safe_decode(ev->data, ev->datalen, &logged) || logged.num_joints != 14) continue;
       if (logged.state_tick == last_compared) {  // the live controller answered a republished state twice
         ++r.repeated;
         continue;
@@ -107,7 +110,6 @@ ReplayReport replay_check(const std::string& log_path, lcm::LCM& bus, int answer
       answers.tau.erase(answers.tau.begin(), std::next(it));  // answered states are not asked again
     }
   }
-  bus.unsubscribe(sub);
   return r;
 }
 
@@ -118,7 +120,7 @@ long long stiffness_period(const std::string& log_path) {
     ++events;
     if (ev->channel != channel::kStiffness) continue;
     stiffness_t m;
-    if (m.decode(ev->data, 0, ev->datalen) < 0 || m.state_tick <= 0) continue;
+    if (!safe_decode(ev->data, ev->datalen, &m) || m.state_tick <= 0) continue;
     g = std::gcd(g, (long long)m.state_tick);
     ++n;
   }

@@ -1,5 +1,7 @@
 #include "tools/log_summary.h"
 
+#include "node/safe_decode.h"
+
 #include <davil/arm_state_t.hpp>
 #include <davil/controller_status_t.hpp>
 #include <davil/torque_command_t.hpp>
@@ -25,7 +27,7 @@ struct Tick {
 template <class M>
 std::optional<Tick> decode_tick(const lcm::LogEvent& ev, bool* bad, int64_t M::*tick, int64_t M::*episode) {
   M m{};
-  if (m.decode(ev.data, 0, ev.datalen) < 0) {
+  if (!safe_decode(ev.data, ev.datalen, &m)) {
     *bad = true;
     return std::nullopt;
   }

@@ -1,5 +1,7 @@
 #include "tools/log_trace.h"
 
+#include "node/safe_decode.h"
+
 #include <davil/controller_status_t.hpp>
 #include <davil/task_request_t.hpp>
 #include <davil/torque_command_t.hpp>
@@ -34,11 +36,11 @@ LogTrace trace_from_log(const std::string& path, long long episode) {
     ++out.events;
     if (ev->channel == channel::kTaskRequest) {
       task_request_t m{};
-      if (m.decode(ev->data, 0, ev->datalen) < 0) { ++out.undecodable; continue; }
+      if (!safe_decode(ev->data, ev->datalen, &m)) { ++out.undecodable; continue; }
       tasks[m.episode] = {m.object, m.mass, m.seed};
     } else if (ev->channel == channel::kTorqueCmd) {
       torque_command_t m{};
-      if (m.decode(ev->data, 0, ev->datalen) < 0 || m.num_joints != 14) { ++out.undecodable; continue; }
+      if (!safe_decode(ev->data, ev->datalen, &m) || m.num_joints != 14) { ++out.undecodable; continue; }
       Vector14d t;
       bool finite = true;
       for (int j = 0; j < 14; ++j) finite = finite && std::isfinite(t[j] = m.tau[size_t(j)]);
@@ -47,7 +49,7 @@ LogTrace trace_from_log(const std::string& path, long long episode) {
       if (tau.size() > 64) tau.erase(tau.begin());  // a command is matched within a few ticks
     } else if (ev->channel == channel::kControllerStatus) {
       controller_status_t m{};
-      if (m.decode(ev->data, 0, ev->datalen) < 0) { ++out.undecodable; continue; }
+      if (!safe_decode(ev->data, ev->datalen, &m)) { ++out.undecodable; continue; }
       if (episode >= 0 && m.episode != episode) continue;
       // The episode ends at its first "done" status, as an in-process episode does; the
       // controller's statuses while the group idles after it are not part of it.

@@ -23,6 +23,7 @@ class TrajectoryNode {
     require_good(lcm_, o.lcm_url);
     subs_.add(lcm_, channel::kTaskRequest, this, &TrajectoryNode::on_task);
     subs_.add(lcm_, channel::kArmState, this, &TrajectoryNode::on_state);
+    health_.watch(&subs_);
   }
 
   int run(const std::atomic<bool>& stop) {
@@ -30,7 +31,7 @@ class TrajectoryNode {
       lcm_.handleTimeout(20);
       health_.msg().run_id = run_.id();
       health_.msg().foreign_messages = run_.rejected();
-      health_.msg().undecodable_messages = subs_.undecodable();
+      health_.msg().replayed_messages = stale_tasks_;
       health_.tick(seq_);
       if (plan_ && monotonic_us() - last_publish_ > 500000) publish();
     }
@@ -40,7 +41,12 @@ class TrajectoryNode {
  private:
   void on_task(const lcm::ReceiveBuffer*, const std::string&, const task_request_t* m) {
     if (!run_.accept(m->run_id, "trajectory")) return;
-    if (task_ && task_->episode == m->episode) return;  // repeated request
+    // Episodes only advance within a run: a repeated request (resent until answered) or one of
+    // an earlier episode (a replay) is dropped.
+    if (task_ && m->episode <= task_->episode) {
+      ++stale_tasks_;
+      return;
+    }
     Task t = from_msg(*m);
     try {
       grasps_.pair(t.object, t.grasp_pair);  // unknown object or pair: say so now
@@ -99,7 +105,7 @@ class TrajectoryNode {
   }
 
   RunFilter run_;  // our group: task requests and states of any other run are ignored
-  int64_t rejected_tasks_ = 0;
+  int64_t rejected_tasks_ = 0, stale_tasks_ = 0;
   lcm::LCM lcm_;
   Subscriptions subs_;
   HealthReporter health_;

@@ -1,6 +1,5 @@
-// LCM helpers shared by every process. Latest<T> keeps the newest message of one channel (the
-// Drake pattern): control loops read the latest value and never queue old ones. Decode errors
-// (wrong fingerprint: a type changed) are counted, not fatal.
+// LCM helpers shared by every process: subscriptions decoded safely and counted, the bus's TTL,
+// non-blocking handling, the channel names.
 #pragma once
 #include <lcm/lcm-cpp.hpp>
 
@@ -12,69 +11,85 @@
 #include <vector>
 
 #include "node/rt_clock.h"
+#include "node/safe_decode.h"
 
 namespace davil {
 
-template <class T>
-class Latest {
- public:
-  Latest(lcm::LCM& lcm, const std::string& channel) {
-    sub_ = lcm.subscribe(channel, &Latest::on_message, this);
-  }
-  bool has() const { return count_ > 0; }
-  const T& msg() const { return msg_; }
-  int64_t count() const { return count_; }
-  int64_t received_us() const { return received_us_; }  // monotonic
-
- private:
-  void on_message(const lcm::ReceiveBuffer*, const std::string&, const T* m) {
-    msg_ = *m;
-    ++count_;
-    received_us_ = monotonic_us();
-  }
-  lcm::Subscription* sub_ = nullptr;
-  T msg_{};
-  int64_t count_ = 0;
-  int64_t received_us_ = 0;
-};
-
-// The subscriptions of one process, decoded here rather than by lcm-cpp: a message that does
-// not decode (random bytes, truncated, another type on the channel) is counted, where lcm-cpp
-// would print a line to stderr for each - thousands a second under a flood, on the 1 kHz path.
+// The subscriptions of one process, decoded here (safe_decode) rather than by lcm-cpp: a message
+// that does not decode (random bytes, truncated, a lying length field, another type on the
+// channel) is counted, where lcm-cpp would throw or print a line for each. A handler's exception
+// is caught and counted here: one that unwound through LCM's C dispatch would skip the free of
+// the message being handled and leave liblcm's receive ring broken (DESIGN.md section 10).
 class Subscriptions {
  public:
+  Subscriptions() = default;
+  Subscriptions(const Subscriptions&) = delete;
+  Subscriptions& operator=(const Subscriptions&) = delete;
+  ~Subscriptions() {  // LCM must not call into a thunk that is gone
+    for (auto& t : thunks_)
+      if (t->lcm && t->sub) t->lcm->unsubscribe(t->sub);
+  }
   template <class M, class Owner>
   void add(lcm::LCM& lcm, const std::string& channel, Owner* owner,
            void (Owner::*fn)(const lcm::ReceiveBuffer*, const std::string&, const M*)) {
     auto t = std::make_unique<Thunk<M, Owner>>();
     t->owner = owner;
     t->fn = fn;
-    t->undecodable = &undecodable_;
-    lcm.subscribeFunction(channel, &Thunk<M, Owner>::on, t.get());
+    t->subs = this;
+    t->channel = channel;
+    t->lcm = &lcm;
+    t->sub = lcm.subscribeFunction(channel, &Thunk<M, Owner>::on, t.get());
     thunks_.push_back(std::move(t));
   }
   int64_t undecodable() const { return undecodable_; }
+  int64_t handler_errors() const { return handler_errors_; }
+  const std::string& last_handler_error() const { return last_handler_error_; }
+  // Delivers bytes to this process's handlers of `channel` as if LCM had received them (the
+  // fuzz targets and tests drive a node's handlers this way, without a socket).
+  void deliver(const std::string& channel, const void* data, int size) {
+    lcm::ReceiveBuffer rb{const_cast<void*>(data), uint32_t(size < 0 ? 0 : size), 0};
+    for (auto& t : thunks_)
+      if (t->channel == channel) t->handle(&rb, channel);
+  }
 
  private:
   struct Base {
     virtual ~Base() = default;
+    virtual void handle(const lcm::ReceiveBuffer* rb, const std::string& ch) = 0;
+    Subscriptions* subs = nullptr;
+    std::string channel;
+    lcm::LCM* lcm = nullptr;
+    lcm::Subscription* sub = nullptr;
   };
   template <class M, class Owner>
   struct Thunk : Base {
     Owner* owner = nullptr;
     void (Owner::*fn)(const lcm::ReceiveBuffer*, const std::string&, const M*) = nullptr;
-    int64_t* undecodable = nullptr;
     M msg{};
-    static void on(const lcm::ReceiveBuffer* rb, const std::string& ch, Thunk* t) {
-      if (t->msg.decode(rb->data, 0, int(rb->data_size)) < 0) {
-        ++*t->undecodable;
+    void handle(const lcm::ReceiveBuffer* rb, const std::string& ch) override {
+      if (!safe_decode(rb->data, int(rb->data_size), &msg)) {
+        ++subs->undecodable_;
         return;
       }
-      (t->owner->*(t->fn))(rb, ch, &t->msg);
+      try {
+        (owner->*fn)(rb, ch, &msg);
+      } catch (const std::exception& e) {
+        subs->handler_failed(ch, e.what());
+      } catch (...) {
+        subs->handler_failed(ch, "unknown exception");
+      }
     }
+    static void on(const lcm::ReceiveBuffer* rb, const std::string& ch, Thunk* t) { t->handle(rb, ch); }
   };
+  void handler_failed(const std::string& ch, const char* what) {
+    ++handler_errors_;
+    last_handler_error_ = "handler of " + ch + " failed: " + what;
+    if (handler_errors_ <= 10 || handler_errors_ % 1000 == 0)
+      std::fprintf(stderr, "%s (%lld so far; message dropped)\n", last_handler_error_.c_str(), (long long)handler_errors_);
+  }
   std::vector<std::unique_ptr<Base>> thunks_;
-  int64_t undecodable_ = 0;
+  int64_t undecodable_ = 0, handler_errors_ = 0;
+  std::string last_handler_error_;
 };
 
 // The multicast TTL a udpm:// URL asks for: 0 when it names none (LCM's default), -1 when the

@@ -20,6 +20,9 @@ class HealthReporter {
   void warn(const std::string& message) { warning_ = message; }
   void ok() { error_.clear(), warning_.clear(); }
   health_t& msg() { return msg_; }  // loop statistics, filled in by the owner
+  // The process's subscriptions: their undecodable and failed-handler counts go on every report,
+  // and a handler's failure is named until something newer is.
+  void watch(const Subscriptions* subs) { subs_ = subs; }
   // True when the next tick() publishes: fill in (and then restart) the loop statistics only
   // then, off the 1 kHz path (percentiles sort a copy).
   bool due() const { return monotonic_us() - last_ >= 100000; }
@@ -29,6 +32,11 @@ class HealthReporter {
     last_ = now;
     msg_.utime = wall_us();
     msg_.tick = tick;
+    if (subs_) {
+      msg_.undecodable_messages = subs_->undecodable();
+      if (subs_->handler_errors() > msg_.handler_errors) warning_ = subs_->last_handler_error();
+      msg_.handler_errors = subs_->handler_errors();
+    }
     msg_.status = error_.empty() ? 1 : 2;
     msg_.message = error_.empty() ? warning_ : error_;
     lcm_.publish(channel::kHealth, &msg_);
@@ -36,6 +44,7 @@ class HealthReporter {
 
  private:
   lcm::LCM& lcm_;
+  const Subscriptions* subs_ = nullptr;
   health_t msg_{};
   std::string error_, warning_;
   int64_t last_ = 0;

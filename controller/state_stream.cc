@@ -1,0 +1,104 @@
+#include "controller/state_stream.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace davil {
+
+const char* to_string(StateVerdict v) {
+  switch (v) {
+    case StateVerdict::kNext: return "next";
+    case StateVerdict::kRepublished: return "republished";
+    case StateVerdict::kReplayed: return "replayed";
+    case StateVerdict::kStale: return "stale";
+    case StateVerdict::kImplausible: return "implausible";
+  }
+  return "?";
+}
+
+const StateStream::Seen* StateStream::find(int64_t episode, int64_t tick) const {
+  if (tick < 0) return nullptr;
+  for (const auto& [e, seen] : episodes_)
+    if (e == episode) return size_t(tick) < seen.size() && seen[size_t(tick)].valid ? &seen[size_t(tick)] : nullptr;
+  return nullptr;
+}
+
+StateVerdict StateStream::not_ours(const StateKey& s, StateVerdict quiet, const char* what) {
+  const bool fresh = s.utime > head_.utime - kFreshUs && s.utime < head_.utime + kFreshUs;
+  if (!fresh) return quiet;
+  // Chained: the same episode as the last such state, a later tick, at most a few ticks on.
+  const bool chained = s.episode == live_episode_ && s.tick > live_tick_ && s.tick <= live_tick_ + 5;
+  live_run_ = chained ? live_run_ + 1 : 1;
+  live_episode_ = s.episode;
+  live_tick_ = s.tick;
+  if (live_run_ >= kLiveChain && !second_publisher_) {
+    second_publisher_ = true;
+    char b[240];
+    std::snprintf(b, sizeof b, "%d fresh states in a row that are not this stream's (%s; last: tick %lld episode %lld, ours at tick %lld episode %lld)",
+                  live_run_, what, (long long)s.tick, (long long)s.episode, (long long)head_.tick, (long long)head_.episode);
+    evidence_ = b;
+  }
+  return quiet;
+}
+
+bool StateStream::from_future(const StateKey& s) const {
+  return has_head_ && s.received_us - s.utime < min_delay_us_ - kClockSlackUs;
+}
+
+StateVerdict StateStream::classify(const StateKey& s) {
+  if (!has_head_) return StateVerdict::kNext;
+  if (s.episode > head_.episode) {  // a new episode starts at any tick, later in time
+    if (s.utime > head_.utime && !from_future(s)) return StateVerdict::kNext;
+    ++implausible_;
+    return not_ours(s, StateVerdict::kImplausible, "a later episode at an earlier or future time");
+  }
+  if (s.episode == head_.episode && s.tick == head_.tick) {
+    if (s.values == head_.values) {
+      ++replayed_;
+      return StateVerdict::kRepublished;
+    }
+    ++contradicting_;
+    return not_ours(s, StateVerdict::kStale, "the same tick with other values");
+  }
+  if (s.episode == head_.episode && s.tick > head_.tick) {
+    const int64_t gap = s.tick - head_.tick;
+    const int64_t elapsed_ms = (s.utime - head_.utime) / 1000;  // the publisher's own clock
+    if (s.utime > head_.utime && !from_future(s) && (gap == 1 || gap <= elapsed_ms + 5)) return StateVerdict::kNext;
+    ++implausible_;
+    not_ours(s, StateVerdict::kImplausible, "ticks ahead of the publisher's clock");
+    return StateVerdict::kImplausible;
+  }
+  // Behind: an older tick of this episode, or an older episode.
+  if (const Seen* seen = find(s.episode, s.tick)) {
+    if (seen->values == s.values) {
+      ++replayed_;
+      // The same values sent again now, long after the original: a live publisher repeating
+      // our history (a duplicated deterministic sim) is harmless until it goes its own way.
+      return StateVerdict::kReplayed;
+    }
+    ++contradicting_;
+    ++stale_;
+    return not_ours(s, StateVerdict::kStale, "a past tick with other values");
+  }
+  ++stale_;
+  return not_ours(s, StateVerdict::kStale, "behind this stream, never seen");
+}
+
+void StateStream::accept(const StateKey& s) {
+  if (has_head_ && s.episode == head_.episode && s.tick == head_.tick) return;
+  const int64_t delay = s.received_us - s.utime;
+  min_delay_us_ = has_head_ ? std::min(min_delay_us_, delay) : delay;
+  has_head_ = true;
+  head_ = s;
+  if (episodes_.empty() || episodes_.back().first != s.episode) {
+    episodes_.emplace_back(s.episode, std::vector<Seen>());
+    episodes_.back().second.reserve(16384);
+    while (episodes_.size() > size_t(kEpisodesKept)) episodes_.pop_front();
+  }
+  if (s.tick < 0 || s.tick > kMaxRecordedTick) return;  // never sized from a hostile tick
+  auto& seen = episodes_.back().second;
+  if (size_t(s.tick) >= seen.size()) seen.resize(size_t(s.tick) + 1);
+  seen[size_t(s.tick)] = {s.utime, s.values, true};
+}
+
+}  // namespace davil

@@ -1,0 +1,153 @@
+// StateStream: what the controller answers, what it drops quietly, and what stops the group.
+#include <gtest/gtest.h>
+
+#include "controller/state_stream.h"
+
+namespace davil {
+namespace {
+
+// Our sim's state of a tick: 1 kHz in utime, received 200 us after it was sent.
+StateKey ours(int64_t tick, int64_t episode = 1) {
+  const int64_t t0_us = 1000000 + episode * 100000000;  // each episode later than the last
+  StateKey k;
+  k.episode = episode;
+  k.tick = tick;
+  k.utime = t0_us + tick * 1000;
+  k.values = 0x1000 + uint64_t(tick) * 7919 + uint64_t(episode);
+  k.received_us = k.utime + 200;
+  return k;
+}
+
+// Feeds our stream from `from` to `to`, answering each state.
+void run(StateStream* s, int64_t from, int64_t to, int64_t episode = 1) {
+  for (int64_t t = from; t <= to; ++t) {
+    StateKey k = ours(t, episode);
+    ASSERT_EQ(s->classify(k), StateVerdict::kNext) << "tick " << t;
+    s->accept(k);
+  }
+}
+
+TEST(StateStream, ReplaysAndRepublishesAreDroppedQuietly) {
+  StateStream s;
+  run(&s, 0, 3000);
+  StateKey again = ours(3000);
+  again.utime += 50000;  // a lockstep republish: same tick and values, a later utime
+  again.received_us += 50000;
+  EXPECT_EQ(s.classify(again), StateVerdict::kRepublished);
+  for (int i = 0; i < 5000; ++i) {  // a flood of our own earlier packets, byte for byte, received now
+    StateKey r = ours(1 + i % 2999);
+    r.received_us = ours(3000).received_us + i;
+    EXPECT_EQ(s.classify(r), StateVerdict::kReplayed);
+  }
+  EXPECT_FALSE(s.second_publisher());
+  EXPECT_EQ(s.replayed(), 5001);
+  run(&s, 3001, 3100);  // and the stream goes on
+}
+
+TEST(StateStream, AStallThenABurstThenAJumpToThePresentIsOurStream) {
+  // The controller is stopped for 300 ms: the states queued in its socket arrive at once, late,
+  // then the stream jumps ~300 ticks to the present. The publisher's clock says that is right.
+  StateStream s;
+  run(&s, 0, 6000);
+  const int64_t resumed = ours(6000).received_us + 300000;
+  for (int64_t t = 6001; t <= 6030; ++t) {  // the burst
+    StateKey k = ours(t);
+    k.received_us = resumed + (t - 6001) * 5;
+    ASSERT_EQ(s.classify(k), StateVerdict::kNext);
+    s.accept(k);
+  }
+  StateKey now = ours(6300);
+  EXPECT_EQ(s.classify(now), StateVerdict::kNext);
+  s.accept(now);
+  EXPECT_FALSE(s.second_publisher());
+  EXPECT_EQ(s.implausible(), 0);
+}
+
+TEST(StateStream, AJumpTheClockDoesNotAllowIsRefusedEvenWithAForgedFutureUtime) {
+  StateStream s;
+  run(&s, 0, 1000);
+  StateKey ahead = ours(1400);
+  ahead.utime = ours(1001).utime;  // 400 ticks on in 1 ms of the publisher's time
+  EXPECT_EQ(s.classify(ahead), StateVerdict::kImplausible);
+  StateKey forged = ours(1400);  // utime says 400 ms later, but it arrived 1 ms later
+  forged.received_us = ours(1001).received_us;
+  EXPECT_EQ(s.classify(forged), StateVerdict::kImplausible);
+  StateKey old_copy = ours(1001);  // the next tick, but the publisher's clock went back
+  old_copy.utime = ours(990).utime;
+  EXPECT_EQ(s.classify(old_copy), StateVerdict::kImplausible);
+  StateKey later_episode = ours(5, 9);  // a new episode claimed by a copy sent before our head
+  later_episode.utime = ours(900).utime;
+  EXPECT_EQ(s.classify(later_episode), StateVerdict::kImplausible);
+  EXPECT_FALSE(s.second_publisher());
+  run(&s, 1001, 1010);
+}
+
+TEST(StateStream, CorruptedCopiesNeverStopTheGroup) {
+  // Copies of our packets with flipped bytes: same tick, other values; or other ticks. Old by the
+  // publisher's clock: counted and dropped, however many.
+  StateStream s;
+  run(&s, 0, 4000);
+  for (int i = 0; i < 20000; ++i) {
+    StateKey c = ours(1000 + i % 2000);
+    c.values ^= 1u << (i % 32);
+    if (i % 3 == 0) c.tick += i % 50;
+    c.received_us = ours(4000).received_us + 10;
+    EXPECT_NE(s.classify(c), StateVerdict::kNext);
+  }
+  EXPECT_FALSE(s.second_publisher());
+  EXPECT_GT(s.contradicting(), 0);
+}
+
+TEST(StateStream, TheSameTickWithOtherValuesFromALivePublisherStopsTheGroup) {
+  // A second live sim that runs in step with ours: each tick arrives twice, now, once with
+  // other values. After kLiveChain such ticks it is a second publisher.
+  StateStream s;
+  run(&s, 0, 100);
+  for (int64_t t = 101; t < 101 + StateStream::kLiveChain; ++t) {
+    StateKey k = ours(t);
+    ASSERT_EQ(s.classify(k), StateVerdict::kNext);
+    s.accept(k);
+    StateKey other = k;
+    other.values ^= 0xabcdef;
+    other.received_us += 30;
+    EXPECT_EQ(s.classify(other), StateVerdict::kStale);
+  }
+  EXPECT_TRUE(s.second_publisher());
+  EXPECT_NE(s.evidence().find("the same tick with other values"), std::string::npos) << s.evidence();
+}
+
+TEST(StateStream, ASecondLiveStreamBehindOrAheadStopsTheGroup) {
+  for (int64_t offset : {-2500, 700}) {
+    StateStream s;
+    run(&s, 0, 3000);
+    int64_t t = 3001;
+    for (int i = 0; i < StateStream::kLiveChain; ++i, ++t) {
+      StateKey k = ours(t);
+      s.classify(k);
+      s.accept(k);
+      StateKey other = ours(t + offset, offset < 0 ? 0 : 1);  // an idle sim in episode 0, or one started earlier
+      other.utime = k.utime + 10;
+      other.received_us = k.received_us + 10;
+      other.values = 0x77 + uint64_t(i);
+      EXPECT_NE(s.classify(other), StateVerdict::kNext);
+    }
+    EXPECT_TRUE(s.second_publisher()) << "offset " << offset;
+  }
+}
+
+TEST(StateStream, ADeterministicDuplicateRepeatingOurHistoryIsHarmless) {
+  // A second sim started later in the same idle episode replays our exact states: same values.
+  StateStream s;
+  run(&s, 0, 2000, 0);
+  run(&s, 0, 500, 1);
+  for (int64_t t = 0; t < 1000; ++t) {
+    StateKey dup = ours(t, 0);
+    dup.utime = ours(500, 1).utime + t;
+    dup.received_us = dup.utime + 200;
+    EXPECT_EQ(s.classify(dup), StateVerdict::kReplayed);
+  }
+  EXPECT_FALSE(s.second_publisher());
+}
+
+}  // namespace
+}  // namespace davil
