@@ -19,6 +19,7 @@
 #include "controller/task_controller.h"
 #include "node/bus.h"
 #include "node/run_id.h"
+#include "node/sender_time.h"
 #include "node/health.h"
 #include "node/histogram.h"
 #include "node/stats.h"
@@ -154,7 +155,7 @@ class ControllerNode {
     if (m->episode < answered_episode_) return;  // a late decision for an episode that is over
     // Decisions only advance: an older or repeated one (a replay, a copy) is dropped, and so is
     // one from a state far ahead of any published (a corrupted copy would hold off the real ones).
-    if (m->episode < k_episode_ || (m->episode == k_episode_ && m->state_tick <= k_tick_)) {
+    if (m->episode < k_episode_ || (m->episode == k_episode_ && m->state_tick <= k_tick_) || !supersedes(m->utime, k_utime_)) {
       ++stale_stiffness_;
       return;
     }
@@ -167,6 +168,7 @@ class ControllerNode {
     k_ = k;
     k_episode_ = m->episode;
     k_tick_ = m->state_tick;
+    k_utime_ = m->utime;
     policy_alive_ = true;
     if (pending_) {
       arm_state_t s = *pending_;
@@ -334,7 +336,7 @@ class ControllerNode {
   StiffnessPair k_;
   torque_command_t cmd_{};
   controller_status_t status_{};
-  int64_t k_episode_ = -1, k_tick_ = -1;
+  int64_t k_episode_ = -1, k_tick_ = -1, k_utime_ = 0;
   int8_t last_stage_ = -1;
   int64_t answered_us_ = 0, rejected_plans_ = 0;
   StateStream stream_;  // which ARM_STATEs are the next of our stream, which copies or strangers

@@ -12,6 +12,7 @@
 
 #include "node/bus.h"
 #include "node/run_id.h"
+#include "node/sender_time.h"
 #include "node/histogram.h"
 #include "node/stats.h"
 
@@ -75,11 +76,12 @@ class SimNode {
       return;
     }
     if (m->state_tick == scene_->tick()) answered_ = true;
-    int64_t sent = published_us_[m->state_tick & 1023];
-    if (!opt_.lockstep && sent > 0) {
+    int64_t& sent = published_us_[m->state_tick & 1023];
+    if (!opt_.lockstep && sent > 0) {  // the first answer of a tick (not a copy of it)
       double us = double(monotonic_us() - sent);
       latency_.add(us);
       run_latency_.add(us);
+      sent = 0;
     }
   }
 
@@ -88,6 +90,10 @@ class SimNode {
     // Episodes only advance within a run: a repeated request (resent until answered) or one of an
     // earlier episode (a replay) would reset the arms mid-carry; it is dropped and counted.
     if (has_task_ && m->episode <= episode_) {
+      ++stale_messages_;
+      return;
+    }
+    if (!supersedes(m->utime, task_utime_)) {  // a copy of an earlier request with its episode changed
       ++stale_messages_;
       return;
     }
@@ -105,6 +111,7 @@ class SimNode {
       noise_.reset(uint64_t(m->seed));
       measure();
       episode_ = m->episode;
+      task_utime_ = m->utime;
       has_task_ = true;
       error_.clear();
       answered_ = false;
@@ -278,7 +285,7 @@ class SimNode {
   RunFilter run_;  // our run: commands and task requests of any other are rejected and counted
   SimState measured_;
   arm_state_t state_msg_{};
-  int64_t episode_ = 0, rejected_tasks_ = 0, stale_messages_ = 0;
+  int64_t episode_ = 0, rejected_tasks_ = 0, stale_messages_ = 0, task_utime_ = 0;
   bool has_task_ = false;
   bool answered_ = false, reset_pending_ = false, rejected_since_publish_ = false;
   int64_t published_us_[1024]{};

@@ -203,8 +203,17 @@ set_tests_properties(two_groups_on_one_url PROPERTIES ENVIRONMENT "DAVIL_BUILD_D
 add_test(NAME second_arm_state_publisher_stops_the_group COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/second_publisher.sh)
 set_tests_properties(second_arm_state_publisher_stops_the_group PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
   PASS_REGULAR_EXPRESSION "second publisher ok" TIMEOUT 90 RUN_SERIAL TRUE)
-# Fuzz: a flood of > 10,000 hostile messages/s on every channel during a real-time 5 kg carry
-# (port 7835): nothing dies, the object is placed, tracking within 10 % of the calm run.
-add_test(NAME fuzz_flood_during_a_5kg_carry COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_flood.sh)
-set_tests_properties(fuzz_flood_during_a_5kg_carry PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
-  PASS_REGULAR_EXPRESSION "fuzz flood ok" TIMEOUT 200 RUN_SERIAL TRUE)
+# Fuzz: a flood of > 10,000 hostile messages/s on every channel, synthetic and mutated copies of
+# the group's own packets, during a real-time 5 kg carry: nothing dies, the object is placed,
+# tracking within 10 % of the calm run (ports 7835, 7838). And a flood of byte-identical replays
+# during a lockstep carry leaves it bit-identical (port 7839).
+foreach(case "crate;7835" "stool;7838")
+  list(GET case 0 obj)
+  list(GET case 1 port)
+  add_test(NAME fuzz_flood_during_a_5kg_${obj}_carry COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_flood.sh ${obj} ${port})
+  set_tests_properties(fuzz_flood_during_a_5kg_${obj}_carry PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
+    PASS_REGULAR_EXPRESSION "fuzz flood ok" TIMEOUT 200 RUN_SERIAL TRUE)
+endforeach()
+add_test(NAME replay_flood_leaves_a_lockstep_episode_bit_identical COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_flood.sh --replay crate 7839)
+set_tests_properties(replay_flood_leaves_a_lockstep_episode_bit_identical PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
+  PASS_REGULAR_EXPRESSION "fuzz replay ok" TIMEOUT 300 RUN_SERIAL TRUE)

@@ -102,6 +102,7 @@ struct Client {
     episode = task.episode;
     task_request_t m = to_msg(task);
     m.run_id = run_id;
+    m.utime = wall_us();
     lcm.publish(channel::kTaskRequest, &m);
   }
 

@@ -36,6 +36,6 @@ add_executable(replay_check replay_check.cc)
 target_link_libraries(replay_check PRIVATE davil_log_trace)
 
 # Hostile traffic for the fuzz test.
-add_executable(bus_fuzz bus_fuzz.cc fuzz_traffic.cc)
+add_executable(bus_fuzz bus_fuzz.cc fuzz_traffic.cc packet_mutator.cc)
 target_include_directories(bus_fuzz PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(bus_fuzz PRIVATE davil_node)

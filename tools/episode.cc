@@ -17,6 +17,7 @@
 #include "node/bus.h"
 #include "node/flags.h"
 #include "node/run_id.h"
+#include "node/sender_time.h"
 #include "trajectory/plan_msg.h"
 
 using namespace davil;
@@ -46,6 +47,10 @@ struct Listener {
   }
   void on_status(const lcm::ReceiveBuffer*, const std::string&, const controller_status_t* s) {
     if (!run.accept(s->run_id) || s->episode != episode) return;
+    // Statuses only advance (tick and sender time): a replayed or corrupted copy of an earlier
+    // one - a stage byte flipped to "done", say - cannot end the episode early.
+    if (statuses > 0 && (s->tick <= last.tick || !supersedes(s->utime, last.utime))) return;
+    if (statuses == 0 && s->utime > wall_us() + kFutureSlackUs) return;
     last = *s;
     ++statuses;
     if (s->stage == kDone) done = true;

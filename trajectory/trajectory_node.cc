@@ -9,6 +9,7 @@
 #include "node/bus.h"
 #include "node/health.h"
 #include "node/run_id.h"
+#include "node/sender_time.h"
 #include "trajectory/plan_msg.h"
 
 namespace davil {
@@ -43,8 +44,8 @@ class TrajectoryNode {
     if (!run_.accept(m->run_id, "trajectory")) return;
     // Episodes only advance within a run: a repeated request (resent until answered) or one of
     // an earlier episode (a replay) is dropped.
-    if (task_ && m->episode <= task_->episode) {
-      ++stale_tasks_;
+    if ((task_ && m->episode <= task_->episode) || !supersedes(m->utime, task_utime_)) {
+      ++stale_tasks_;  // or a copy of an earlier request with its episode changed
       return;
     }
     Task t = from_msg(*m);
@@ -62,6 +63,7 @@ class TrajectoryNode {
       return;
     }
     task_ = t;
+    task_utime_ = m->utime;
     plan_.reset();
   }
 
@@ -105,7 +107,7 @@ class TrajectoryNode {
   }
 
   RunFilter run_;  // our group: task requests and states of any other run are ignored
-  int64_t rejected_tasks_ = 0, stale_tasks_ = 0;
+  int64_t rejected_tasks_ = 0, stale_tasks_ = 0, task_utime_ = 0;
   lcm::LCM lcm_;
   Subscriptions subs_;
   HealthReporter health_;
