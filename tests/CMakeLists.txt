@@ -217,3 +217,7 @@ endforeach()
 add_test(NAME replay_flood_leaves_a_lockstep_episode_bit_identical COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_flood.sh --replay crate 7839)
 set_tests_properties(replay_flood_leaves_a_lockstep_episode_bit_identical PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
   PASS_REGULAR_EXPRESSION "fuzz replay ok" TIMEOUT 300 RUN_SERIAL TRUE)
+# A log recorded with both cores busy reaches the episode's end, real time and lockstep (port 7871).
+add_test(NAME log_under_load_reaches_the_episode_end COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/log_complete.sh)
+set_tests_properties(log_under_load_reaches_the_episode_end PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
+  PASS_REGULAR_EXPRESSION "log complete ok" TIMEOUT 300 RUN_SERIAL TRUE)

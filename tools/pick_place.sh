@@ -50,13 +50,24 @@ if [ -z "${DAVIL_ALLOW_SHARED_BUS:-}" ]; then
   fi
 fi
 
-pids=() names=() client=""
+pids=() names=() client="" logger_pid=""
 cleanup() {
   trap - EXIT INT TERM
   # The episode client too: it is not in pids (the watchdog below must not take its normal end
   # for a crash), but a signal to this script alone must not leave it behind.
   [ -n "$client" ] && kill -TERM "$client" 2>/dev/null
-  for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null; done
+  # The publishers first; the logger only once its file has stopped growing: Debian's
+  # lcm-logger 1.3.1 frees what it has queued but not yet written when it is signalled.
+  for i in "${!pids[@]}"; do [ "${names[$i]}" = lcm-logger ] || kill -TERM "${pids[$i]}" 2>/dev/null; done
+  if [ -n "$log" ] && [ -n "$logger_pid" ]; then
+    for i in $(seq 50); do  # up to 10 s, for the file to stay the same size for 0.6 s
+      s0=$(stat -c %s "$log" 2>/dev/null || echo 0); sleep 0.3
+      s1=$(stat -c %s "$log" 2>/dev/null || echo 0); sleep 0.3
+      s2=$(stat -c %s "$log" 2>/dev/null || echo 0)
+      [ "$s0" = "$s1" ] && [ "$s1" = "$s2" ] && break
+    done
+    kill -TERM "$logger_pid" 2>/dev/null
+  fi
   for i in 1 2 3 4 5 6 7 8 9 10; do
     alive=0
     for p in "${pids[@]}"; do kill -0 "$p" 2>/dev/null && alive=1; done
@@ -101,7 +112,10 @@ fi
 # net.core.rmem_max).
 logger_rt=()
 chrt -f 1 true 2> /dev/null && logger_rt=(chrt -f 20)
-[ -n "$log" ] && start lcm-logger "${logger_rt[@]}" lcm-logger --lcm-url="$url&recv_buf_size=4194304" --quiet --force "$log"
+if [ -n "$log" ]; then
+  start lcm-logger "${logger_rt[@]}" lcm-logger --lcm-url="$url&recv_buf_size=4194304" --quiet --force "$log"
+  logger_pid="${pids[-1]}"
+fi
 # The group's run id: every process gets it and rejects (and counts) messages of any other run,
 # so a second group on this URL or a stray publisher cannot drive these arms.
 run_id=$(od -An -N8 -tx8 /dev/urandom | tr -d ' \n')
