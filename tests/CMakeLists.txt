@@ -149,7 +149,8 @@ add_test(NAME demo_rt_over_lcm
   COMMAND ${CMAKE_SOURCE_DIR}/tools/demo.sh --rt --lcm-url "udpm://239.255.76.67:7825?ttl=0")
 set_tests_properties(demo_rt_over_lcm PROPERTIES
   ENVIRONMENT "DAVIL_SKIP_SETUP=1;DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
-  PASS_REGULAR_EXPRESSION "(real time: SCHED_FIFO|warning: --rt)[^\n]*\n(.*\n)*tracking error: 0\\.0[0-4][0-9]+[^\n]*\n[^\n]*: placed" TIMEOUT 120 RUN_SERIAL TRUE)
+  PASS_REGULAR_EXPRESSION "real time: SCHED_FIFO[^\n]*\n(.*\n)*tracking error: 0\\.0[0-4][0-9]+[^\n]*\n[^\n]*: placed"
+  SKIP_REGULAR_EXPRESSION "warning: --rt: real-time scheduling is not permitted" TIMEOUT 120 RUN_SERIAL TRUE)
 
 # A second group on a live URL is refused by the launcher and by replay.sh, naming the live one.
 add_test(NAME launchers_refuse_a_live_bus COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/live_bus_refused.sh)

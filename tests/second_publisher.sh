@@ -17,17 +17,20 @@ for _ in $(seq 100); do grep -q "pick_place.sh: run id" "$dir/log" && break; sle
 run_id=$(sed -n 's/^pick_place.sh: run id \([0-9a-f]*\) .*/\1/p' "$dir/log")
 [ -n "$run_id" ] || { echo "no run id printed"; cat "$dir/log"; exit 1; }
 sleep 3
-"$bin/sim_server/sim_server" --run-id "$run_id" --lcm-url "$url" --object crate --duration 30 > /dev/null 2>&1 &
+"$bin/sim_server/sim_server" --run-id "$run_id" --lcm-url "$url" --object crate --duration 30 > "$dir/dup" 2>&1 &
 dup=$!
-start=$(date +%s)
+# From the moment the duplicate is up (it prints its run id once its scene is loaded, just
+# before its first state) to the launcher's exit.
+for _ in $(seq 200); do grep -q "run id" "$dir/dup" && break; sleep 0.01; done
+start=$(date +%s%N)
 wait $launcher; code=$?
-took=$(( $(date +%s) - start ))
+took=$(( ($(date +%s%N) - start) / 1000000 ))
 kill $dup 2>/dev/null
 grep -E "second ARM_STATE publisher|stopped the group" "$dir/log"
 [ $code = 5 ] || { echo "launcher exit $code, expected 5"; tail -5 "$dir/log"; exit 1; }
-[ $took -le 10 ] || { echo "took ${took}s to stop"; exit 1; }
+[ $took -le 1000 ] || { echo "took ${took} ms to stop, more than 1 s"; exit 1; }
 grep -q "pick_place.sh: stopped the group: another process publishes this run's ARM_STATE" "$dir/log" || exit 1
 sleep 0.5
 left=$(pgrep -f "239.255.76.67:7834" || true)
 [ -z "$left" ] || { echo "processes left: $left"; exit 1; }
-echo "second publisher ok: group stopped in ${took}s (exit 5)"
+echo "second publisher ok: group stopped ${took} ms after the duplicate came up (exit 5)"
