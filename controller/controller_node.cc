@@ -29,7 +29,7 @@ namespace davil {
 
 namespace {
 
-class ControllerNode {
+class ControllerNode : public LcmNode {
  public:
   explicit ControllerNode(const ControllerNodeOptions& o)
       : opt_(o), run_(o.run_id), lcm_(o.lcm_url), health_(lcm_, "controller") {
@@ -56,7 +56,7 @@ class ControllerNode {
     cmd_.tau.resize(14);
   }
 
-  int run(const std::atomic<bool>& stop) {
+  int run(const std::atomic<bool>& stop) override {
     int64_t last_state = monotonic_us();
     while (!stop && !finished_) {
       if (handle_either(lcm_, *fast_, 10000)) last_state = std::max(last_state, last_state_us_);
@@ -100,6 +100,12 @@ class ControllerNode {
                   (long long)hold_fallback_ticks_);
     }
     return 0;
+  }
+
+  void deliver(const std::string& channel, const void* data, int size) override {
+    subs_.deliver(channel, data, size);
+    drain(lcm_);
+    if (fast_ != &lcm_) drain(*fast_);
   }
 
  private:
@@ -359,5 +365,7 @@ int run_controller_node(const ControllerNodeOptions& options, const std::atomic<
   ControllerNode node(options);
   return node.run(stop);
 }
+
+std::unique_ptr<LcmNode> make_controller_node(const ControllerNodeOptions& options) { return std::make_unique<ControllerNode>(options); }
 
 }  // namespace davil

@@ -8,6 +8,9 @@
 // falls back). Until the plan of a new episode arrives it does not answer that episode's states.
 // K comes from STIFFNESS (per arm); before the first one the default; a stale K is kept.
 #pragma once
+#include <memory>
+
+#include "node/lcm_node.h"
 #include <atomic>
 #include <string>
 
@@ -33,5 +36,7 @@ struct ControllerNodeOptions {
 
 // Returns the process exit code.
 int run_controller_node(const ControllerNodeOptions& options, const std::atomic<bool>& stop);
+// The same node, for driving its handlers directly (LcmNode::deliver).
+std::unique_ptr<LcmNode> make_controller_node(const ControllerNodeOptions& options);
 
 }  // namespace davil

@@ -21,7 +21,7 @@ std::unique_ptr<ControlLaw> make_control_law(const DualArmModel& model, const Ta
 }
 
 TaskController::TaskController(const DualArmModel& model, const TaskControllerConfig& config)
-    : model_(model), cfg_(config), law_(make_control_law(model, config)) {}
+    : cfg_(config), law_(make_control_law(model, config)) {}
 
 void TaskController::start(const Plan& plan, const ArmStateView& first) {
   plan_ = plan;

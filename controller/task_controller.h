@@ -57,7 +57,6 @@ class TaskController {
   ControlLaw& law() { return *law_; }
 
  private:
-  const DualArmModel& model_;
   TaskControllerConfig cfg_;
   std::unique_ptr<ControlLaw> law_;
   Plan plan_;

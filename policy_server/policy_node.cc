@@ -26,7 +26,7 @@ namespace davil {
 
 namespace {
 
-class PolicyNode {
+class PolicyNode : public LcmNode {
  public:
   explicit PolicyNode(const PolicyNodeOptions& o) : run_(o.run_id), lcm_(o.lcm_url), health_(lcm_, "policy_server") {
     require_good(lcm_, o.lcm_url);
@@ -47,7 +47,7 @@ class PolicyNode {
     health_.watch(&subs_);
   }
 
-  int run(const std::atomic<bool>& stop) {
+  int run(const std::atomic<bool>& stop) override {
     while (!stop) {
       lcm_.handleTimeout(20);
       if (health_.due()) {  // inference time over the last (up to) 2000 decisions
@@ -62,6 +62,11 @@ class PolicyNode {
       health_.tick(seq_);
     }
     return 0;
+  }
+
+  void deliver(const std::string& channel, const void* data, int size) override {
+    subs_.deliver(channel, data, size);
+    drain(lcm_);
   }
 
  private:
@@ -167,5 +172,7 @@ int run_policy_node(const PolicyNodeOptions& options, const std::atomic<bool>& s
   PolicyNode node(options);
   return node.run(stop);
 }
+
+std::unique_ptr<LcmNode> make_policy_node(const PolicyNodeOptions& options) { return std::make_unique<PolicyNode>(options); }
 
 }  // namespace davil

@@ -9,6 +9,9 @@
 //             task seed).
 // The policy's inference time per decision is reported on HEALTH (latency fields).
 #pragma once
+#include <memory>
+
+#include "node/lcm_node.h"
 #include <atomic>
 #include <string>
 
@@ -26,5 +29,7 @@ struct PolicyNodeOptions {
 };
 
 int run_policy_node(const PolicyNodeOptions& options, const std::atomic<bool>& stop);
+// The same node, for driving its handlers directly (LcmNode::deliver).
+std::unique_ptr<LcmNode> make_policy_node(const PolicyNodeOptions& options);
 
 }  // namespace davil

@@ -20,7 +20,7 @@ namespace davil {
 
 namespace {
 
-class SimNode {
+class SimNode : public LcmNode {
  public:
   SimNode(const SimNodeOptions& o)
       : opt_(o), lcm_(o.lcm_url), noise_(o.condition), run_(o.run_id ? o.run_id : random_run_id()) {
@@ -41,7 +41,13 @@ class SimNode {
     state_msg_.tau.resize(kDof);
   }
 
-  int run(const std::atomic<bool>& stop) { return opt_.lockstep ? run_lockstep(stop) : run_realtime(stop); }
+  int run(const std::atomic<bool>& stop) override { return opt_.lockstep ? run_lockstep(stop) : run_realtime(stop); }
+
+  void deliver(const std::string& channel, const void* data, int size) override {
+    subs_.deliver(channel, data, size);
+    drain(lcm_);
+    if (fast_ != &lcm_) drain(*fast_);
+  }
 
  private:
   void load(SceneConfig c) {
@@ -301,5 +307,7 @@ int run_sim_node(const SimNodeOptions& options, const std::atomic<bool>& stop) {
   SimNode node(options);
   return node.run(stop);
 }
+
+std::unique_ptr<LcmNode> make_sim_node(const SimNodeOptions& options) { return std::make_unique<SimNode>(options); }
 
 }  // namespace davil

@@ -6,6 +6,9 @@
 //  - real-time: 1 kHz on absolute deadlines, counting late ticks; the guard falls back to
 //    gravity compensation + damping when commands go stale.
 #pragma once
+#include <memory>
+
+#include "node/lcm_node.h"
 #include <atomic>
 #include <memory>
 #include <string>
@@ -33,5 +36,7 @@ struct SimNodeOptions {
 // Runs until `stop` is set, the duration is reached, or a lockstep timeout. Returns the
 // process exit code (0 clean, 3 lockstep timeout) and prints errors to stderr.
 int run_sim_node(const SimNodeOptions& options, const std::atomic<bool>& stop);
+// The same node, for driving its handlers directly (LcmNode::deliver).
+std::unique_ptr<LcmNode> make_sim_node(const SimNodeOptions& options);
 
 }  // namespace davil

@@ -16,7 +16,7 @@ namespace davil {
 
 namespace {
 
-class TrajectoryNode {
+class TrajectoryNode : public LcmNode {
  public:
   explicit TrajectoryNode(const TrajectoryNodeOptions& o)
       : run_(o.run_id), lcm_(o.lcm_url), health_(lcm_, "trajectory"),
@@ -27,7 +27,7 @@ class TrajectoryNode {
     health_.watch(&subs_);
   }
 
-  int run(const std::atomic<bool>& stop) {
+  int run(const std::atomic<bool>& stop) override {
     while (!stop) {
       lcm_.handleTimeout(20);
       health_.msg().run_id = run_.id();
@@ -37,6 +37,11 @@ class TrajectoryNode {
       if (plan_ && monotonic_us() - last_publish_ > 500000) publish();
     }
     return 0;
+  }
+
+  void deliver(const std::string& channel, const void* data, int size) override {
+    subs_.deliver(channel, data, size);
+    drain(lcm_);
   }
 
  private:
@@ -123,5 +128,7 @@ int run_trajectory_node(const TrajectoryNodeOptions& options, const std::atomic<
   TrajectoryNode node(options);
   return node.run(stop);
 }
+
+std::unique_ptr<LcmNode> make_trajectory_node(const TrajectoryNodeOptions& options) { return std::make_unique<TrajectoryNode>(options); }
 
 }  // namespace davil

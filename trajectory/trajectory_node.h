@@ -3,6 +3,9 @@
 // it on PLAN, then republishes it at 2 Hz for late joiners. Bad tasks are reported on HEALTH
 // and stderr, never fatal.
 #pragma once
+#include <memory>
+
+#include "node/lcm_node.h"
 #include <atomic>
 #include <string>
 
@@ -15,5 +18,7 @@ struct TrajectoryNodeOptions {
 };
 
 int run_trajectory_node(const TrajectoryNodeOptions& options, const std::atomic<bool>& stop);
+// The same node, for driving its handlers directly (LcmNode::deliver).
+std::unique_ptr<LcmNode> make_trajectory_node(const TrajectoryNodeOptions& options);
 
 }  // namespace davil
