@@ -145,18 +145,34 @@ fi
 "$bin/tools/episode" --run-id "$run_id" --lcm-url "$url" --object "$object" --mass "$mass" --seed "$seed" --grasp "$grasp" \
   --timeout "$timeout" --wait-healthy "$healthy" &
 client=$!
-# Watchdog: if any process of the group dies before the episode ends, stop everything.
+# Watchdog. The 1 kHz loop (sim_server, controller) and the logger are essential: if one dies
+# before the episode ends, stop everything. trajectory and policy_server are not: the controller
+# samples the plan it has and keeps the last K, so the carry goes on; say so once, with the
+# command that restarts the process by hand (it rejoins the run by its run id).
+declare -A reported=()
 while kill -0 "$client" 2>/dev/null; do
   for i in "${!pids[@]}"; do
-    if ! kill -0 "${pids[$i]}" 2>/dev/null; then
-      echo "pick_place.sh: ${names[$i]} exited early; stopping the group" >&2
-      kill "$client" 2>/dev/null
-      exit 4
-    fi
+    kill -0 "${pids[$i]}" 2>/dev/null && continue
+    case "${names[$i]}" in
+      trajectory|policy_server)
+        if [ -z "${reported[$i]:-}" ]; then
+          reported[$i]=1
+          echo "pick_place.sh: ${names[$i]} exited mid-episode; the controller goes on with the plan and K it has. Restart it by hand with the same flags (--run-id $run_id --lcm-url '$url')" >&2
+        fi ;;
+      *)
+        echo "pick_place.sh: ${names[$i]} exited early; stopping the group" >&2
+        kill "$client" 2>/dev/null
+        exit 4 ;;
+    esac
   done
   sleep 0.1
 done
 wait "$client"
 code=$?
-[ $code = 5 ] && echo "pick_place.sh: stopped the group: another process publishes this run's ARM_STATE (run id $run_id on $url)" >&2
+case $code in
+  0) ;;
+  5) echo "pick_place.sh: stopped the group: another process publishes this run's ARM_STATE (run id $run_id on $url)" >&2 ;;
+  3) echo "pick_place.sh: stopped the group: the episode did not finish in time (the episode tool's timeout, --timeout $timeout)" >&2 ;;
+  *) echo "pick_place.sh: stopped the group: the episode tool exited with code $code$([ $code -gt 128 ] && echo " (signal $((code - 128)))")" >&2 ;;
+esac
 exit $code
