@@ -16,7 +16,17 @@ namespace {
 struct Field {
   std::function<std::string(const TrainConfig&)> get;
   std::function<void(TrainConfig&, const std::string&)> set;  // throws std::invalid_argument
+  // Keys added after the committed policies were trained: may be missing (then their default,
+  // the old behaviour), and the canonical text leaves them out while they hold it - so an old
+  // policy file's config, and its hash, read and re-run unchanged.
+  std::function<bool(const TrainConfig&)> at_old_default = nullptr;
 };
+
+// An optional key (see Field::at_old_default).
+Field optional(Field f, std::function<bool(const TrainConfig&)> at_default) {
+  f.at_old_default = std::move(at_default);
+  return f;
+}
 
 std::string num(double v) {
   char b[40];
@@ -106,6 +116,10 @@ const std::map<std::string, Field>& fields() {
       {"value_coef", sub(&TrainConfig::ppo, &P::value_coef, 0, 100)},
       {"entropy_coef", sub(&TrainConfig::ppo, &P::entropy_coef, 0, 1)},
       {"max_grad_norm", sub(&TrainConfig::ppo, &P::max_grad_norm, 0, 1e6)},
+      {"learning_rate_final", optional(sub(&TrainConfig::ppo, &P::learning_rate_final, 0, 1),
+                                       [](const TrainConfig& c) { return c.ppo.learning_rate_final < 0; })},
+      {"target_kl", optional(sub(&TrainConfig::ppo, &P::target_kl, 0, 10),
+                             [](const TrainConfig& c) { return c.ppo.target_kl == 0; })},
       {"w_object", sub(&TrainConfig::reward, &R::w_object, 0, 1e3)},
       {"object_scale", sub(&TrainConfig::reward, &R::object_scale, 1e-6, 10)},
       {"w_ee", sub(&TrainConfig::reward, &R::w_ee, 0, 1e3)},
@@ -158,7 +172,7 @@ TrainConfig TrainConfig::parse(const std::string& text, const std::string& origi
     }
   }
   for (const auto& [k, f] : fields())
-    if (!seen.count(k)) throw std::runtime_error(origin + ": '" + k + "' is missing");
+    if (!seen.count(k) && !f.at_old_default) throw std::runtime_error(origin + ": '" + k + "' is missing");
   return c;
 }
 
@@ -172,7 +186,8 @@ TrainConfig TrainConfig::load(const std::string& path) {
 
 std::string TrainConfig::canonical() const {
   std::string s;
-  for (const auto& [k, f] : fields()) s += k + " = " + f.get(*this) + "\n";
+  for (const auto& [k, f] : fields())
+    if (!f.at_old_default || !f.at_old_default(*this)) s += k + " = " + f.get(*this) + "\n";
   return s;
 }
 

@@ -45,16 +45,20 @@ double now_s() {
 const char* kLogHeader =
     "update,env_steps,episodes,wall_s,steps_per_s,mean_return,tracking_error,carry_error,success_rate,drop_rate,"
     "infeasible_fraction,mean_k_trans,mean_k_rot,policy_loss,value_loss,entropy,approx_kl,clip_fraction,"
-    "explained_variance,grad_norm,eval_tracking,oic_tracking";
+    "explained_variance,grad_norm,eval_tracking,oic_tracking,approx_kl_mean,clip_fraction_mean,epochs_run,learning_rate";
 
 std::string log_row(const UpdateRow& r) {
-  char b[800];
+  // approx_kl and clip_fraction: the last epoch's means (as the first logs had them); the _mean
+  // columns: over every minibatch of every epoch run (Stable-Baselines3's figures).
+  char b[1000];
   std::snprintf(b, sizeof b,
-                "%lld,%lld,%lld,%.3f,%.2f,%.6g,%.6g,%.6g,%.4f,%.4f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g",
+                "%lld,%lld,%lld,%.3f,%.2f,%.6g,%.6g,%.6g,%.4f,%.4f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,"
+                "%.6g,%.6g,%d,%.6g",
                 (long long)r.update, (long long)r.env_steps, (long long)r.episodes, r.wall_s, r.steps_per_s, r.mean_return,
                 r.tracking_error, r.carry_error, r.success_rate, r.drop_rate, r.infeasible_fraction, r.mean_k_trans,
                 r.mean_k_rot, r.stats.loss.policy, r.stats.loss.value, r.stats.loss.entropy, r.stats.loss.approx_kl,
-                r.stats.loss.clip_fraction, r.stats.explained_variance, r.stats.grad_norm, r.eval_tracking, r.oic_tracking);
+                r.stats.loss.clip_fraction, r.stats.explained_variance, r.stats.grad_norm, r.eval_tracking, r.oic_tracking,
+                r.stats.loss_mean.approx_kl, r.stats.loss_mean.clip_fraction, r.stats.epochs_run, r.stats.learning_rate);
   return b;
 }
 
@@ -263,7 +267,8 @@ UpdateRow Trainer::run(const std::function<void(const UpdateRow&)>& progress) {
     }
     Eigen::MatrixXd rawm(kObsDim, Eigen::Index(raw.size()));
     for (size_t i = 0; i < raw.size(); ++i) rawm.col(Eigen::Index(i)) = raw[i];
-    row.stats = rl::ppo_update(file_.net, file_.adam, batch, cfg_.ppo, mix(opt_.seed, uint64_t(u), 0x5eed));
+    row.stats = rl::ppo_update(file_.net, file_.adam, batch, cfg_.ppo, mix(opt_.seed, uint64_t(u), 0x5eed),
+                               double(env_steps_) / double(opt_.steps));
     file_.norm.update(rawm);  // after the update: the batch was collected and learned with the old statistics
     ++update_;
     env_steps_ += int64_t(batch.size());

@@ -70,7 +70,50 @@ LossTerms ppo_loss(ActorCritic& net, const MatrixXd& obs, const std::vector<std:
   return L;
 }
 
-UpdateStats ppo_update(ActorCritic& net, Adam& adam, const Rollout& r, const PpoConfig& cfg, uint64_t seed) {
+double learning_rate_at(const PpoConfig& cfg, double progress) {
+  if (cfg.learning_rate_final < 0) return cfg.learning_rate;
+  const double p = std::clamp(progress, 0.0, 1.0);
+  return cfg.learning_rate + (cfg.learning_rate_final - cfg.learning_rate) * p;
+}
+
+LossTerms minibatch_gradient(ActorCritic& net, const Rollout& r, const std::vector<double>& adv,
+                             const std::vector<double>& ret, const std::vector<int>& idx, const PpoConfig& cfg) {
+  const int b = int(idx.size());
+  const int dim = int(r.obs[size_t(idx[0])].size());
+  MatrixXd obs(dim, b);
+  std::vector<std::vector<int>> act(static_cast<size_t>(b));
+  VectorXd olp(b), a(b), rt(b);
+  for (int j = 0; j < b; ++j) {
+    const size_t k = size_t(idx[size_t(j)]);
+    obs.col(j) = r.obs[k];
+    act[size_t(j)] = r.action[k];
+    olp[j] = r.log_prob[k];
+    a[j] = adv[k];
+    rt[j] = ret[k];
+  }
+  double mean = a.mean(), sd = std::sqrt((a.array() - mean).square().sum() / (b - 1));
+  a = (a.array() - mean) / (sd + 1e-8);
+  net.zero_grad();
+  return ppo_loss(net, obs, act, olp, a, rt, cfg, true);
+}
+
+namespace {
+void add(LossTerms* sum, const LossTerms& L) {
+  sum->total += L.total;
+  sum->policy += L.policy;
+  sum->value += L.value;
+  sum->entropy += L.entropy;
+  sum->approx_kl += L.approx_kl;
+  sum->clip_fraction += L.clip_fraction;
+}
+LossTerms mean_of(const LossTerms& s, int n) {
+  if (n == 0) return s;
+  return {s.total / n, s.policy / n, s.value / n, s.entropy / n, s.approx_kl / n, s.clip_fraction / n};
+}
+}  // namespace
+
+UpdateStats ppo_update(ActorCritic& net, Adam& adam, const Rollout& r, const PpoConfig& cfg, uint64_t seed,
+                       double progress) {
   std::vector<double> adv, ret;
   gae(r, cfg.gamma, cfg.lambda, &adv, &ret);
   const int n = int(r.size());
@@ -79,8 +122,9 @@ UpdateStats ppo_update(ActorCritic& net, Adam& adam, const Rollout& r, const Ppo
   std::mt19937_64 rng(seed);
   std::vector<ParamRef> params = net.params();
   UpdateStats st;
-  const int dim = n ? int(r.obs[0].size()) : 0;
-  for (int epoch = 0; epoch < cfg.epochs; ++epoch) {
+  st.learning_rate = learning_rate_at(cfg, progress);
+  LossTerms all;
+  for (int epoch = 0; epoch < cfg.epochs && !st.stopped_early; ++epoch) {
     // Fisher-Yates with our own uniform draw: the same order on every platform.
     for (int i = n - 1; i > 0; --i) std::swap(order[i], order[int(uniform01(rng) * (i + 1))]);
     LossTerms sum;
@@ -89,37 +133,28 @@ UpdateStats ppo_update(ActorCritic& net, Adam& adam, const Rollout& r, const Ppo
     for (int s = 0; s < n; s += cfg.minibatch) {
       const int b = std::min(cfg.minibatch, n - s);
       if (b < 2) continue;  // a lone sample has no advantage spread to normalise
-      MatrixXd obs(dim, b);
-      std::vector<std::vector<int>> act(b);
-      VectorXd olp(b), a(b), rt(b);
-      for (int j = 0; j < b; ++j) {
-        int k = order[s + j];
-        obs.col(j) = r.obs[k];
-        act[j] = r.action[k];
-        olp[j] = r.log_prob[k];
-        a[j] = adv[k];
-        rt[j] = ret[k];
+      std::vector<int> idx(order.begin() + s, order.begin() + s + b);
+      LossTerms L = minibatch_gradient(net, r, adv, ret, idx, cfg);
+      // The policy has moved too far from the one that collected the rollout: stop before this step.
+      if (cfg.target_kl > 0 && L.approx_kl > 1.5 * cfg.target_kl) {
+        st.stopped_early = true;
+        break;
       }
-      double mean = a.mean(), sd = std::sqrt((a.array() - mean).square().sum() / (b - 1));
-      a = (a.array() - mean) / (sd + 1e-8);
-      net.zero_grad();
-      LossTerms L = ppo_loss(net, obs, act, olp, a, rt, cfg, true);
-      gn += Adam::clip_grad_norm(params, cfg.max_grad_norm);
-      adam.step(params, cfg.learning_rate);
-      sum.total += L.total;
-      sum.policy += L.policy;
-      sum.value += L.value;
-      sum.entropy += L.entropy;
-      sum.approx_kl += L.approx_kl;
-      sum.clip_fraction += L.clip_fraction;
+      const double g = Adam::clip_grad_norm(params, cfg.max_grad_norm);
+      adam.step(params, st.learning_rate);
+      gn += g;
+      add(&sum, L);
       ++batches;
     }
     if (batches) {
-      st.loss = {sum.total / batches, sum.policy / batches, sum.value / batches, sum.entropy / batches,
-                 sum.approx_kl / batches, sum.clip_fraction / batches};
+      st.loss = mean_of(sum, batches);
       st.grad_norm = gn / batches;
+      st.epochs_run = epoch + 1;
+      add(&all, sum);
+      st.minibatches += batches;
     }
   }
+  st.loss_mean = mean_of(all, st.minibatches);  // SB3's figures: every minibatch stepped, all epochs
   // How much of the returns' variance the value function (before the update) explains.
   double mr = 0, vr = 0, ve = 0;
   for (int k = 0; k < n; ++k) mr += ret[k] / n;

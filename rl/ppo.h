@@ -13,6 +13,12 @@ namespace davil::rl {
 
 struct PpoConfig {
   double learning_rate = 3e-4;
+  // Linear decay of the learning rate from learning_rate (progress 0) to this (progress 1);
+  // < 0: constant (the committed policies' setting).
+  double learning_rate_final = -1;
+  // Trust region: an update's epochs stop at the first minibatch whose approximate KL to the
+  // rollout's policy exceeds 1.5 target_kl, before its step (as Stable-Baselines3); 0: never.
+  double target_kl = 0;
   int epochs = 10;
   int minibatch = 64;
   double gamma = 0.99, lambda = 0.95;
@@ -46,11 +52,25 @@ LossTerms ppo_loss(ActorCritic& net, const MatrixXd& obs, const std::vector<std:
                    bool backward);
 
 struct UpdateStats {
-  LossTerms loss;  // means over the minibatches of the last epoch
+  LossTerms loss;       // means over the minibatches of the last epoch run
+  LossTerms loss_mean;  // means over every minibatch stepped, all epochs (SB3's figures)
   double grad_norm = 0;  // mean pre-clip norm
   double explained_variance = 0;
+  int epochs_run = 0;         // whole or partial epochs; fewer than cfg.epochs after an early stop
+  bool stopped_early = false;  // the target KL ended the update
+  int minibatches = 0;         // steps taken
+  double learning_rate = 0;
 };
 
-UpdateStats ppo_update(ActorCritic& net, Adam& adam, const Rollout& r, const PpoConfig& cfg, uint64_t seed);
+double learning_rate_at(const PpoConfig& cfg, double progress);  // progress in [0, 1] of the run
+
+// One minibatch: gathers the samples idx, normalises their advantages (mean 0, sd 1), zeroes the
+// network's gradients and accumulates the loss's gradient. The update's step calls this.
+LossTerms minibatch_gradient(ActorCritic& net, const Rollout& r, const std::vector<double>& adv,
+                             const std::vector<double>& ret, const std::vector<int>& idx, const PpoConfig& cfg);
+
+// `progress`: how far the run is (decisions so far / planned), for the learning-rate schedule.
+UpdateStats ppo_update(ActorCritic& net, Adam& adam, const Rollout& r, const PpoConfig& cfg, uint64_t seed,
+                       double progress = 0);
 
 }  // namespace davil::rl

@@ -135,6 +135,7 @@ add_test(NAME run_episodes_csv COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_episode
 set_tests_properties(run_episodes_csv PROPERTIES PASS_REGULAR_EXPRESSION "episode csv ok: 6 rows" TIMEOUT 120)
 
 davil_gtest(test_rl 300 davil_rl)
+davil_gtest(test_ppo_trust_region 120 davil_rl)
 
 add_executable(test_evaluation test_evaluation.cc)
 target_link_libraries(test_evaluation PRIVATE davil_env GTest::gtest_main)
