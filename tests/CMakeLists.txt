@@ -227,3 +227,10 @@ set_tests_properties(log_under_load_reaches_the_episode_end PROPERTIES ENVIRONME
 # replayed once, then each target (7 decode paths, 4 processes' handlers) fuzzed for 10 s.
 add_test(NAME fuzz_targets_10s_each COMMAND sh -c "${CMAKE_SOURCE_DIR}/tools/fuzz.sh --regressions && ${CMAKE_SOURCE_DIR}/tools/fuzz.sh --seconds 10")
 set_tests_properties(fuzz_targets_10s_each PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+# Three cells of the fault matrix (tools/fault_matrix.py; the whole matrix is results/faults/):
+# the controller stopped 300 ms and the sim 2 s mid-carry hold the object and place it; the
+# policy_server killed and restarted by hand, and the carry goes on (port 7891).
+add_test(NAME fault_matrix_three_cells COMMAND python3 ${CMAKE_SOURCE_DIR}/tools/fault_matrix.py
+  --cells controller:stop300,sim_server:stop2000,policy_server:kill --port 7891)
+set_tests_properties(fault_matrix_three_cells PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
+  PASS_REGULAR_EXPRESSION "fault matrix ok" TIMEOUT 300 RUN_SERIAL TRUE)

@@ -261,6 +261,21 @@ TEST(Trainer, SameRunForAnyThreadCountAndAfterResuming) {
   // The policy file written at the end acts like the checkpoint's network.
   Policy pa = Policy::load(a.policy);
   EXPECT_EQ(pa.file().kind, "policy");
+  rl::PolicyFile ck = rl::load_policy_file(a.checkpoint);
+  rl::PolicyFile fin = pa.file();
+  EXPECT_EQ(fin.norm.mean, ck.norm.mean);
+  EXPECT_EQ(fin.norm.var, ck.norm.var);
+  std::mt19937_64 obs_rng(3), r1(4), r2(4);
+  for (int i = 0; i < 50; ++i) {  // same greedy bins and value, and the same draws, on any observation
+    Eigen::VectorXd o(fin.shape.obs_dim);
+    for (Eigen::Index k = 0; k < o.size(); ++k) o[k] = 3 * rl::normal(obs_rng);
+    rl::Decision g1 = fin.net.act(o, r1, true), g2 = ck.net.act(o, r2, true);
+    EXPECT_EQ(g1.action, g2.action);
+    EXPECT_EQ(g1.value, g2.value);
+    rl::Decision s1 = fin.net.act(o, r1, false), s2 = ck.net.act(o, r2, false);
+    EXPECT_EQ(s1.action, s2.action);
+    EXPECT_EQ(s1.log_prob, s2.log_prob);
+  }
   // A checkpoint resumed with other options is refused, naming the option.
   TrainOptions other = o;
   other.seed = 8;
