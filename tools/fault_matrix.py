@@ -25,6 +25,9 @@ import sys
 import tempfile
 import time
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from lcm_log import events  # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 BUILD = os.environ.get("DAVIL_BUILD_DIR", os.path.join(ROOT, "build"))
@@ -32,26 +35,6 @@ PROCESSES = ["sim_server", "controller", "trajectory", "policy_server", "episode
 FAULTS = ["stop300", "stop2000", "kill"]
 RESTARTABLE = {"trajectory", "policy_server"}
 LOOP = {"sim_server", "controller"}  # a stall of these stops the carry; of the others it goes on
-ARM_STATE_HASH_LEN = 8
-SYNC = 0xEDA1DA01
-
-
-def events(path, start=0):
-    """(offset after, channel, data) of every complete event from byte `start` of an LCM log."""
-    with open(path, "rb") as f:
-        f.seek(start)
-        while True:
-            head = f.read(28)
-            if len(head) < 28:
-                return
-            sync, _, _, clen, dlen = struct.unpack(">IqqII", head)
-            if sync != SYNC:
-                return
-            channel = f.read(clen)
-            data = f.read(dlen)
-            if len(channel) < clen or len(data) < dlen:
-                return
-            yield f.tell(), channel.decode("utf-8", "replace"), data
 
 
 def arm_state(data):

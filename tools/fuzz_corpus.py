@@ -14,6 +14,9 @@ import os
 import struct
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from lcm_log import events  # noqa: E402
+
 # fuzz_node.cc's kChannels, in order.
 CHANNELS = ["ARM_STATE", "TORQUE_CMD", "PLAN", "STIFFNESS", "TASK_REQUEST", "HEALTH",
             "CONTROLLER_STATUS", "CONTROLLER_STATUS_10HZ"]
@@ -25,7 +28,6 @@ NODE_CHANNELS = {"controller": ["ARM_STATE", "PLAN", "STIFFNESS"],
                  "sim": ["TORQUE_CMD", "TASK_REQUEST"],
                  "trajectory": ["TASK_REQUEST", "ARM_STATE"],
                  "policy": ["TASK_REQUEST", "ARM_STATE", "PLAN"]}
-SYNC = 0xEDA1DA01
 # Every seed carries this run id (bytes 16..24 of every type: after the fingerprint and utime),
 # the one the node targets are started with (fuzz_node.cc kRunId), so seeds pass the run filter.
 RUN_ID = struct.pack(">q", 0x0D0A0F0F0A0D0001)
@@ -33,19 +35,8 @@ RUN_ID = struct.pack(">q", 0x0D0A0F0F0A0D0001)
 
 def read_log(path):
     """Yields (channel, data) of every event of an LCM log file."""
-    with open(path, "rb") as f:
-        while True:
-            head = f.read(28)
-            if len(head) < 28:
-                return
-            sync, _, _, clen, dlen = struct.unpack(">IqqII", head)
-            if sync != SYNC:
-                sys.exit(f"fuzz_corpus.py: {path}: not an LCM log (bad sync word)")
-            channel = f.read(clen).decode("utf-8", "replace")
-            data = f.read(dlen)
-            if len(data) < dlen:
-                return
-            yield channel, data
+    for _, channel, data in events(path):
+        yield channel, data
 
 
 def write(directory, payload):
