@@ -62,6 +62,25 @@ std::string log_row(const UpdateRow& r) {
   return b;
 }
 
+// The eval_tracking column of a log's rows, where scored (the plateau rule's history on resume).
+std::vector<double> validation_scores(const std::string& path) {
+  std::vector<double> v;
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string cell;
+    for (int c = 0; c <= 20 && std::getline(ss, cell, ','); ++c)
+      if (c == 20) {
+        char* end = nullptr;
+        double x = std::strtod(cell.c_str(), &end);
+        if (end != cell.c_str() && std::isfinite(x)) v.push_back(x);
+      }
+  }
+  return v;
+}
+
 // Keeps the header and the rows of updates <= last (a resumed run rewrites what came after).
 void trim_log(const std::string& path, int64_t last) {
   std::ifstream in(path);
@@ -126,6 +145,7 @@ Trainer::Trainer(const TrainOptions& options, const TrainPaths& paths, const std
     wall_before_ = std::stod(file_.meta.at("wall_s"));
     oic_tracking_ = std::stod(file_.meta.at("oic_tracking"));
     trim_log(paths_.log, update_);
+    validation_ = validation_scores(paths_.log);
   }
   file_.norm.clip = cfg_.obs_clip;
   for (int j = 0; j < opt_.jobs; ++j) slots_.push_back(std::make_unique<Slot>());
@@ -291,6 +311,14 @@ UpdateRow Trainer::run(const std::function<void(const UpdateRow&)>& progress) {
     }
     write_checkpoint(row);
     if (progress) progress(row);
+    if (opt_.until_plateau > 0 && !std::isnan(row.eval_tracking)) {
+      validation_.push_back(row.eval_tracking);
+      if (plateaued(validation_, PlateauRule{opt_.until_plateau, 8})) {
+        stopped_by_ = "plateau: validation tracking did not improve by " + std::to_string(opt_.until_plateau) +
+                      " over the last quarter of " + std::to_string(validation_.size()) + " validations";
+        break;
+      }
+    }
   }
   write_policy();
   write_manifest(row);
@@ -309,6 +337,7 @@ void Trainer::write_manifest(const UpdateRow& last) {
   m << "command: " << opt_.command << "\n";
   for (const auto& [k, v] : option_meta(opt_)) m << k << ": " << v << "\n";
   m << "steps: " << env_steps_ << "\nupdates: " << update_ << "\nepisodes: " << episodes_ << "\n";
+  m << "stopped_by: " << (stopped_by_.empty() ? "the --steps cap" : stopped_by_) << "\n";
   m << "config_hash: " << rl::hex64(rl::fnv1a(file_.config_text.data(), file_.config_text.size())) << "\n";
   m << "source_commit: " << commit << "\n";
   char b[200];

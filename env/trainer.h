@@ -17,6 +17,7 @@
 
 #include "env/episode_runner.h"
 #include "env/policy.h"
+#include "env/plateau.h"
 #include "env/train_config.h"
 
 namespace davil {
@@ -32,6 +33,9 @@ struct TrainOptions {
   int jobs = 2;
   int eval_every = 10;           // updates between validation scores (0: never)
   int eval_episodes = 8;         // validation episodes (spread over the masses)
+  // > 0: stop before --steps once validation has plateaued (env/plateau.h, this fraction);
+  // the cap stays --steps. 0: run to --steps.
+  double until_plateau = 0;
   std::string config_path;       // empty: default_train_config_path()
   std::string command;           // the command line, kept in the files
 };
@@ -75,6 +79,8 @@ class Trainer {
   TrainConfig cfg_;
   rl::PolicyFile file_;  // network + normaliser + optimiser state
   int64_t update_ = 0, env_steps_ = 0, episodes_ = 0;
+  std::vector<double> validation_;  // the run's validation scores so far (the plateau rule)
+  std::string stopped_by_;          // why the run ended before --steps, if it did
   double wall_before_ = 0, prev_wall_ = 0, oic_tracking_ = NAN;
   std::vector<std::unique_ptr<Slot>> slots_;
 };

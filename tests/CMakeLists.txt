@@ -136,6 +136,7 @@ set_tests_properties(run_episodes_csv PROPERTIES PASS_REGULAR_EXPRESSION "episod
 
 davil_gtest(test_rl 300 davil_rl)
 davil_gtest(test_ppo_trust_region 120 davil_rl)
+davil_gtest(test_plateau 60 davil_env)
 
 add_executable(test_evaluation test_evaluation.cc)
 target_link_libraries(test_evaluation PRIVATE davil_env GTest::gtest_main)

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   flags.add("config", "", "training config (default policies/ppo.conf)");
   flags.add("jobs", "2", "episodes at a time");
   flags.add("eval-every", "10", "updates between validation scores (0: never)");
+  flags.add("until-plateau", "0", "stop before --steps once validation tracking has not improved by this fraction over the last quarter of the run (0: off)");
   int code = 0;
   if (!flags.parse(argc, argv, &code)) return code;
   try {
@@ -44,6 +45,7 @@ int main(int argc, char** argv) {
     o.no_ema = flags.on("no-ema");
     o.jobs = int(flags.integer("jobs", 1, 256));
     o.eval_every = int(flags.integer("eval-every"));
+    o.until_plateau = flags.num("until-plateau", 0, 1);
     o.config_path = flags.str("config");
     if (flags.str("out").empty()) throw std::invalid_argument("--out FILE is required");
     // The command that makes this policy from scratch: a resumed run is the same run, so the

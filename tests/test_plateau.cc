@@ -1,0 +1,41 @@
+// The convergence stop rule (env/plateau.h): still improving by more than 2 % over the last
+// quarter -> go on; not -> plateaued; too few scores, or NaNs (updates not scored) -> go on.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "env/plateau.h"
+
+namespace davil {
+namespace {
+
+TEST(Plateau, StopsOnlyWhenTheLastQuarterDidNotImproveByTheFraction) {
+  PlateauRule r{0.02, 8};
+  // Falling 5 % a validation: the last quarter is well below the best before it.
+  std::vector<double> falling;
+  for (int i = 0; i < 12; ++i) falling.push_back(0.02 * std::pow(0.95, i));
+  EXPECT_FALSE(plateaued(falling, r));
+  // Flat after the 6th: the last quarter (3 of 12) is no better than before.
+  std::vector<double> flat = falling;
+  for (int i = 6; i < 12; ++i) flat[size_t(i)] = flat[5] * (1 + 0.001 * (i % 2));
+  EXPECT_TRUE(plateaued(flat, r));
+  // An improvement of 1.9 % in the last quarter is a plateau at 2 %, of 2.1 % is not.
+  std::vector<double> v(12, 0.01);
+  v[11] = 0.01 * (1 - 0.019);
+  EXPECT_TRUE(plateaued(v, r));
+  v[11] = 0.01 * (1 - 0.021);
+  EXPECT_FALSE(plateaued(v, r));
+}
+
+TEST(Plateau, TooFewScoresOrUnscoredUpdatesNeverStop) {
+  PlateauRule r{0.02, 8};
+  EXPECT_FALSE(plateaued(std::vector<double>(7, 0.01), r));
+  std::vector<double> v(20, NAN);
+  for (int i = 0; i < 7; ++i) v[size_t(3 * i)] = 0.01;
+  EXPECT_FALSE(plateaued(v, r));  // 7 real scores among NaNs
+  v[19] = 0.01;
+  EXPECT_TRUE(plateaued(v, r));
+}
+
+}  // namespace
+}  // namespace davil
