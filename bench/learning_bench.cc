@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
   std::mt19937_64 rng(1);
   Eigen::VectorXd obs;
   std::vector<double> t;
-  Vector6d kp = Policy::initial_k();
+  Vector6d kp = policy.initial_k();
   for (int i = 0; i < 20000; ++i) {
     auto t0 = Clock::now();
     PolicyDecision d = policy.decide(state, grab.plan, kp, i % 194, rng, i % 2, &obs);

@@ -6,17 +6,46 @@
 
 namespace davil {
 
-const StiffnessBins& StiffnessBins::policy() {
-  static const StiffnessBins bins = [] {
-    // 100 * 2^(i/2) and 20 * 2^(i/2), rounded to multiples of 20 (duplicates at the bottom of the
-    // rotational table dropped).
-    const std::vector<double> t{100, 140, 200, 280, 400, 560, 800, 1140, 1600, 2260, 3200, 4520, 6400, 9060, 12800, 18100, 25600};
-    const std::vector<double> r{20, 40, 60, 80, 120, 160, 220, 320, 460, 640, 900, 1280, 1820, 2560};
-    StiffnessBins b;
-    for (int a = 0; a < 6; ++a) b.values[a] = a < 3 ? t : r;
-    return b;
-  }();
+namespace {
+// 100 * 2^(i/2) and 20 * 2^(i/2), rounded to multiples of 20 (duplicates at the bottom of the
+// rotational table dropped); the policy set ends at kMaxStiffness, 100000, and 10000.
+const std::vector<double> kTrans{100, 140, 200, 280, 400, 560, 800, 1140, 1600, 2260, 3200, 4520, 6400, 9060, 12800, 18100, 25600};
+const std::vector<double> kRot{20, 40, 60, 80, 120, 160, 220, 320, 460, 640, 900, 1280, 1820, 2560};
+const std::vector<double> kTransMore{36200, 51200, 72400, 100000};
+const std::vector<double> kRotMore{3620, 5120, 7240, 10000};
+
+StiffnessBins make(bool more) {
+  StiffnessBins b;
+  for (int a = 0; a < 6; ++a) {
+    b.values[a] = a < 3 ? kTrans : kRot;
+    if (more) {
+      const auto& extra = a < 3 ? kTransMore : kRotMore;
+      b.values[a].insert(b.values[a].end(), extra.begin(), extra.end());
+    }
+  }
+  return b;
+}
+}  // namespace
+
+const StiffnessBins& StiffnessBins::first() {
+  static const StiffnessBins bins = make(false);
   return bins;
+}
+
+const StiffnessBins& StiffnessBins::policy() {
+  static const StiffnessBins bins = make(true);
+  return bins;
+}
+
+bool StiffnessBins::known(const std::array<std::vector<double>, 6>& values) {
+  return values == first().values || values == policy().values;
+}
+
+int StiffnessBins::prior_index(const std::vector<double>& axis_values, int axis) {
+  const double k = axis < 3 ? 1600 : 320;
+  auto it = std::find(axis_values.begin(), axis_values.end(), k);
+  if (it == axis_values.end()) throw std::out_of_range("stiffness bins of axis " + std::to_string(axis) + " lack the prior's " + std::to_string(int(k)));
+  return int(it - axis_values.begin());
 }
 
 Vector6d StiffnessBins::at(const std::array<int, 6>& index) const {

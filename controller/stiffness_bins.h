@@ -1,10 +1,13 @@
 // StiffnessBins: the discrete stiffness values the policy acts in (the paper: K in bins of
-// multiples of 20), one table per axis - kx ky kz in N/m, k_phi k_theta k_psi in Nm/rad. The
-// policy's range, chosen from the stiffness landscape (tools/landscape.sh, README): it spans
-// from where a 5 kg object sags out of tolerance or is dropped (100-200 N/m) to past the edge
-// where the QP turns infeasible and the internal force explodes (12800-25600 N/m for the laptop
-// and the stockpot, in both conditions), in steps of about sqrt(2), every value a multiple of 20.
-// OIC draws uniformly from the same bins.
+// multiples of 20), one table per axis - kx ky kz in N/m, k_phi k_theta k_psi in Nm/rad, in steps
+// of about sqrt(2). Two sets, each policy file naming its own:
+//  - first (the 28 policies trained before the landscape went past 25600): 100 ... 25600 N/m,
+//    20 ... 2560 Nm/rad, from where a 5 kg object sags out of tolerance or drops to past the
+//    laptop's and the stockpot's edge. OIC draws uniformly from these (the baseline stays as it
+//    was measured: its extra draws past every real edge would only be drops).
+//  - policy (new training): the same, continued to 100000 N/m (kMaxStiffness) and 10000 Nm/rad:
+//    one step past every object's edge in the real condition (<= 25600) and up to the ideal
+//    condition's optimum for the chair, crate and stool (no edge below 100000; README).
 #pragma once
 #include <array>
 #include <vector>
@@ -16,9 +19,18 @@ namespace davil {
 struct StiffnessBins {
   std::array<std::vector<double>, 6> values;  // per axis, ascending
 
-  // The policy's bins: translational 100 ... 25600 N/m (17 values), rotational 20 ... 2560
-  // Nm/rad (14 values).
+  // New training's bins: translational 100 ... 100000 N/m (21 values), rotational 20 ... 10000
+  // Nm/rad (18 values).
   static const StiffnessBins& policy();
+  // The first set: 100 ... 25600 N/m (17 values), 20 ... 2560 Nm/rad (14 values).
+  static const StiffnessBins& first();
+  // OIC's draw (first()).
+  static const StiffnessBins& oic() { return first(); }
+  // Every set a policy file may hold (first, policy).
+  static bool known(const std::array<std::vector<double>, 6>& values);
+  // The bin of each axis the first policy prefers and the first decision's previous K stand on:
+  // 1600 N/m and 320 Nm/rad in every set (the middle of the first one).
+  static int prior_index(const std::vector<double>& axis_values, int axis);
   int count(int axis) const { return int(values[axis].size()); }
   // K for one bin index per axis; throws std::out_of_range naming the axis for a bad index.
   Vector6d at(const std::array<int, 6>& index) const;

@@ -23,7 +23,7 @@ Vector6d parse_stiffness(const std::string& text) {
 
 StiffnessPair StiffnessSource::decide(const ArmStateView& s, const TaskController&) { return at(s.tick); }
 
-UniformStiffness oic_stiffness() { return UniformStiffness(StiffnessBins::policy()); }
+UniformStiffness oic_stiffness() { return UniformStiffness(StiffnessBins::oic()); }
 
 void UniformStiffness::reset(uint64_t episode_seed) {
   std::mt19937_64 rng(episode_seed ^ 0x5851f42d4c957f2dULL);

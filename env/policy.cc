@@ -8,21 +8,21 @@
 
 namespace davil {
 
-Vector6d Policy::initial_k() {
-  const StiffnessBins& b = StiffnessBins::policy();
-  std::array<int, 6> mid;
-  for (int a = 0; a < 6; ++a) mid[a] = b.count(a) / 2;
-  return b.at(mid);
+Vector6d Policy::initial_k() const {
+  Vector6d k;
+  for (int a = 0; a < 6; ++a) k[a] = file_.bin_values[a][size_t(StiffnessBins::prior_index(file_.bin_values[a], a))];
+  return k;
 }
 
 void Policy::check_matches_build(const rl::PolicyFile& f, const std::string& origin) {
   auto bad = [&](const std::string& why) { throw std::runtime_error("policy file '" + origin + "' does not match this build: " + why); };
   if (f.shape.obs_dim != kObsDim)
     bad("observation size " + std::to_string(f.shape.obs_dim) + ", this build's is " + std::to_string(kObsDim));
-  const StiffnessBins& b = StiffnessBins::policy();
   if (f.bin_values.size() != 6) bad(std::to_string(f.bin_values.size()) + " action axes, this build has 6");
-  for (int a = 0; a < 6; ++a)
-    if (f.bin_values[a] != b.values[a]) bad("the stiffness bins of axis " + std::to_string(a) + " differ from StiffnessBins::policy()");
+  std::array<std::vector<double>, 6> values;
+  for (int a = 0; a < 6; ++a) values[a] = f.bin_values[a];
+  if (!StiffnessBins::known(values))
+    bad("its stiffness bins are neither StiffnessBins::first() (to 25600 N/m) nor StiffnessBins::policy() (to 100000 N/m)");
   if (!(f.rate_hz >= 20 && f.rate_hz <= 50)) bad("policy rate " + std::to_string(f.rate_hz) + " Hz is outside 20..50 Hz");
   if (std::abs(1000.0 / f.rate_hz - std::round(1000.0 / f.rate_hz)) > 1e-9)
     bad("policy rate " + std::to_string(f.rate_hz) + " Hz is not a whole number of 1 ms ticks");

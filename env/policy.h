@@ -34,8 +34,7 @@ class Policy {
   int period_ticks() const { return period_; }
   const rl::PolicyFile& file() const { return file_; }
   rl::PolicyFile& file() { return file_; }
-  // The previous K before the first decision: each axis' middle bin.
-  static Vector6d initial_k();
+  Vector6d initial_k() const;  // the first decision's previous K: the prior bins of this file's set
 
  private:
   rl::PolicyFile file_;

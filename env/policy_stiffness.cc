@@ -11,7 +11,7 @@ PolicyStiffness::PolicyStiffness(const Policy& policy, bool greedy, const Reward
 
 void PolicyStiffness::reset(uint64_t episode_seed) {
   rng_.seed(episode_seed ^ 0x9e3779b97f4a7c15ULL);
-  k_prev_ = Policy::initial_k();
+  k_prev_ = policy_.initial_k();
   k_ = {k_prev_, k_prev_};
   decisions_ = 0;
   started_ = false;

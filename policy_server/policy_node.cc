@@ -110,7 +110,7 @@ class PolicyNode : public LcmNode {
       uint64_t seed = uint64_t(it != seeds_.end() ? it->second : s->episode);
       if (source_) source_->reset(seed);
       rng_.seed(seed);
-      k_prev_ = Policy::initial_k();
+      k_prev_ = policy_ ? policy_->initial_k() : Vector6d::Zero();
       decisions_ = 0;
       last_tick_ = -1;
       pending_.reset();
@@ -157,7 +157,7 @@ class PolicyNode : public LcmNode {
   std::optional<arm_state_t> pending_;
   std::map<int64_t, int64_t> seeds_;
   std::mt19937_64 rng_;
-  Vector6d k_prev_ = Policy::initial_k();
+  Vector6d k_prev_ = Vector6d::Zero();  // a policy file's initial_k() at each episode
   Eigen::VectorXd obs_;
   SampleStats infer_{2000};
   int64_t period_ = 20, episode_ = -1, last_tick_ = -1, seq_ = 0, decisions_ = 0;

@@ -163,7 +163,7 @@ TEST(PolicyFileCheck, AFileFromAnotherBuildIsRefusedNamingTheMismatch) {
   EXPECT_NO_THROW(Policy::load(path));
   rl::PolicyFile bins = good;
   bins.bin_values[2][3] += 20;
-  refused(bins, "stiffness bins of axis 2");
+  refused(bins, "stiffness bins are neither StiffnessBins::first()");
   rl::PolicyFile rate = good;
   rate.rate_hz = 10;
   refused(rate, "policy rate");
