@@ -235,3 +235,7 @@ add_test(NAME fault_matrix_three_cells COMMAND python3 ${CMAKE_SOURCE_DIR}/tools
   --cells controller:stop300,sim_server:stop2000,policy_server:kill --port 7891)
 set_tests_properties(fault_matrix_three_cells PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
   PASS_REGULAR_EXPRESSION "fault matrix ok" TIMEOUT 300 RUN_SERIAL TRUE)
+# tools/train_all.sh through GNU parallel (2 at a time) is bit-identical to one at a time.
+add_test(NAME train_all_parallel_equals_serial COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_train_all_parallel.sh)
+set_tests_properties(train_all_parallel_equals_serial PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
+  PASS_REGULAR_EXPRESSION "train_all parallel ok" TIMEOUT 300 RUN_SERIAL TRUE)
