@@ -29,6 +29,14 @@ namespace davil {
 
 namespace {
 
+// controller_status_t.controller: 0 QP variable impedance, 1 conventional IC, 2 gravity hold, 3 ic-osc.
+int8_t controller_code(const std::string& mode) {
+  if (mode == "qp") return 0;
+  if (mode == "ic") return 1;
+  if (mode == "hold") return 2;
+  return 3;  // ic-osc (the constructor refuses any other mode)
+}
+
 class ControllerNode : public LcmNode {
  public:
   explicit ControllerNode(const ControllerNodeOptions& o)
@@ -230,7 +238,7 @@ class ControllerNode : public LcmNode {
     ArmStateView v = view_of(s);
     bool new_episode = s.episode != answered_episode_ || !started_;
     // States missed for longer than the driver's staleness limit: the driver held the arms
-    // (its fallback), so the plan waits for them (TaskController::delay_plan).
+    // (its fallback), so the plan waits for them (TaskController::resume_after_outage).
     const int64_t missed = new_episode ? 0 : s.tick - answered_tick_ - 1;
     answered_episode_ = s.episode;
     answered_tick_ = s.tick;
@@ -290,7 +298,7 @@ class ControllerNode : public LcmNode {
     st.state_tick = s.tick;
     st.episode = s.episode;
     st.stage = int8_t(ref.stage);
-    st.controller = opt_.mode == "qp" ? 0 : opt_.mode == "ic" ? 1 : 3;
+    st.controller = controller_code(opt_.mode);
     for (int a = 0; a < 2; ++a) {
       ref.ee[a].pose.to7(st.x_ref[a]);
       out.x[a].to7(st.x[a]);

@@ -3,6 +3,7 @@
 // CONTROLLER_STATUS; reports HEALTH. Modes:
 //   qp   - the QP variable impedance controller (TaskController) following the episode's PLAN
 //   ic   - the classical impedance baseline, same plan
+//   ic-osc - impedance with the QP's operational-space damping and no QP, same plan
 //   hold - gravity compensation at the current posture (tau = C qd + g); prints the drift.
 // It only commands when a state arrives: no state, no command (the driver then goes stale and
 // falls back). Until the plan of a new episode arrives it does not answer that episode's states.

@@ -1,7 +1,7 @@
 // Percentiles of an unbounded stream (a whole run's latencies), in constant memory: counts in
 // logarithmic buckets, so a quantile is known to within the bucket's relative width. Used where a
-// sample buffer would fill (SampleStats keeps 2,000,000 samples: 33 minutes at 1 kHz) or would
-// have to be large enough to need locking into RAM.
+// sample buffer would fill (a SampleStats holds a fixed number of samples, 100,000 by default:
+// 100 s at 1 kHz) or would have to be large enough to need locking into RAM.
 #pragma once
 #include <cstdint>
 #include <vector>
