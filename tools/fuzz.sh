@@ -24,7 +24,7 @@ done
 [[ "$seconds" =~ ^[0-9]+$ ]] && [ "$seconds" -ge 1 ] || { echo "fuzz.sh: --seconds must be a whole number >= 1, not '$seconds'" >&2; exit 2; }
 cxx=$(command -v clang++-14 || command -v clang++ || true)
 [ -n "$cxx" ] && [ -e /usr/lib/llvm-14/lib/clang/14.0.6/lib/linux/libclang_rt.fuzzer-x86_64.a ] || {
-  echo "fuzz.sh: needs clang 14 with libFuzzer (apt-get install clang-14 libfuzzer-14-dev; tools/setup.sh installs them)" >&2; exit 2; }
+  echo "fuzz.sh: needs clang 14 with libFuzzer (apt-get install clang-14 libfuzzer-14-dev libclang-rt-14-dev; tools/setup.sh installs them)" >&2; exit 2; }
 build="${DAVIL_FUZZ_BUILD_DIR:-$here/build-fuzz}"
 if [ ! -f "$build/CMakeCache.txt" ]; then
   CC="${cxx/clang++/clang}" CXX="$cxx" cmake -S "$here" -B "$build" -DDAVIL_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo > "$build.configure.log" 2>&1 ||
