@@ -19,8 +19,8 @@ namespace davil {
 struct StiffnessBins {
   std::array<std::vector<double>, 6> values;  // per axis, ascending
 
-  // New training's bins: translational 100 ... 100000 N/m (21 values), rotational 20 ... 10000
-  // Nm/rad (18 values).
+  // The extended set (a training config's stiffness_bins = extended): translational 100 ...
+  // 100000 N/m (21 values), rotational 20 ... 10000 Nm/rad (18 values).
   static const StiffnessBins& policy();
   // The first set: 100 ... 25600 N/m (17 values), 20 ... 2560 Nm/rad (14 values).
   static const StiffnessBins& first();

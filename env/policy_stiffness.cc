@@ -7,13 +7,11 @@
 namespace davil {
 
 PolicyStiffness::PolicyStiffness(const Policy& policy, bool greedy, const RewardConfig& reward)
-    : policy_(policy), greedy_(greedy), reward_cfg_(reward), reward_(reward, policy.period_ticks()) {}
+    : core_(policy, greedy), reward_cfg_(reward), reward_(reward, policy.period_ticks()) {}
 
 void PolicyStiffness::reset(uint64_t episode_seed) {
-  rng_.seed(episode_seed ^ 0x9e3779b97f4a7c15ULL);
-  k_prev_ = policy_.initial_k();
-  k_ = {k_prev_, k_prev_};
-  decisions_ = 0;
+  core_.reset(episode_seed);
+  k_ = {core_.k_prev(), core_.k_prev()};
   started_ = false;
   trace_.clear();
   ticks_.clear();
@@ -25,12 +23,12 @@ StiffnessPair PolicyStiffness::decide(const ArmStateView& s, const TaskControlle
     reward_.reset(ctl.plan().phases.back().end);
     started_ = true;
   }
-  if (s.tick % policy_.period_ticks() != 0) return k_;
+  if (!core_.due(s.tick)) return k_;
   // The ticks the previous decision governed end here: their reward belongs to it.
   RewardTerms past = reward_.stretch(ctl.metrics(), s.object);
-  if (record_ && decisions_ > 0) record_->reward.back() += past.total();
+  if (record_ && core_.decisions() > 0) record_->reward.back() += past.total();
   auto t0 = std::chrono::steady_clock::now();
-  PolicyDecision d = policy_.decide(s, ctl.plan(), k_prev_, decisions_, rng_, greedy_, &obs_);
+  PolicyDecision d = core_.decide(s, ctl.plan(), &obs_);
   infer_max_us_ = std::max(infer_max_us_, std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
   double ema = reward_.ema_penalty(d.k);
   if (record_) {
@@ -42,17 +40,15 @@ StiffnessPair PolicyStiffness::decide(const ArmStateView& s, const TaskControlle
     record_->last.push_back(false);
   }
   if (raw_) raw_->push_back(obs_);
-  k_prev_ = d.k;
   k_ = {d.k, d.k};
   trace_.push_back(d.k);
   ticks_.push_back(s.tick);
-  ++decisions_;
   return k_;
 }
 
 void PolicyStiffness::finish(const EpisodeMetrics& m) {
   RewardTerms t = reward_.finish(m);
-  if (record_ && decisions_ > 0) {
+  if (record_ && core_.decisions() > 0) {
     record_->reward.back() += t.total();
     record_->last.back() = true;
   }

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "controller/stiffness_source.h"
-#include "env/policy.h"
+#include "env/policy_core.h"
 #include "env/reward.h"
 #include "rl/ppo.h"
 
@@ -34,16 +34,12 @@ class PolicyStiffness : public StiffnessSource {
   double inference_us_max() const { return infer_max_us_; }
 
  private:
-  Policy policy_;
-  bool greedy_;
+  PolicyCore core_;  // the policy, the previous K, the decision counter, the draws
   RewardConfig reward_cfg_;
   RewardTracker reward_;
   rl::Rollout* record_ = nullptr;
   std::vector<Eigen::VectorXd>* raw_ = nullptr;
-  std::mt19937_64 rng_;
   StiffnessPair k_{};
-  Vector6d k_prev_;
-  int64_t decisions_ = 0;
   bool started_ = false;
   Eigen::VectorXd obs_;
   std::vector<Vector6d> trace_;

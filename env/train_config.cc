@@ -107,6 +107,13 @@ const std::map<std::string, Field>& fields() {
                                }}},
       {"obs_clip", real(&TrainConfig::obs_clip, 1, 1e3)},
       {"init_bin_spread", real(&TrainConfig::init_bin_spread, 0, 100)},
+      {"stiffness_bins", optional({[](const TrainConfig& c) { return c.stiffness_bins; },
+                                   [](TrainConfig& c, const std::string& v) {
+                                     if (v != "first" && v != "extended")
+                                       throw std::invalid_argument("must be first (to 25600 N/m) or extended (to 100000 N/m)");
+                                     c.stiffness_bins = v;
+                                   }},
+                                  [](const TrainConfig& c) { return c.stiffness_bins == "first"; })},
       {"learning_rate", sub(&TrainConfig::ppo, &P::learning_rate, 1e-7, 1)},
       {"epochs", sub_int(&TrainConfig::ppo, &P::epochs, 1, 100)},
       {"minibatch", sub_int(&TrainConfig::ppo, &P::minibatch, 2, 100000)},

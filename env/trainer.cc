@@ -154,7 +154,7 @@ Trainer::Trainer(const TrainOptions& options, const TrainPaths& paths, const std
 Trainer::~Trainer() = default;
 
 rl::PolicyFile new_policy_file(const TrainConfig& cfg, uint64_t seed) {
-  const StiffnessBins& bins = StiffnessBins::policy();
+  const StiffnessBins& bins = cfg.stiffness_bins == "extended" ? StiffnessBins::policy() : StiffnessBins::first();
   rl::PolicyFile f;
   f.kind = "checkpoint";
   f.shape = {kObsDim, cfg.extractor, cfg.head, {}};

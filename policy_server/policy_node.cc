@@ -15,7 +15,7 @@
 
 #include "controller/arm_state_msg.h"
 #include "controller/state_stream.h"
-#include "env/policy.h"
+#include "env/policy_core.h"
 #include "node/bus.h"
 #include "node/health.h"
 #include "node/run_id.h"
@@ -32,8 +32,9 @@ class PolicyNode : public LcmNode {
     require_good(lcm_, o.lcm_url);
     if (o.source == "policy") {
       if (o.policy_file.empty()) throw std::invalid_argument("--source policy needs --policy FILE");
-      policy_.emplace(Policy::load(o.policy_file));  // a missing or foreign file is an error at start
-      period_ = policy_->period_ticks();
+      // A missing or foreign file is an error at start. Greedy: each axis' most likely bin.
+      policy_.emplace(Policy::load(o.policy_file), true);
+      period_ = policy_->policy().period_ticks();
     } else {
       if (o.source == "fixed") source_ = std::make_unique<FixedStiffness>(o.fixed_k);
       else if (o.source == "uniform") source_ = std::make_unique<UniformStiffness>(oic_stiffness());
@@ -109,9 +110,7 @@ class PolicyNode : public LcmNode {
       auto it = seeds_.find(s->episode);
       uint64_t seed = uint64_t(it != seeds_.end() ? it->second : s->episode);
       if (source_) source_->reset(seed);
-      rng_.seed(seed);
-      k_prev_ = policy_ ? policy_->initial_k() : Vector6d::Zero();
-      decisions_ = 0;
+      if (policy_) policy_->reset(seed);  // the in-process runner's rule (PolicyCore)
       last_tick_ = -1;
       pending_.reset();
     }
@@ -129,10 +128,8 @@ class PolicyNode : public LcmNode {
     StiffnessPair k;
     if (policy_) {
       auto t0 = std::chrono::steady_clock::now();
-      PolicyDecision d = policy_->decide(view_of(s), *plan_, k_prev_, decisions_, rng_, true, &obs_);
+      PolicyDecision d = policy_->decide(view_of(s), *plan_, &obs_);
       infer_.add(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
-      k_prev_ = d.k;
-      ++decisions_;
       k = {d.k, d.k};
     } else {
       k = source_->at(s.tick);
@@ -152,15 +149,13 @@ class PolicyNode : public LcmNode {
   Subscriptions subs_;
   HealthReporter health_;
   std::unique_ptr<StiffnessSource> source_;
-  std::optional<Policy> policy_;
+  std::optional<PolicyCore> policy_;  // the same decision path as the in-process PolicyStiffness
   std::optional<Plan> plan_;
   std::optional<arm_state_t> pending_;
   std::map<int64_t, int64_t> seeds_;
-  std::mt19937_64 rng_;
-  Vector6d k_prev_ = Vector6d::Zero();  // a policy file's initial_k() at each episode
   Eigen::VectorXd obs_;
   SampleStats infer_{2000};
-  int64_t period_ = 20, episode_ = -1, last_tick_ = -1, seq_ = 0, decisions_ = 0;
+  int64_t period_ = 20, episode_ = -1, last_tick_ = -1, seq_ = 0;
   int64_t stale_ = 0;
   StateStream stream_;
   stiffness_t msg_{};

@@ -144,6 +144,7 @@ target_compile_definitions(test_evaluation PRIVATE DAVIL_SOURCE_DIR="${CMAKE_SOU
 gtest_discover_tests(test_evaluation PROPERTIES TIMEOUT 60)
 
 davil_gtest(test_learning 300 davil_env)
+target_compile_definitions(test_learning PRIVATE DAVIL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # --rt: sim_server and controller under SCHED_FIFO with memory locked where permitted (else the
 # launcher's warning); the episode completes either way.

@@ -114,6 +114,30 @@ TEST(Reward, TermsAsConfigured) {
   EXPECT_EQ(t.goal, 0);
 }
 
+TEST(TrainConfigFile, KeysTheFirstPoliciesLackKeepTheirOldMeaning) {
+  // ppo_v1.conf (the committed policies' config) names no target KL, schedule or bin set: it
+  // reads as before, its canonical text (and so its hash) leaves them out, and a new policy
+  // from it acts in the first bin set; ppo.conf asks for the extended set and the trust region.
+  TrainConfig v1 = TrainConfig::load(std::string(DAVIL_SOURCE_DIR) + "/policies/ppo_v1.conf");
+  EXPECT_EQ(v1.ppo.target_kl, 0);
+  EXPECT_LT(v1.ppo.learning_rate_final, 0);
+  EXPECT_EQ(v1.stiffness_bins, "first");
+  EXPECT_EQ(v1.canonical().find("target_kl"), std::string::npos);
+  EXPECT_EQ(v1.canonical().find("stiffness_bins"), std::string::npos);
+  EXPECT_EQ(new_policy_file(v1, 1).bin_values[0].back(), 25600);
+  TrainConfig now = TrainConfig::load(default_train_config_path());
+  EXPECT_EQ(now.stiffness_bins, "extended");
+  EXPECT_GT(now.ppo.target_kl, 0);
+  EXPECT_NE(now.canonical().find("stiffness_bins = extended"), std::string::npos);
+  EXPECT_EQ(TrainConfig::parse(now.canonical(), "x").canonical(), now.canonical());
+  rl::PolicyFile f = new_policy_file(now, 1);
+  EXPECT_EQ(f.bin_values[0].back(), 100000);
+  EXPECT_EQ(f.shape.bins[0], 21);
+  // The committed chair policy's embedded config is the v1 config's canonical text.
+  EXPECT_EQ(Policy::load(std::string(DAVIL_SOURCE_DIR) + "/policies/ideal/ours_chair.bin").file().config_text, v1.canonical());
+  EXPECT_THROW(TrainConfig::parse(v1.canonical() + "stiffness_bins = huge\n", "cfg"), std::runtime_error);
+}
+
 TEST(TrainConfigFile, StrictAndCanonical) {
   TrainConfig c = TrainConfig::load(default_train_config_path());
   EXPECT_EQ(TrainConfig::parse(c.canonical(), "x").canonical(), c.canonical());

@@ -1,0 +1,37 @@
+// PolicyCore: a learned policy with its per-episode state - the previous K (an input of the
+// next observation), the decision counter and the episode's random draws - behind one decision
+// path. The in-process runner's stiffness source (PolicyStiffness) and the policy_server
+// (PolicyNode) both decide through it, so they seed and count alike by construction.
+#pragma once
+#include <random>
+
+#include "env/policy.h"
+
+namespace davil {
+
+class PolicyCore {
+ public:
+  // greedy: each axis' most likely bin (evaluation, the policy_server); else sampled.
+  PolicyCore(const Policy& policy, bool greedy) : policy_(policy), greedy_(greedy) { reset(0); }
+  // A new episode: the draws seeded from its seed (one rule: seed ^ kSeedMix), the previous K
+  // back to the policy's initial K, no decision yet.
+  void reset(uint64_t episode_seed);
+  // Whether `tick` is a decision tick (every period_ticks() of simulated time).
+  bool due(int64_t tick) const { return tick % policy_.period_ticks() == 0; }
+  // The decision for state s under plan; raw_obs receives the observation as built.
+  PolicyDecision decide(const ArmStateView& s, const Plan& plan, Eigen::VectorXd* raw_obs);
+  const Vector6d& k_prev() const { return k_prev_; }
+  int64_t decisions() const { return decisions_; }
+  const Policy& policy() const { return policy_; }
+
+  static constexpr uint64_t kSeedMix = 0x9e3779b97f4a7c15ULL;
+
+ private:
+  Policy policy_;
+  bool greedy_;
+  std::mt19937_64 rng_;
+  Vector6d k_prev_;
+  int64_t decisions_ = 0;
+};
+
+}  // namespace davil
