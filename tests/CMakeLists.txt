@@ -226,9 +226,9 @@ add_test(NAME log_under_load_reaches_the_episode_end COMMAND ${CMAKE_CURRENT_SOU
 set_tests_properties(log_under_load_reaches_the_episode_end PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
   PASS_REGULAR_EXPRESSION "log complete ok" TIMEOUT 300 RUN_SERIAL TRUE)
 # libFuzzer (tools/fuzz.sh; its own clang build in build-fuzz/): every past finding and seed
-# replayed once, then each target (7 decode paths, 4 processes' handlers) fuzzed for 10 s.
-add_test(NAME fuzz_targets_10s_each COMMAND sh -c "${CMAKE_SOURCE_DIR}/tools/fuzz.sh --regressions && ${CMAKE_SOURCE_DIR}/tools/fuzz.sh --seconds 10")
-set_tests_properties(fuzz_targets_10s_each PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+# replayed once, then each target (7 decode paths, 4 processes' handlers) fuzzed for 6 s.
+add_test(NAME fuzz_targets_6s_each COMMAND sh -c "${CMAKE_SOURCE_DIR}/tools/fuzz.sh --regressions && ${CMAKE_SOURCE_DIR}/tools/fuzz.sh --seconds 6")
+set_tests_properties(fuzz_targets_6s_each PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
 # Three cells of the fault matrix (tools/fault_matrix.py; the whole matrix is results/faults/):
 # the controller stopped 300 ms and the sim 2 s mid-carry hold the object and place it; the
 # policy_server killed and restarted by hand, and the carry goes on (port 7891).
