@@ -3,8 +3,9 @@
 
 Every figure is a mean over the episodes all methods of its table share (same object, mass,
 goal), so a partial run compares like with like and says how many goals it holds. Writes
-DIR/report.md and DIR/spread.png (the paper's Fig. 5: spread of tracking error per method and
-mass). With --readme FILE it also rewrites FILE's generated results section (between the
+DIR/report.md (opening with Ours against the best fixed K, per object, both conditions),
+DIR/spread.png (the paper's Fig. 5: spread of tracking error per method and mass) and
+DIR/tracking_vs_force.png (per object, tracking error against peak internal force, drops marked). With --readme FILE it also rewrites FILE's generated results section (between the
 `<!-- results:begin` and `<!-- results:end -->` markers) from the same numbers; --check-readme
 only compares and exits 1 when the section is not what the CSV says."""
 import argparse
@@ -142,6 +143,66 @@ def spread_figure(data, out):
     fig.suptitle("Spread of tracking error per method and mass (ideal condition; paper Fig. 5)")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "spread.png"), dpi=110)
+
+
+def force_figure(data, out):
+    """Per object: each episode's tracking error against its peak internal force, every method,
+    drops marked (x); ideal condition, the episodes every method shares."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(2, 3, figsize=(16, 9))
+    colors = dict(zip(IDEAL, ["tab:red", "tab:blue", "tab:gray", "tab:green", "tab:orange", "black", "tab:purple"]))
+    for ax, obj in zip(axes.flat, OBJECTS):
+        got, keys = data.shared("ideal", obj, MASSES, IDEAL)
+        for mth in IDEAL:
+            held = [(float(r["max_internal_force"]), float(r["tracking_error"])) for r in got[mth] if int(r["dropped"]) == 0]
+            drop = [(float(r["max_internal_force"]), float(r["tracking_error"])) for r in got[mth] if int(r["dropped"]) != 0]
+            if held:
+                ax.scatter([max(f, 0.1) for f, _ in held], [e for _, e in held], s=6, alpha=0.45, color=colors[mth],
+                           label="%s (%d dropped)" % (NAMES[mth], len(drop)))
+            if drop:
+                ax.scatter([max(f, 0.1) for f, _ in drop], [e for _, e in drop], s=30, marker="x", color=colors[mth])
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_title("%s (%d episodes per method)" % (obj, len(keys)))
+        ax.set_xlabel("peak internal force (N)")
+        ax.set_ylabel("tracking error, all T (m)")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7, markerscale=2)
+    fig.suptitle("Tracking error against peak internal force per episode, ideal condition (x: dropped)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "tracking_vs_force.png"), dpi=100)
+
+
+def median(xs):
+    xs = sorted(xs)
+    n = len(xs)
+    return float("nan") if n == 0 else (xs[n // 2] if n % 2 else 0.5 * (xs[n // 2 - 1] + xs[n // 2]))
+
+
+def ours_vs_best_fixed(data, L):
+    """The first screen: is a learned K better than the best fixed one, object by object?"""
+    L += ["## Ours against the best fixed K, per object", "",
+          "Episode by episode on the shared goals (A = Ours, B = the best fixed K per object of the landscape the run was made with; its episodes' k_x column says which): "
+          "on what share Ours tracks lower, and the mean paired difference Ours − best fixed with its 95 % interval, "
+          "over all episodes and over those neither dropped; then drops and the median peak internal force.", "",
+          "| condition | object | Ours lower on; mean Ours − best [95 %] | without drops | dropped: Ours / best | "
+          "median peak internal force (N): Ours / best | mean tracking Ours / best |",
+          "|---|---|---|---|---|---|---|"]
+    for cond, methods in (("ideal", IDEAL), ("real", REAL)):
+        for obj in OBJECTS:
+            got, keys = data.shared(cond, obj, MASSES, methods)
+            if not keys:
+                continue
+            o, b = got["ours"], got["best-fixed"]
+            L.append("| %s | %s | %s | %s | %d / %d | %.1f / %.1f | %.4f / %.4f |" % (
+                cond, obj, paired_cell(paired(data, cond, methods, "ours", "best-fixed", [obj])),
+                paired_cell(paired(data, cond, methods, "ours", "best-fixed", [obj], kept=True)),
+                sum(int(r["dropped"]) for r in o), sum(int(r["dropped"]) for r in b),
+                median(col(o, "max_internal_force")), median(col(b, "max_internal_force")),
+                mean(col(o, "tracking_error")), mean(col(b, "tracking_error"))))
+    L.append("")
 
 
 N_PROTOCOL = 21000  # the protocol's size (env/evaluation.h): a smaller CSV is a partial run
@@ -288,6 +349,7 @@ def main():
          "standard deviation over the episodes every method of its table shares (same object, mass and goal); "
          "`goals × masses` is how many. **Bold**: the lowest mean in the row." % (os.path.basename(path), len(rows),
                                                                                    n_ideal, n_real), ""]
+    ours_vs_best_fixed(data, L)
     L += ["## Table I: object tracking error over all T (m), ideal condition", ""]
     pooled = table(data, "ideal", IDEAL, OBJECTS, "tracking_error", L, with_paper=True, all_row=True)
     L += ["", "Pooled over the six objects: " + ", ".join("%s %.4f" % (NAMES[m], mean(col(pooled[m], "tracking_error")))
@@ -341,6 +403,7 @@ def main():
     open(os.path.join(a.dir, "report.md"), "w").write("\n".join(L) + "\n")
     if not a.no_figures:
         spread_figure(data, a.dir)
+        force_figure(data, a.dir)
     if a.readme:
         text = open(a.readme).read()
         open(a.readme, "w").write(splice(text, readme_section(data, rows, "results/eval/episodes.csv")))
