@@ -20,6 +20,7 @@ davil_gtest(test_rt_clock 60 davil_node)
 davil_gtest(test_histogram 60 davil_node)
 davil_gtest(test_flags 60 davil_node)
 davil_gtest(test_safe_decode 60 davil_node)
+davil_gtest(test_handler_guard 60 davil_node)
 davil_gtest(test_state_stream 60 davil_controller)
 davil_gtest(test_bus_url 60 davil_node)
 
