@@ -5,7 +5,9 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <string>
+#include <utility>
 
 #include "env/episode_runner.h"
 #include "env/workspace.h"
@@ -26,6 +28,7 @@ int main(int argc, char** argv) {
   double wall_us = 0, law_us = 0, iters = 0, contacts = 0;
   int64_t ticks = 0;
   double stage[mjNTIMER] = {0};
+  std::map<std::pair<std::string, std::string>, double> pairs;
   for (int e = 0; e < episodes; ++e) {
     EpisodeConfig c;
     c.task = make_task(object, mass, 100 + e);
@@ -37,6 +40,12 @@ int main(int argc, char** argv) {
     c.on_tick = [&](int64_t, const PlanSample&, const Scene& s) {
       iters += s.data()->solver_iter;
       contacts += s.data()->ncon;
+      // Which bodies touch, to tell the contacts the task needs from ones it pays for in vain.
+      for (int i = 0; i < s.data()->ncon; ++i) {
+        const mjModel* m = s.model();
+        const int b1 = m->geom_bodyid[s.data()->contact[i].geom1], b2 = m->geom_bodyid[s.data()->contact[i].geom2];
+        ++pairs[{mj_id2name(m, mjOBJ_BODY, std::min(b1, b2)) ?: "world", mj_id2name(m, mjOBJ_BODY, std::max(b1, b2)) ?: "world"}];
+      }
     };
     FixedStiffness k(default_stiffness());
     Scene& scene = runner.scene(object, mass);
@@ -56,5 +65,8 @@ int main(int argc, char** argv) {
     if (stage[t] > 0)
       std::printf("  mujoco %-15s %6.1f %%  %7.1f us per tick\n", names[t], 100 * stage[t] / wall_us, stage[t] / ticks);
   std::printf("  solver iterations %.1f, contacts %.1f per step\n", iters / ticks, contacts / ticks);
+  std::printf("  contacts per step by body pair:\n");
+  for (const auto& [bodies, n] : pairs)
+    std::printf("    %-14s %-14s %6.2f\n", bodies.first.c_str(), bodies.second.c_str(), n / ticks);
   return 0;
 }

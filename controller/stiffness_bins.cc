@@ -41,8 +41,8 @@ bool StiffnessBins::known(const std::array<std::vector<double>, 6>& values) {
   return values == first().values || values == policy().values;
 }
 
-int StiffnessBins::prior_index(const std::vector<double>& axis_values, int axis) {
-  const double k = axis < 3 ? 1600 : 320;
+int StiffnessBins::prior_index(const std::vector<double>& axis_values, int axis, double center_k) {
+  const double k = axis < 3 ? center_k : center_k / 5;
   auto it = std::find(axis_values.begin(), axis_values.end(), k);
   if (it == axis_values.end()) throw std::out_of_range("stiffness bins of axis " + std::to_string(axis) + " lack the prior's " + std::to_string(int(k)));
   return int(it - axis_values.begin());

@@ -29,8 +29,9 @@ struct StiffnessBins {
   // Every set a policy file may hold (first, policy).
   static bool known(const std::array<std::vector<double>, 6>& values);
   // The bin of each axis the first policy prefers and the first decision's previous K stand on:
-  // 1600 N/m and 320 Nm/rad in every set (the middle of the first one).
-  static int prior_index(const std::vector<double>& axis_values, int axis);
+  // center_k N/m translational and center_k / 5 Nm/rad rotational. 1600 (the middle of the first
+  // set) unless a training config names init_bin_center. Throws naming the axis if it is no bin.
+  static int prior_index(const std::vector<double>& axis_values, int axis, double center_k = 1600);
   int count(int axis) const { return int(values[axis].size()); }
   // K for one bin index per axis; throws std::out_of_range naming the axis for a bad index.
   Vector6d at(const std::array<int, 6>& index) const;

@@ -10,7 +10,8 @@ namespace davil {
 
 Vector6d Policy::initial_k() const {
   Vector6d k;
-  for (int a = 0; a < 6; ++a) k[a] = file_.bin_values[a][size_t(StiffnessBins::prior_index(file_.bin_values[a], a))];
+  for (int a = 0; a < 6; ++a)
+    k[a] = file_.bin_values[a][size_t(StiffnessBins::prior_index(file_.bin_values[a], a, prior_center_))];
   return k;
 }
 
@@ -36,7 +37,9 @@ Policy Policy::load(const std::string& path) {
 
 Policy::Policy(rl::PolicyFile file) : file_(std::move(file)) {
   period_ = int(std::lround(1000.0 / file_.rate_hz));
-  file_.norm.clip = TrainConfig::parse(file_.config_text, "the config in the policy file").obs_clip;
+  const TrainConfig cfg = TrainConfig::parse(file_.config_text, "the config in the policy file");
+  file_.norm.clip = cfg.obs_clip;
+  prior_center_ = cfg.init_bin_center;
 }
 
 PolicyDecision Policy::decide(const ArmStateView& s, const Plan& plan, const Vector6d& k_prev, int64_t decision,

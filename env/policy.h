@@ -39,6 +39,7 @@ class Policy {
  private:
   rl::PolicyFile file_;
   int period_ = 50;
+  double prior_center_ = 1600;  // the config's init_bin_center
 };
 
 }  // namespace davil

@@ -1,5 +1,6 @@
 #include "env/train_config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -8,6 +9,8 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+
+#include "controller/stiffness_bins.h"
 
 namespace davil {
 
@@ -107,6 +110,16 @@ const std::map<std::string, Field>& fields() {
                                }}},
       {"obs_clip", real(&TrainConfig::obs_clip, 1, 1e3)},
       {"init_bin_spread", real(&TrainConfig::init_bin_spread, 0, 100)},
+      {"init_bin_center", optional({[](const TrainConfig& c) { return num(c.init_bin_center); },
+                                    [](TrainConfig& c, const std::string& s) {
+                                      const double v = to_num(s);
+                                      const auto& b = StiffnessBins::policy().values;
+                                      if (std::find(b[0].begin(), b[0].end(), v) == b[0].end() ||
+                                          std::find(b[3].begin(), b[3].end(), v / 5) == b[3].end())
+                                        throw std::invalid_argument("must be a translational stiffness bin whose fifth is a rotational one (1600, 3200, 6400, ...)");
+                                      c.init_bin_center = v;
+                                    }},
+                                   [](const TrainConfig& c) { return c.init_bin_center == 1600; })},
       {"stiffness_bins", optional({[](const TrainConfig& c) { return c.stiffness_bins; },
                                    [](TrainConfig& c, const std::string& v) {
                                      if (v != "first" && v != "extended")

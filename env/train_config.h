@@ -37,6 +37,9 @@ struct TrainConfig {
   // 25600 N/m every decision, and those jumps make the QP infeasible and drop nearly every
   // object, so nothing is learned; starting near the middle explores by neighbouring bins.
   double init_bin_spread = 1.5;
+  // That middle bin, translational N/m (rotational: a fifth of it). Absent from a config: 1600,
+  // the middle of the first set; policies/ppo.conf centres on the extended set's middle.
+  double init_bin_center = 1600;
   // The stiffness bins the policy acts in (controller/stiffness_bins.h): "first" (100 ... 25600
   // N/m; the committed policies' configs, which do not name it) or "extended" (to 100000 N/m).
   std::string stiffness_bins = "first";

@@ -168,7 +168,7 @@ rl::PolicyFile new_policy_file(const TrainConfig& cfg, uint64_t seed) {
     Eigen::VectorXd& b = f.net.mlps()[1]->layers().back().b;
     int o = 0;
     for (int a = 0; a < 6; ++a) {
-      const int n = bins.count(a), mid = StiffnessBins::prior_index(bins.values[a], a);
+      const int n = bins.count(a), mid = StiffnessBins::prior_index(bins.values[a], a, cfg.init_bin_center);
       for (int i = 0; i < n; ++i) b[o + i] = -double((i - mid) * (i - mid)) / (2 * cfg.init_bin_spread * cfg.init_bin_spread);
       o += n;
     }

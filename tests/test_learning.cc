@@ -162,6 +162,35 @@ TEST(TrainConfigFile, StrictAndCanonical) {
   EXPECT_THROW(TrainConfig::load("/no/such/ppo.conf"), std::runtime_error);
 }
 
+TEST(TrainConfigFile, ThePriorCentreIsWhereTheFirstPolicyPeaksAndStarts) {
+  // init_bin_center moves the first policy's preferred bins and the first decision's previous K
+  // together; absent, they stay at 1600 N/m / 320 Nm/rad and the canonical text omits it.
+  TrainConfig v1 = TrainConfig::load(std::string(DAVIL_SOURCE_DIR) + "/policies/ppo_v1.conf");
+  EXPECT_EQ(v1.init_bin_center, 1600);
+  EXPECT_EQ(v1.canonical().find("init_bin_center"), std::string::npos);
+  for (double centre : {1600.0, 3200.0, 12800.0}) {
+    TrainConfig c = TrainConfig::load(default_train_config_path());
+    c.init_bin_center = centre;
+    c = TrainConfig::parse(c.canonical(), "x");
+    EXPECT_EQ(c.init_bin_center, centre);
+    rl::PolicyFile f = new_policy_file(c, 3);
+    f.kind = "policy";
+    const Eigen::VectorXd& b = f.net.mlps()[1]->layers().back().b;
+    int o = 0;
+    for (int a = 0; a < 6; ++a) {
+      const int n = f.shape.bins[size_t(a)];
+      Eigen::Index top;
+      b.segment(o, n).maxCoeff(&top);
+      EXPECT_EQ(f.bin_values[size_t(a)][size_t(top)], a < 3 ? centre : centre / 5) << "axis " << a;
+      o += n;
+    }
+    const Vector6d k0 = Policy(f).initial_k();
+    for (int a = 0; a < 6; ++a) EXPECT_EQ(k0[a], a < 3 ? centre : centre / 5);
+  }
+  EXPECT_THROW(TrainConfig::parse(v1.canonical() + "init_bin_center = 3000\n", "cfg"), std::runtime_error);
+  EXPECT_THROW(TrainConfig::parse(v1.canonical() + "init_bin_center = 140\n", "cfg"), std::runtime_error);  // 28 is no rotational bin
+}
+
 // A policy for this build with a sharpened random head, so its K depends on the state.
 Policy test_policy(uint64_t seed) {
   TrainConfig cfg = TrainConfig::load(default_train_config_path());
