@@ -70,8 +70,14 @@ set_tests_properties(demo_pick_place_over_lcm PROPERTIES
   PASS_REGULAR_EXPRESSION "tracking error: 0\\.0[0-4][0-9]+[^\n]*\n[^\n]*: placed" TIMEOUT 120 RUN_SERIAL TRUE)
 
 # The launcher refuses a URL that could leave the host, and a bad object is a clear error.
-add_test(NAME pick_place_rejects_ttl COMMAND ${CMAKE_SOURCE_DIR}/tools/pick_place.sh --lcm-url "udpm://239.255.76.67:7824?ttl=1")
-set_tests_properties(pick_place_rejects_ttl PROPERTIES WILL_FAIL TRUE)
+# It must fail and say why: the refusal message, not any failure (a crash would also fail).
+add_test(NAME pick_place_rejects_ttl COMMAND bash -c "out=$(DAVIL_SKIP_SETUP=1 ${CMAKE_SOURCE_DIR}/tools/pick_place.sh --lcm-url 'udpm://239.255.76.67:7824?ttl=1' 2>&1); rc=$?; echo \"$out\"; echo \"exit $rc\"")
+set_tests_properties(pick_place_rejects_ttl PROPERTIES PASS_REGULAR_EXPRESSION "the LCM URL must carry exactly one ttl=0 \\(traffic stays on this host\\), not 'udpm://239.255.76.67:7824\\?ttl=1'\nexit 2")
+
+# Every script's --help: usage, exit 0, nothing built, started or written.
+add_test(NAME scripts_help COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts_help.sh)
+set_tests_properties(scripts_help PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
+  PASS_REGULAR_EXPRESSION "scripts_help ok" TIMEOUT 300 RUN_SERIAL TRUE)
 # The TTL is parsed, not pattern-matched: each of these is refused with the reason.
 foreach(bad "ttl=05" "ttl=1&ttl=0" "ttl=0x1" "noquery")
   string(MAKE_C_IDENTIFIER "${bad}" id)

@@ -2,6 +2,7 @@
 # run_episodes --csv writes the columns in order, one row per episode, rows that parse
 # (Python's csv module), and --resume adds none for episodes already there.
 set -euo pipefail
+case "${1:-}" in -h|--help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;; esac  # usage: the lines above
 bin="$1"
 dir="$(mktemp -d)"
 trap 'rm -rf "$dir"' EXIT

@@ -4,6 +4,7 @@
 # must hold a number for every method and object in Table I, the all-objects row and the real
 # table, and the paper's numbers beside them.
 set -euo pipefail
+case "${1:-}" in -h|--help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;; esac  # usage: the lines above
 here="$(cd "$(dirname "$0")/.." && pwd)"
 build="$1"
 dir="$(mktemp -d)"

@@ -6,6 +6,7 @@
 # Also: another protocol is refused in that directory, a shard out of range is an error, and
 # merging a file twice with a changed result is refused.
 set -euo pipefail
+case "${1:-}" in -h|--help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;; esac  # usage: the lines above
 bin="$1"
 dir="$(mktemp -d)"
 trap 'rm -rf "$dir"' EXIT

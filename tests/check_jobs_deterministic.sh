@@ -2,6 +2,7 @@
 # run_episodes --jobs 2 prints the same episode lines as --jobs 1 (timing columns aside), both
 # runs exit 0 and every object is placed.
 set -euo pipefail
+case "${1:-}" in -h|--help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;; esac  # usage: the lines above
 bin="$1"
 dir="$(mktemp -d)"
 trap 'rm -rf "$dir"' EXIT

@@ -5,6 +5,7 @@
 # may miss a few messages of a lockstep flood (UDP); at least 90 % of the ticks must be there.
 # Then plot_trace.py draws the K and torque figures from it.
 set -euo pipefail
+case "${1:-}" in -h|--help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;; esac  # usage: the lines above
 here="$(cd "$(dirname "$0")/.." && pwd)"
 build="$1"
 dir="$(mktemp -d)"

@@ -2,6 +2,7 @@
 # tools/policy_diff.py: a re-run's file (another --out path and wall time) is the same policy;
 # one changed parameter, or a changed header line, is not; a truncated file is refused.
 set -uo pipefail
+case "${1:-}" in -h|--help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;; esac  # usage: the lines above
 here="$(cd "$(dirname "$0")/.." && pwd)"
 diff_py="$here/tools/policy_diff.py"
 p="$here/policies/ideal/ours_chair.bin"

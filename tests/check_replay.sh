@@ -3,6 +3,7 @@
 # 7832) replayed through a fresh controller gives every torque bit for bit; through a controller
 # with another default K the first differing tick is reported and the exit code is 1.
 set -euo pipefail
+case "${1:-}" in -h|--help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;; esac  # usage: the lines above
 here="$(cd "$(dirname "$0")/.." && pwd)"
 build="$1"
 dir="$(mktemp -d)"

@@ -3,6 +3,7 @@
 # what it gives one run at a time on both cores (tools/policy_diff.py). Two short runs (one
 # update each) of the real chair and the ideal crate.
 set -uo pipefail
+case "${1:-}" in -h|--help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;; esac  # usage: the lines above
 here="$(cd "$(dirname "$0")/.." && pwd)"
 dir="$(mktemp -d)"
 trap 'rm -rf "$dir"' EXIT

@@ -5,6 +5,7 @@
 # no TORQUE_CMD or full-rate status. Read back from lcm-logger files of both buses with log_info.
 # Port 7836 (fast bus 8836). Skipped where SCHED_FIFO is not permitted (no fast bus then).
 set -uo pipefail
+case "${1:-}" in -h|--help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;; esac  # usage: the lines above
 here="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${DAVIL_BUILD_DIR:-$here/build}"
 chrt -f 1 true 2>/dev/null || { echo "fast bus skipped: chrt -f not permitted"; exit 0; }

@@ -12,6 +12,7 @@
 #   fuzz_flood.sh --replay OBJECT PORT   lockstep, replays only: the episode is bit-identical to
 #                                        the calm one (torque digest and tracking error).
 set -uo pipefail
+case "${1:-}" in -h|--help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;; esac  # usage: the lines above
 here="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${DAVIL_BUILD_DIR:-$here/build}"
 replay=""

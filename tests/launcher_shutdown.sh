@@ -5,6 +5,7 @@
 # the group dies (the controller is killed): the launcher stops the rest at once and exits
 # non-zero.
 set -uo pipefail
+case "${1:-}" in -h|--help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;; esac  # usage: the lines above
 here="$(cd "$(dirname "$0")/.." && pwd)"
 left() { pgrep -f "$1" | grep -v "^$$\$" || true; }
 fail() { echo "FAIL: $*"; pkill -f "$2" 2>/dev/null; exit 1; }

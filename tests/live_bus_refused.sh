@@ -2,6 +2,7 @@
 # A second group on a live bus: with a sim_server alive on the URL, pick_place.sh and replay.sh
 # refuse (exit 2), naming what they heard; replay.sh --force would play.
 set -uo pipefail
+case "${1:-}" in -h|--help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;; esac  # usage: the lines above
 here="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${DAVIL_BUILD_DIR:-$here/build}"
 url="udpm://239.255.76.67:7826?ttl=0"

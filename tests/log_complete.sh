@@ -4,6 +4,7 @@
 # it has queued when signalled). In real time and in lockstep, the log's TORQUE_CMD must reach
 # the episode's end: past the last decimated status (the done stage, ~tick 9700). Port 7871.
 set -uo pipefail
+case "${1:-}" in -h|--help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;; esac  # usage: the lines above
 here="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${DAVIL_BUILD_DIR:-$here/build}"
 dir="$(mktemp -d)"

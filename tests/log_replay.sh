@@ -2,6 +2,7 @@
 # Records a lockstep episode with `pick_place.sh --log`, replays it with tools/replay.sh onto a
 # second bus while lcm-logger records that bus, and checks the replay carried the messages.
 set -euo pipefail
+case "${1:-}" in -h|--help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;; esac  # usage: the lines above
 here="$(cd "$(dirname "$0")/.." && pwd)"
 dir="$(mktemp -d)"
 trap 'kill $logger 2>/dev/null || true; rm -rf "$dir"' EXIT

@@ -3,6 +3,7 @@
 # episode (run_episodes --condition real): the sim's friction, noise and delay are the same
 # over LCM as in one process. A seed no other test uses; port 7866.
 set -uo pipefail
+case "${1:-}" in -h|--help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;; esac  # usage: the lines above
 here="$(cd "$(dirname "$0")/.." && pwd)"
 build="$1"
 dir="$(mktemp -d)"

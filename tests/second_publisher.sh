@@ -4,6 +4,7 @@
 # it on HEALTH, the episode tool stops, and the launcher stops the group saying so (exit 5), no
 # process left behind. Port 7834.
 set -uo pipefail
+case "${1:-}" in -h|--help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;; esac  # usage: the lines above
 here="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${DAVIL_BUILD_DIR:-$here/build}"
 dir="$(mktemp -d)"

@@ -4,6 +4,7 @@
 # carry their own run id and reject the other's messages, so each episode reports its own
 # object, is placed, and says how many of the other group's messages it ignored.
 set -uo pipefail
+case "${1:-}" in -h|--help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;; esac  # usage: the lines above
 here="$(cd "$(dirname "$0")/.." && pwd)"
 dir="$(mktemp -d)"
 trap 'rm -rf "$dir"' EXIT

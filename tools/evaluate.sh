@@ -10,6 +10,7 @@
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 build="${DAVIL_BUILD_DIR:-$here/build}"
+case "${1:-}" in -h|--help) sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac  # before the build
 [ -n "${DAVIL_SKIP_SETUP:-}" ] || "$here/tools/setup.sh" > /dev/null
 out="" quick=0 args=()
 while [ $# -gt 0 ]; do

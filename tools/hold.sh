@@ -3,6 +3,7 @@
 # both arms are held at their start posture for 5 s and the joint drift is printed.
 # usage: tools/hold.sh [--lcm-url URL] [--object NAME] [--mass KG]
 set -euo pipefail
+case "${1:-}" in -h|--help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;; esac  # usage: the lines above
 here="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${DAVIL_BUILD_DIR:-$here/build}"
 url="udpm://239.255.76.67:7667?ttl=0" object=chair mass=1

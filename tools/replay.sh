@@ -12,6 +12,7 @@
 # usage: tools/replay.sh FILE [--lcm-url URL] [--speed FACTOR] [--force]
 #        tools/replay.sh FILE --check [--controller "FLAGS"]
 set -euo pipefail
+case "${1:-}" in -h|--help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;; esac  # usage: the lines above
 [ $# -ge 1 ] || { echo "usage: tools/replay.sh FILE [--lcm-url URL] [--speed FACTOR] | FILE --check [--controller FLAGS]" >&2; exit 2; }
 file="$1"; shift
 [ -f "$file" ] || { echo "replay.sh: no log file '$file'" >&2; exit 2; }

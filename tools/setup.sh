@@ -2,6 +2,7 @@
 # Installs the Debian packages the project needs (only those missing, so a second run is fast),
 # then configures and builds into build/. Called by tools/demo.sh and tools/test.sh.
 set -euo pipefail
+case "${1:-}" in -h|--help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;; esac  # usage: the lines above
 here="$(cd "$(dirname "$0")/.." && pwd)"
 build="${DAVIL_BUILD_DIR:-$here/build}"
 
