@@ -20,6 +20,7 @@
 #include "node/health.h"
 #include "node/run_id.h"
 #include "node/stats.h"
+#include "policy_server/state_spacing.h"
 #include "trajectory/plan_msg.h"
 
 namespace davil {
@@ -51,6 +52,7 @@ class PolicyNode : public LcmNode {
   int run(const std::atomic<bool>& stop) override {
     while (!stop) {
       lcm_.handleTimeout(20);
+      if (!fatal_.empty()) throw std::runtime_error(fatal_);
       if (health_.due()) {  // inference time over the last (up to) 2000 decisions
         health_.msg().latency_p50_us = infer_.percentile(0.5);
         health_.msg().latency_p99_us = infer_.percentile(0.99);
@@ -114,6 +116,13 @@ class PolicyNode : public LcmNode {
       last_tick_ = -1;
       pending_.reset();
     }
+    spacing_.observe(s->episode, s->tick);
+    if (spacing_.misses(period_)) {
+      fatal_ = "this bus carries every " + std::to_string(spacing_.step()) + "th state (sim_server --fast-url), and a decision every " +
+               std::to_string(period_) + " ticks cannot land on them (the in-process run decides at other ticks): use a policy rate " +
+               "whose period is a multiple of " + std::to_string(spacing_.step()) + " ticks (20 or 50 Hz) or run without a fast bus";
+      return;
+    }
     // One K per period of simulated time; a republished state (lockstep) is not a new tick.
     if (s->tick <= last_tick_ || s->tick % period_ != 0) return;
     if (policy_ && (!plan_ || plan_->episode != s->episode)) {
@@ -156,6 +165,8 @@ class PolicyNode : public LcmNode {
   Eigen::VectorXd obs_;
   SampleStats infer_{2000};
   int64_t period_ = 20, episode_ = -1, last_tick_ = -1, seq_ = 0;
+  StateSpacing spacing_;
+  std::string fatal_;  // a reason to stop, set in a handler (which must not throw into LCM)
   int64_t stale_ = 0;
   StateStream stream_;
   stiffness_t msg_{};

@@ -247,3 +247,9 @@ set_tests_properties(fault_matrix_three_cells PROPERTIES ENVIRONMENT "DAVIL_BUIL
 add_test(NAME train_all_parallel_equals_serial COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_train_all_parallel.sh)
 set_tests_properties(train_all_parallel_equals_serial PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
   PASS_REGULAR_EXPRESSION "train_all parallel ok" TIMEOUT 300 RUN_SERIAL TRUE)
+
+# The 10th-state contract of a fast bus: a 40 Hz policy is refused by the launcher and by
+# policy_server; a 20 Hz one runs (ports 7962, 8962).
+add_test(NAME decimated_bus_refuses_a_40hz_policy COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/decimated_bus_policy_rate.sh)
+set_tests_properties(decimated_bus_refuses_a_40hz_policy PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
+  PASS_REGULAR_EXPRESSION "decimated bus contract ok" TIMEOUT 180 RUN_SERIAL TRUE)

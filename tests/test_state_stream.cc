@@ -151,3 +151,32 @@ TEST(StateStream, ADeterministicDuplicateRepeatingOurHistoryIsHarmless) {
 
 }  // namespace
 }  // namespace davil
+
+// The policy_server's check of the main bus' state spacing (a fast bus leaves every 10th).
+#include "policy_server/state_spacing.h"
+
+TEST(StateSpacing, TenthStatesRefuseA25TickPeriodAndAllowMultiplesOfTen) {
+  davil::StateSpacing s;
+  for (int64_t t = 0; t <= 40; t += 10) s.observe(3, t);
+  EXPECT_EQ(s.step(), 0);  // four gaps: not yet known
+  s.observe(3, 50);
+  EXPECT_EQ(s.step(), 10);
+  EXPECT_TRUE(s.misses(25));   // 40 Hz
+  EXPECT_FALSE(s.misses(50));  // 20 Hz
+  EXPECT_FALSE(s.misses(20));  // 50 Hz
+}
+
+TEST(StateSpacing, AFullRateBusWithLostPacketsIsNotDecimated) {
+  davil::StateSpacing s;
+  int64_t t = 0;
+  for (int i = 0; i < 2000; ++i) {
+    t += (i % 7 == 3) ? 2 + i % 3 : 1;  // now and then one or two states lost
+    s.observe(1, t);
+  }
+  EXPECT_FALSE(s.misses(25));
+  EXPECT_EQ(s.step(), 1);
+  // A new episode starts over; ticks only go forward within one.
+  s.observe(2, 0);
+  for (int64_t k = 10; k <= 30; k += 10) s.observe(2, k);
+  EXPECT_EQ(s.step(), 1);  // three gaps of 10 do not yet override what was known
+}

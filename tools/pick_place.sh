@@ -106,6 +106,15 @@ if [ "$rt" = 1 ]; then
   fi
 fi
 [ -n "$k" ] && kflag=(--k "$k")
+# With a fast bus the main bus carries every 10th state, so a policy decides in step with the
+# in-process run only if its period is a multiple of 10 ticks (policy_server checks it too).
+if [ -n "${fast_url:-}" ] && [ -n "$policy" ] && [ -f "$policy" ]; then
+  prate=$(grep -a -m1 '^rate_hz ' "$policy" | cut -d' ' -f2)
+  if [ -n "$prate" ] && ! awk -v r="$prate" 'BEGIN { p = 1000 / r; exit !(p == int(p) && p % 10 == 0) }'; then
+    echo "pick_place.sh: policy '$policy' decides at $prate Hz, every $(awk -v r="$prate" 'BEGIN { print 1000 / r }') ticks, but with --rt the main bus carries every 10th state: use a policy whose period is a multiple of 10 ticks (20 or 50 Hz), or run with --log (one bus)" >&2
+    exit 2
+  fi
+fi
 # The logger asks for a 4 MB socket buffer and, where this machine allows it, runs under
 # SCHED_FIFO: at normal priority on a busy machine it is not scheduled often enough for a
 # lockstep burst and the log misses 1-3 % of the messages (the kernel caps the buffer at
