@@ -1,11 +1,21 @@
 include(GoogleTest)
 
+# One CTest label per test (README "Tests"): unit - seconds, no process or bus, the inner loop
+# (tools/test.sh -L unit); integration - processes, LCM, whole episodes; slow - integration
+# tests of a minute or more each (tools/test.sh -LE slow skips them). GoogleTest binaries not
+# listed here are unit.
+set(davil_slow_gtests test_task_fidelity test_episodes test_learning)
+
 # One GoogleTest binary from NAME.cc, linked to the given libraries, each test case a CTest test
-# with this timeout (seconds).
+# with this timeout (seconds) and its binary's labels.
 function(davil_gtest name timeout)
   add_executable(${name} ${name}.cc)
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main)
-  gtest_discover_tests(${name} PROPERTIES TIMEOUT ${timeout})
+  set(labels unit)
+  if(name IN_LIST davil_slow_gtests)
+    set(labels slow)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES TIMEOUT ${timeout} LABELS "${labels}")
 endfunction()
 
 # Unit and in-process tests.
@@ -29,7 +39,7 @@ add_executable(test_sim_server_lcm test_sim_server_lcm.cc)
 target_link_libraries(test_sim_server_lcm PRIVATE davil_controller davil_node GTest::gtest_main)
 target_compile_definitions(test_sim_server_lcm PRIVATE SIM_SERVER_BIN="$<TARGET_FILE:sim_server>")
 add_dependencies(test_sim_server_lcm sim_server)
-gtest_discover_tests(test_sim_server_lcm PROPERTIES TIMEOUT 120)
+gtest_discover_tests(test_sim_server_lcm PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE LABELS integration)
 
 # The committed model files are exactly what the generator writes from DESIGN.md's facts.
 add_test(NAME models_match_generator
@@ -107,7 +117,7 @@ target_compile_definitions(test_process_group PRIVATE SIM_SERVER_BIN="$<TARGET_F
   TRAJECTORY_BIN="$<TARGET_FILE:trajectory>" CONTROLLER_BIN="$<TARGET_FILE:controller>"
   POLICY_SERVER_BIN="$<TARGET_FILE:policy_server>")
 add_dependencies(test_process_group sim_server trajectory controller policy_server)
-gtest_discover_tests(test_process_group PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+gtest_discover_tests(test_process_group PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE LABELS integration)
 
 davil_gtest(test_stiffness 60 davil_controller)
 
@@ -115,7 +125,7 @@ add_executable(test_plan_msg test_plan_msg.cc)
 target_link_libraries(test_plan_msg PRIVATE davil_trajectory_node GTest::gtest_main)
 # Calling lcm-gen's decode() directly lets GCC inline it and warn about its own msg_hash local.
 target_compile_options(test_plan_msg PRIVATE -Wno-maybe-uninitialized)
-gtest_discover_tests(test_plan_msg PROPERTIES TIMEOUT 60)
+gtest_discover_tests(test_plan_msg PROPERTIES TIMEOUT 60 LABELS unit)
 
 davil_gtest(test_log_trace 60 davil_log_trace)
 davil_gtest(test_no_alloc 120 davil_env)
@@ -148,7 +158,7 @@ davil_gtest(test_plateau 60 davil_env)
 add_executable(test_evaluation test_evaluation.cc)
 target_link_libraries(test_evaluation PRIVATE davil_env GTest::gtest_main)
 target_compile_definitions(test_evaluation PRIVATE DAVIL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(test_evaluation PROPERTIES TIMEOUT 60)
+gtest_discover_tests(test_evaluation PROPERTIES TIMEOUT 60 LABELS unit)
 
 davil_gtest(test_learning 300 davil_env)
 target_compile_definitions(test_learning PRIVATE DAVIL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -253,3 +263,23 @@ set_tests_properties(train_all_parallel_equals_serial PROPERTIES ENVIRONMENT "DA
 add_test(NAME decimated_bus_refuses_a_40hz_policy COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/decimated_bus_policy_rate.sh)
 set_tests_properties(decimated_bus_refuses_a_40hz_policy PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
   PASS_REGULAR_EXPRESSION "decimated bus contract ok" TIMEOUT 180 RUN_SERIAL TRUE)
+
+# Labels of the tests above that are not GoogleTest cases: unit if listed here, slow if listed
+# below, else integration. Real-time and two-core tests run alone (RUN_SERIAL).
+set(davil_unit_tests models_match_generator pick_place_rejects_ttl episode_rejects_unknown_object scripts_help
+    eval_report_statistics readme_results_match_csv compliant_summary_matches_csv policy_diff)
+set(davil_slow_tests evaluate_quick evaluate_shards_merge_resume fuzz_targets_6s_each fault_matrix_three_cells
+    replay_flood_leaves_a_lockstep_episode_bit_identical log_under_load_reaches_the_episode_end
+    train_all_parallel_equals_serial run_episodes_jobs_deterministic)
+get_property(davil_tests DIRECTORY PROPERTY TESTS)
+foreach(t ${davil_tests})
+  if(t IN_LIST davil_unit_tests OR t MATCHES "^(mujoco_testxml_|launchers_parse_ttl_)")
+    set_property(TEST ${t} PROPERTY LABELS unit)
+  else()
+    set_property(TEST ${t} PROPERTY LABELS integration)
+  endif()
+  if(t IN_LIST davil_slow_tests OR t MATCHES "^fuzz_flood_during_")
+    set_property(TEST ${t} PROPERTY LABELS slow)
+  endif()
+endforeach()
+set_tests_properties(lcm_pingpong_answers evaluate_quick PROPERTIES RUN_SERIAL TRUE)

@@ -162,6 +162,15 @@ TEST(TrainConfigFile, StrictAndCanonical) {
   EXPECT_THROW(TrainConfig::load("/no/such/ppo.conf"), std::runtime_error);
 }
 
+TEST(TrainConfigFile, TheCompliantRetrainingDiffersFromOursOnlyInTheInternalForceTerm) {
+  TrainConfig ours = TrainConfig::load(default_train_config_path());
+  TrainConfig compliant = TrainConfig::load(std::string(DAVIL_SOURCE_DIR) + "/policies/ppo_compliant_v2.conf");
+  EXPECT_EQ(ours.reward.w_internal, 0);
+  EXPECT_GT(compliant.reward.w_internal, 0);
+  compliant.reward.w_internal = ours.reward.w_internal;
+  EXPECT_EQ(compliant.canonical(), ours.canonical());
+}
+
 TEST(TrainConfigFile, ThePriorCentreIsWhereTheFirstPolicyPeaksAndStarts) {
   // init_bin_center moves the first policy's preferred bins and the first decision's previous K
   // together; absent, they stay at 1600 N/m / 320 Nm/rad and the canonical text omits it.

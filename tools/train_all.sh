@@ -1,7 +1,7 @@
 #!/bin/bash
 # Trains every policy of the protocol (README "Learning"): Ours, Ours w/o EMA and RL+IC for the
 # six objects and all objects in the ideal condition, and Ours for the six in the real one (27),
-# plus the compliance-aware Ours on the chair (--config policies/ppo_compliant.conf). Each run is
+# plus the compliance-aware Ours on the chair (--config policies/ppo_compliant_v2.conf). Each run is
 # resumed from its checkpoint when one is there and skipped when its manifest says it finished,
 # so the script is safe to kill and re-run, also on another machine from committed checkpoints.
 #   tools/train_all.sh [--dest policies] [--steps 50000] [--until-plateau F] [--only PATTERN[,PATTERN]]
@@ -41,7 +41,7 @@ for o in $objects; do runs+=("real ours_$o qp - $o"); done
 for o in $objects; do runs+=("ideal ours-no-ema_$o qp --no-ema $o"); done
 for o in $objects; do runs+=("ideal rl-ic_$o ic - $o"); done
 runs+=("ideal ours_all qp - all" "ideal ours-no-ema_all qp --no-ema all" "ideal rl-ic_all ic - all")
-runs+=("ideal ours-compliant_chair qp --config=policies/ppo_compliant.conf chair")
+runs+=("ideal ours-compliant_chair qp --config=policies/ppo_compliant_v2.conf chair")
 threads=$(( $(nproc) / parallel_n )); [ "$threads" -ge 1 ] || threads=1
 commands=()
 for r in "${runs[@]}"; do
