@@ -8,6 +8,7 @@
 #include <davil/stiffness_t.hpp>
 #include <davil/torque_command_t.hpp>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -100,6 +101,14 @@ class ControllerNode : public LcmNode {
                    "(of which the control law: p50 %.0f us, p99 %.0f us; the rest is the TORQUE_CMD publish)\n",
                    (unsigned long long)run_compute_.count(), run_compute_.percentile(0.5), run_compute_.percentile(0.99),
                    run_compute_.percentile(0.999), run_compute_.max(), run_law_.percentile(0.5), run_law_.percentile(0.99));
+    // A decision handled before its own state (both buses ready at once) has no arrival to
+    // measure from, so the latency covers the decisions that came after their state.
+    if (run_decision_.count() > 0)
+      std::fprintf(stderr,
+                   "controller: policy decisions: %lld applied; state to its STIFFNESS over %llu of them: p50 %.0f us, p99 %.0f us, "
+                   "max %.0f us\n",
+                   (long long)decisions_applied_, (unsigned long long)run_decision_.count(), run_decision_.percentile(0.5),
+                   run_decision_.percentile(0.99), run_decision_.max());
     if (opt_.mode == "hold" && have_first_) {
       double drift = (last_q_ - q0_).cwiseAbs().maxCoeff();
       std::printf("joint drift: %.3e rad (max over 14 joints after %.3f s)\n", drift, last_time_ - t0_);
@@ -179,6 +188,10 @@ class ControllerNode : public LcmNode {
       ++stale_stiffness_;
       return;
     }
+    // The decision's latency on this host's clock: from the state's arrival here to its answer's.
+    const StateArrival& a = arrival_[size_t(m->state_tick) % arrival_.size()];
+    if (a.episode == m->episode && a.tick == m->state_tick) run_decision_.add(double(monotonic_us() - a.us));
+    ++decisions_applied_;
     k_ = k;
     k_episode_ = m->episode;
     k_tick_ = m->state_tick;
@@ -202,6 +215,7 @@ class ControllerNode : public LcmNode {
       std::fprintf(stderr, "controller: %s\n", b.c_str());
     }
     if (v != StateVerdict::kNext) return;  // counted by the stream, reported on HEALTH
+    if (s->tick >= 0) arrival_[size_t(s->tick) % arrival_.size()] = {s->episode, s->tick, last_state_us_};
     try_answer(*s, key);
   }
 
@@ -365,6 +379,12 @@ class ControllerNode : public LcmNode {
   double t0_ = 0, last_time_ = 0;
   SampleStats compute_{2000};
   LogHistogram run_compute_, run_law_;  // whole run, reported at exit
+  struct StateArrival {
+    int64_t episode = -1, tick = -1, us = 0;
+  };
+  std::array<StateArrival, 512> arrival_{};  // the last states' arrival times, by tick
+  LogHistogram run_decision_;               // state to STIFFNESS, whole run, reported at exit
+  int64_t decisions_applied_ = 0;
 };
 
 }  // namespace

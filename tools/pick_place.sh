@@ -11,11 +11,29 @@
 # --rt: sim_server and controller under SCHED_FIFO with memory locked, pinned to CPUs 0 and 1,
 # and (without --log) their 1 kHz traffic on a bus of its own (port + 1000), when this machine
 # allows it (else a warning, and the group runs at normal priority on one bus).
+# --group FILE [--hosts NAME=netns:NS|ssh:TARGET|local,...]: the group from a group file (INI:
+# each process' host and extra flags, the bus, the options above; docs/groups.md). Flags given
+# on the command line override the file's options.
 set -uo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${DAVIL_BUILD_DIR:-$here/build}"
 url="udpm://239.255.76.67:7667?ttl=0"
 object=chair mass=1 seed=1 grasp=0 condition=ideal mode=qp solver=dual k="" log="" lockstep="" timeout=120 policy= rt=0
+fast_url="" group_split=0 group="" hosts=""
+for p in sim_server trajectory controller policy_server episode; do eval "host_$p=local hostname_$p=local extra_$p=()"; done
+# The group file first, so that the command line's flags override its options.
+args=("$@")
+for i in "${!args[@]}"; do
+  case "${args[$i]}" in
+    --group) group="${args[$((i + 1))]:-}" ;;
+    --hosts) hosts="${args[$((i + 1))]:-}" ;;
+  esac
+done
+if [ -n "$group" ]; then
+  parsed=$(python3 "$here/tools/group_file.py" "$group" --bin "$bin" --hosts "$hosts") || exit 2
+  eval "$parsed"
+fi
+host_lcm_logger="$host_episode"  # the log is taken where the episode tool runs
 while [ $# -gt 0 ]; do
   case "$1" in
     --lockstep) lockstep=--lockstep; shift ;;
@@ -32,16 +50,31 @@ while [ $# -gt 0 ]; do
     --log) log="$2"; shift 2 ;;
     --timeout) timeout="$2"; shift 2 ;;
     --rt) rt=1; shift ;;
-    -h|--help) sed -n '2,13p' "$0" | cut -c3-; exit 0 ;;
+    --group|--hosts) shift 2 ;;
+    -h|--help) sed -n '2,16p' "$0" | cut -c3-; exit 0 ;;
     *) echo "pick_place.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
 . "$here/tools/lcm_url.sh"
-require_local_url "$url" pick_place.sh
+# A group over several hosts has had its ttl=1 (and its pair's ttl=0 fast bus) checked by
+# group_file.py; everything else stays on this host.
+[ "$group_split" = 1 ] || require_local_url "$url" pick_place.sh
+[ -z "$fast_url" ] || require_local_url "$fast_url" pick_place.sh
+
+# exec_on HOSTSPEC command...: becomes the command on a group file's host (local, netns:NS,
+# ssh:TARGET), so its pid is the process' own (a signal reaches it). Only in a subshell: & or $().
+exec_on() {
+  local h="$1"; shift
+  case "$h" in
+    local) exec "$@" ;;
+    netns:*) exec ip netns exec "${h#netns:}" "$@" ;;
+    ssh:*) exec ssh -tt -o BatchMode=yes "${h#ssh:}" "cd $(printf %q "$here") && exec $(printf '%q ' "$@")" ;;
+  esac
+}
 
 # A live group on this URL (HEALTH heard) would hear ours and we theirs: refuse, naming it.
 if [ -z "${DAVIL_ALLOW_SHARED_BUS:-}" ]; then
-  if alive=$("$bin/tools/bus_probe" --lcm-url "$url" --ms 600); then :; else
+  if alive=$(exec_on "$host_episode" "$bin/tools/bus_probe" --lcm-url "$url" --ms 600); then :; else
     if [ -n "$alive" ]; then
       echo "pick_place.sh: another process group is alive on $url: $(echo $alive | tr '\n' ' ')" >&2
       echo "pick_place.sh: choose another URL, e.g. --lcm-url 'udpm://239.255.76.67:$((7668 + RANDOM % 200))?ttl=0' (or stop that group)" >&2
@@ -80,9 +113,12 @@ cleanup() {
 trap cleanup EXIT
 trap 'echo "pick_place.sh: interrupted" >&2; exit 130' INT TERM
 
-start() {  # name command...
-  names+=("$1"); shift
-  "$@" &
+start() {  # name command...: on the name's host, with the group file's extra flags
+  local name="$1" h x; shift
+  names+=("$name")
+  h="host_${name//-/_}"; h="${!h:-local}"
+  x="extra_${name//-/_}[@]"
+  exec_on "$h" "$@" ${!x+"${!x}"} &
   pids+=($!)
 }
 kflag=()
@@ -96,15 +132,15 @@ if [ "$rt" = 1 ]; then
     # the controller: every other listener on a multicast group costs the 1 kHz loop (measured:
     # 3 idle listeners took a sim + controller pair from 43 to 403 late ticks in 10 s). Not with
     # --log: the log must hold every message of one bus.
-    if [ -z "$log" ]; then
+    if [ -z "$log" ] && [ -z "$fast_url" ]; then
       port=$(echo "$url" | sed -n 's|^udpm://[^:]*:\([0-9]*\).*|\1|p')
       fast_url=$(echo "$url" | sed "s|:$port|:$((port + 1000))|")
-      sim_rt+=(--fast-url "$fast_url") ctl_rt+=(--fast-url "$fast_url")
     fi
   else
     echo "pick_place.sh: warning: --rt: real-time scheduling is not permitted here (chrt -f fails: run as root or grant CAP_SYS_NICE); running at normal priority" >&2
   fi
 fi
+[ -n "$fast_url" ] && sim_rt+=(--fast-url "$fast_url") ctl_rt+=(--fast-url "$fast_url")
 [ -n "$k" ] && kflag=(--k "$k")
 # With a fast bus the main bus carries every 10th state, so a policy decides in step with the
 # in-process run only if its period is a multiple of 10 ticks (policy_server checks it too).
@@ -151,8 +187,8 @@ if [ -n "$policy" ]; then
   healthy=$healthy,policy_server
 fi
 
-"$bin/tools/episode" --run-id "$run_id" --lcm-url "$url" --object "$object" --mass "$mass" --seed "$seed" --grasp "$grasp" \
-  --timeout "$timeout" --wait-healthy "$healthy" &
+exec_on "$host_episode" "$bin/tools/episode" --run-id "$run_id" --lcm-url "$url" --object "$object" --mass "$mass" --seed "$seed" --grasp "$grasp" \
+  --timeout "$timeout" --wait-healthy "$healthy" ${extra_episode[@]+"${extra_episode[@]}"} &
 client=$!
 # Watchdog. The 1 kHz loop (sim_server, controller) and the logger are essential: if one dies
 # before the episode ends, stop everything. trajectory and policy_server are not: the controller

@@ -213,11 +213,11 @@ int main(int argc, char** argv) {
           char line[500];
           std::snprintf(line, sizeof line,
                         "%-8s %3.1f kg seed %3lld: tracking %.4f m, carry %.4f m, ee %.4f/%.4f m, max %.4f m, goal %.4f m, "
-                        "%s%s, infeasible %lld, internal %.1f N, qp %.1f/%.1f us, %.2f s wall\n",
+                        "%s%s, infeasible %lld, internal %.1f N, qp %.1f/%.1f us, torque digest %016llx, %.2f s wall\n",
                         c.task.object.c_str(), c.task.mass, (long long)c.task.seed, m.tracking_error(), m.carry_error(),
                         m.ee_error(0), m.ee_error(1), m.max_object_error(), m.final_goal_error(),
                         m.success() ? "success" : "FAIL", m.dropped() ? " dropped" : "", (long long)m.infeasible_ticks(),
-                        m.max_internal_force(), r.qp_solve_us_mean, r.qp_solve_us_max, r.wall_s);
+                        m.max_internal_force(), r.qp_solve_us_mean, r.qp_solve_us_max, (unsigned long long)m.torque_digest(), r.wall_s);
           const EpisodeRow row = episode_row(method, condition.name, c.task, r);
           return Done{line, trace, std::move(tick_trace), to_csv(row), m};
         },
