@@ -31,7 +31,7 @@ davil_gtest(test_histogram 60 davil_node)
 davil_gtest(test_flags 60 davil_node)
 davil_gtest(test_safe_decode 60 davil_node)
 davil_gtest(test_handler_guard 60 davil_node)
-davil_gtest(test_state_stream 60 davil_controller)
+davil_gtest(test_state_stream 60 davil_controller davil_node)
 davil_gtest(test_bus_url 60 davil_node)
 
 # Multi-process tests: each starts the real process binaries on its own LCM port (ttl=0).
@@ -264,9 +264,14 @@ add_test(NAME decimated_bus_refuses_a_40hz_policy COMMAND ${CMAKE_CURRENT_SOURCE
 set_tests_properties(decimated_bus_refuses_a_40hz_policy PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
   PASS_REGULAR_EXPRESSION "decimated bus contract ok" TIMEOUT 180 RUN_SERIAL TRUE)
 
+# Group files: each kind of bad file is refused naming its line.
+add_test(NAME group_file_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_group_file.sh)
+set_tests_properties(group_file_errors PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
+  PASS_REGULAR_EXPRESSION "group files ok" TIMEOUT 60)
+
 # Labels of the tests above that are not GoogleTest cases: unit if listed here, slow if listed
 # below, else integration. Real-time and two-core tests run alone (RUN_SERIAL).
-set(davil_unit_tests models_match_generator pick_place_rejects_ttl episode_rejects_unknown_object scripts_help
+set(davil_unit_tests models_match_generator pick_place_rejects_ttl group_file_errors episode_rejects_unknown_object scripts_help
     eval_report_statistics readme_results_match_csv compliant_summary_matches_csv policy_diff)
 set(davil_slow_tests evaluate_quick evaluate_shards_merge_resume fuzz_targets_6s_each fault_matrix_three_cells
     replay_flood_leaves_a_lockstep_episode_bit_identical log_under_load_reaches_the_episode_end

@@ -180,3 +180,28 @@ TEST(StateSpacing, AFullRateBusWithLostPacketsIsNotDecimated) {
   for (int64_t k = 10; k <= 30; k += 10) s.observe(2, k);
   EXPECT_EQ(s.step(), 1);  // three gaps of 10 do not yet override what was known
 }
+
+#include "node/health_silence.h"
+
+TEST(HealthSilence, QuietFor5PeriodsIsReportedOnceAndItsReturnWithTheGap) {
+  davil::HealthSilence s;
+  s.heard("controller", 0);
+  s.heard("trajectory", 0);
+  for (int64_t t = 100000; t <= 2000000; t += 100000) {
+    s.heard("controller", t);
+    if (t <= 400000) s.heard("trajectory", t);
+    auto c = s.changes(t);
+    if (t == 1000000) {  // 600 ms after trajectory's last HEALTH
+      ASSERT_EQ(c.size(), 1u);
+      EXPECT_EQ(c[0].process, "trajectory");
+      EXPECT_TRUE(c[0].silent);
+    } else {
+      EXPECT_TRUE(c.empty()) << t;
+    }
+  }
+  s.heard("trajectory", 2300000);
+  auto back = s.changes(2300000);
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_FALSE(back[0].silent);
+  EXPECT_EQ(back[0].silent_us, 1900000);
+}

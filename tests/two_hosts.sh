@@ -7,8 +7,9 @@
 #                          digest and tracking error
 #   two_hosts.sh rt        a real-time episode across the link places the object; the policy's
 #                          decision latency across the link beside the one-host figure
-#   two_hosts.sh fault MS  real time, stool at 5 kg: the workstation's end of the link down for
-#                          MS ms at 7 s of the episode, then up; prints what happened
+#   two_hosts.sh fault SIDE MS  real time, stool at 5 kg: one end of the link (SIDE: robot or
+#                          workstation) down for MS ms about 7 s into the episode, then up;
+#                          prints what happened
 # The namespaces (and with them the veth pair) are removed on every exit. Exit 77 (a CTest skip)
 # where namespaces cannot be made (not root, or no ip/netns support). Ports 7964, 8964, 7965.
 set -uo pipefail
@@ -104,20 +105,21 @@ case "$what" in
     echo "two hosts rt ok"
     ;;
   fault)
-    ms="${2:?fault needs the outage in ms}"
+    side="${2:?fault needs a side (robot or workstation) and the outage in ms}" ms="${3:?fault needs the outage in ms}"
+    case "$side" in robot) ns="$robot" dev="$vr" ;; workstation) ns="$ws" dev="$vw" ;; *) echo "two_hosts.sh: side '$side' is not robot or workstation" >&2; exit 2 ;; esac
     run > "$dir/out" 2>&1 &
     launcher=$!
     # 7 s into the episode: the episode starts once every process is healthy (about 1-2 s).
     for _ in $(seq 200); do grep -q "run id" "$dir/out" 2> /dev/null && break; sleep 0.05; done
     sleep 9
-    ip -n "$ws" link set "$vw" down
+    ip -n "$ns" link set "$dev" down
     sleep "$(awk -v m="$ms" 'BEGIN { print m / 1000 }')"
-    ip -n "$ws" link set "$vw" up
-    ip -n "$ws" route add 224.0.0.0/4 dev "$vw" 2> /dev/null  # the route went with the link
+    ip -n "$ns" link set "$dev" up
+    ip -n "$ns" route add 224.0.0.0/4 dev "$dev" 2> /dev/null  # the route went with the link
     wait "$launcher"
     code=$?
-    echo "link down ${ms} ms: launcher exit $code"
-    grep -E "^tracking error|: placed|dropped|stopped the group|exited|hold" "$dir/out" | head -8
+    echo "the $side's end of the link down ${ms} ms: launcher exit $code"
+    grep -E "^tracking error|: placed|dropped|stopped the group|exited|hold|STIFFNESS|HEALTH|heard again|timeout" "$dir/out" | grep -v "^controller: policy decisions" | head -8
     ;;
-  *) echo "two_hosts.sh: unknown mode '$what' (lockstep, rt, fault MS)" >&2; exit 2 ;;
+  *) echo "two_hosts.sh: unknown mode '$what' (lockstep, rt, fault SIDE MS)" >&2; exit 2 ;;
 esac

@@ -15,6 +15,7 @@
 #include "env/episode_runner.h"
 #include "env/workspace.h"
 #include "node/bus.h"
+#include "node/health_silence.h"
 #include "node/flags.h"
 #include "node/run_id.h"
 #include "node/sender_time.h"
@@ -32,9 +33,11 @@ struct Listener {
   bool reset_seen = false, done = false;
   controller_status_t last{};
   int64_t statuses = 0;
+  HealthSilence silence;
   void on_health(const lcm::ReceiveBuffer*, const std::string&, const health_t* h) {
     // A process of another run is not ours; one that has heard no run yet (0) will lock onto ours.
     if (h->run_id != 0 && run.id() != 0 && h->run_id != run.id()) return;
+    if (h->run_id == run.id()) silence.heard(h->process, monotonic_us());
     if (h->status == 1) healthy.insert(h->process);
     else if (h->status == 2) std::fprintf(stderr, "episode: %s reports: %s\n", h->process.c_str(), h->message.c_str());
     // Another publisher of this run's states: the episode cannot be trusted; stop the group.
@@ -119,6 +122,13 @@ int main(int argc, char** argv) {
         last_req = now;
       }
       lcm.handleTimeout(20);
+      for (const auto& c : l.silence.changes(monotonic_us())) {
+        if (c.silent)
+          std::fprintf(stderr, "episode: no HEALTH from %s for %.1f s: it or the link to it is down (the robot side holds the arms on its own)\n",
+                       c.process.c_str(), double(c.silent_us) * 1e-6);
+        else
+          std::fprintf(stderr, "episode: %s heard again after %.1f s\n", c.process.c_str(), double(c.silent_us) * 1e-6);
+      }
       if (!l.stop_reason.empty()) {
         std::fprintf(stderr, "episode: stopping the group: %s\n", l.stop_reason.c_str());
         return 5;
