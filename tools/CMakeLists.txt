@@ -8,8 +8,13 @@ target_link_libraries(episode PRIVATE davil_env davil_trajectory_node davil_cont
 # Frames of an episode (off-screen OpenGL through GLFW).
 find_package(glfw3 REQUIRED)
 find_package(OpenGL REQUIRED)
-add_executable(render_episode render_episode.cc png_writer.cc)
-target_link_libraries(render_episode PRIVATE davil_env davil_node glfw OpenGL::GL)
+# PNG frames through libpng, and MuJoCo's renderer in a GLFW context: the renders and the viewer.
+find_package(PNG REQUIRED)
+add_library(davil_view STATIC scene_view.cc png_file.cc)
+target_include_directories(davil_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(davil_view PUBLIC davil_mujoco Eigen3::Eigen glfw OpenGL::GL PNG::PNG)
+add_executable(render_episode render_episode.cc)
+target_link_libraries(render_episode PRIVATE davil_env davil_node davil_view)
 
 add_executable(measure_workspace measure_workspace.cc)
 target_link_libraries(measure_workspace PRIVATE davil_env davil_node)
