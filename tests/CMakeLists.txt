@@ -296,3 +296,9 @@ foreach(mode lockstep rt)
   set_tests_properties(two_hosts_${mode} PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
     PASS_REGULAR_EXPRESSION "two hosts ${mode} ok" SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE LABELS integration)
 endforeach()
+
+# The viewer: its frame of a logged lockstep state against the in-process render, a video from
+# the log, and a live 1 kHz stream kept up with by dropping states (under Xvfb; ports 7966-7967).
+add_test(NAME viewer_matches_render_and_keeps_up COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer_check.sh)
+set_tests_properties(viewer_matches_render_and_keeps_up PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
+  PASS_REGULAR_EXPRESSION "viewer ok" SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE LABELS integration)

@@ -44,3 +44,9 @@ target_link_libraries(replay_check PRIVATE davil_log_trace)
 add_executable(bus_fuzz bus_fuzz.cc fuzz_traffic.cc packet_mutator.cc)
 target_include_directories(bus_fuzz PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(bus_fuzz PRIVATE davil_node)
+
+# The viewer on the bus (or a log): MuJoCo's renderer in a window, or frames and a video.
+add_executable(viewer viewer.cc bus_view.cc)
+target_link_libraries(viewer PRIVATE davil_view davil_log_trace davil_trajectory_node davil_controller_node davil_node)
+add_executable(png_diff png_diff.cc)
+target_link_libraries(png_diff PRIVATE davil_view)

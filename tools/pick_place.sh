@@ -11,6 +11,8 @@
 # --rt: sim_server and controller under SCHED_FIFO with memory locked, pinned to CPUs 0 and 1,
 # and (without --log) their 1 kHz traffic on a bus of its own (port + 1000), when this machine
 # allows it (else a warning, and the group runs at normal priority on one bus).
+# --view: the viewer (build/tools/viewer) in a window beside the group, on the same bus and run
+# (needs a display; closing it does not stop the group).
 # --group FILE [--hosts NAME=netns:NS|ssh:TARGET|local,...]: the group from a group file (INI:
 # each process' host and extra flags, the bus, the options above; docs/groups.md). Flags given
 # on the command line override the file's options.
@@ -19,7 +21,7 @@ here="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${DAVIL_BUILD_DIR:-$here/build}"
 url="udpm://239.255.76.67:7667?ttl=0"
 object=chair mass=1 seed=1 grasp=0 condition=ideal mode=qp solver=dual k="" log="" lockstep="" timeout=120 policy= rt=0
-fast_url="" group_split=0 group="" hosts=""
+fast_url="" group_split=0 group="" hosts="" view=0
 for p in sim_server trajectory controller policy_server episode; do eval "host_$p=local hostname_$p=local extra_$p=()"; done
 # The group file first, so that the command line's flags override its options.
 args=("$@")
@@ -50,8 +52,9 @@ while [ $# -gt 0 ]; do
     --log) log="$2"; shift 2 ;;
     --timeout) timeout="$2"; shift 2 ;;
     --rt) rt=1; shift ;;
+    --view) view=1; shift ;;
     --group|--hosts) shift 2 ;;
-    -h|--help) sed -n '2,16p' "$0" | cut -c3-; exit 0 ;;
+    -h|--help) sed -n '2,18p' "$0" | cut -c3-; exit 0 ;;
     *) echo "pick_place.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -168,6 +171,14 @@ run_id=$(od -An -N8 -tx8 /dev/urandom | tr -d ' \n')
 echo "pick_place.sh: run id $run_id on $url" >&2
 start sim_server "$bin/sim_server/sim_server" --run-id "$run_id" --lcm-url "$url" --object "$object" --mass "$mass" --condition "$condition" $lockstep --timeout-ms 30000 "${sim_rt[@]}"
 start trajectory "$bin/trajectory/trajectory" --run-id "$run_id" --lcm-url "$url"
+if [ "$view" = 1 ]; then
+  if [ -n "${DISPLAY:-}" ]; then
+    host_viewer="$host_episode"
+    start viewer "$bin/tools/viewer" --run-id "$run_id" --lcm-url "$url" --object "$object" --mass "$mass"
+  else
+    echo "pick_place.sh: --view: no display (DISPLAY is not set); going on without the viewer (off screen: build/tools/viewer --offscreen --help)" >&2
+  fi
+fi
 await=()
 if [ -n "$policy" ] && [ "$policy" != fixed ] && [ "$policy" != uniform ]; then
   [ -f "$policy" ] || { echo "pick_place.sh: policy file '$policy' not found" >&2; exit 2; }
@@ -199,6 +210,7 @@ while kill -0 "$client" 2>/dev/null; do
   for i in "${!pids[@]}"; do
     kill -0 "${pids[$i]}" 2>/dev/null && continue
     case "${names[$i]}" in
+      viewer) ;;  # closed by its user: the group goes on
       trajectory|policy_server)
         if [ -z "${reported[$i]:-}" ]; then
           reported[$i]=1

@@ -29,9 +29,10 @@ class Subscriptions {
     for (auto& t : thunks_)
       if (t->lcm && t->sub) t->lcm->unsubscribe(t->sub);
   }
+  // Returns LCM's subscription (e.g. to bound its queue: setQueueCapacity).
   template <class M, class Owner>
-  void add(lcm::LCM& lcm, const std::string& channel, Owner* owner,
-           void (Owner::*fn)(const lcm::ReceiveBuffer*, const std::string&, const M*)) {
+  lcm::Subscription* add(lcm::LCM& lcm, const std::string& channel, Owner* owner,
+                         void (Owner::*fn)(const lcm::ReceiveBuffer*, const std::string&, const M*)) {
     auto t = std::make_unique<Thunk<M, Owner>>();
     t->owner = owner;
     t->fn = fn;
@@ -39,7 +40,9 @@ class Subscriptions {
     t->channel = channel;
     t->lcm = &lcm;
     t->sub = lcm.subscribeFunction(channel, &Thunk<M, Owner>::on, t.get());
+    lcm::Subscription* sub = t->sub;
     thunks_.push_back(std::move(t));
+    return sub;
   }
   int64_t undecodable() const { return undecodable_; }
   int64_t handler_errors() const { return handler_errors_; }
