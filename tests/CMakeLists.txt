@@ -291,7 +291,7 @@ set_tests_properties(lcm_pingpong_answers evaluate_quick PROPERTIES RUN_SERIAL T
 
 # Two hosts (network namespaces joined by a veth pair, made and removed by the test; a skip
 # where they cannot be made): a group from a group file, split robot PC / workstation.
-foreach(mode lockstep rt)
+foreach(mode lockstep rt stop)
   add_test(NAME two_hosts_${mode} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/two_hosts.sh ${mode})
   set_tests_properties(two_hosts_${mode} PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
     PASS_REGULAR_EXPRESSION "two hosts ${mode} ok" SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE LABELS integration)

@@ -7,6 +7,9 @@
 #                          digest and tracking error
 #   two_hosts.sh rt        a real-time episode across the link places the object; the policy's
 #                          decision latency across the link beside the one-host figure
+#   two_hosts.sh stop      the launcher's stops across hosts: Ctrl-C mid-carry leaves no process
+#                          in either namespace; the controller (robot PC) killed mid-carry stops
+#                          the group (exit 4, named)
 #   two_hosts.sh fault SIDE MS  real time, stool at 5 kg: one end of the link (SIDE: robot or
 #                          workstation) down for MS ms about 7 s into the episode, then up;
 #                          prints what happened
@@ -121,5 +124,34 @@ case "$what" in
     echo "the $side's end of the link down ${ms} ms: launcher exit $code"
     grep -E "^tracking error|: placed|dropped|stopped the group|exited|hold|STIFFNESS|HEALTH|heard again|timeout" "$dir/out" | grep -v "^controller: policy decisions" | head -8
     ;;
-  *) echo "two_hosts.sh: unknown mode '$what' (lockstep, rt, fault SIDE MS)" >&2; exit 2 ;;
+  stop)
+    left() { for ns in "$robot" "$ws"; do ip netns pids "$ns"; done | wc -l; }
+    # In its own session, as a terminal's foreground group would be: Ctrl-C reaches all of it.
+    DAVIL_SKIP_SETUP=1 DAVIL_BUILD_DIR="$bin" setsid "$here/tools/pick_place.sh" --group "$dir/split.ini" --hosts "$hosts" > "$dir/out" 2>&1 &
+    launcher=$!
+    for _ in $(seq 200); do grep -q "episode 1: plan" "$dir/out" 2> /dev/null && break; sleep 0.05; done
+    sleep 2
+    before=$(left)
+    kill -INT -- -"$launcher"
+    wait "$launcher"
+    code=$?
+    sleep 0.5
+    after=$(left)
+    echo "Ctrl-C mid-carry: launcher exit $code, processes in the namespaces $before before, $after after"
+    # 130 (the launcher's trap) or 4 (its watchdog saw a process end to the same signal first).
+    { [ "$code" = 130 ] || [ "$code" = 4 ]; } && [ "$before" -ge 5 ] && [ "$after" = 0 ] || { echo "FAIL: Ctrl-C across hosts"; tail "$dir/out"; exit 1; }
+    run > "$dir/out" 2>&1 &
+    launcher=$!
+    for _ in $(seq 200); do grep -q "episode 1: plan" "$dir/out" 2> /dev/null && break; sleep 0.05; done
+    sleep 2
+    ip netns pids "$robot" | while read -r p; do grep -q "controller/controller" "/proc/$p/cmdline" 2> /dev/null && kill -KILL "$p"; done
+    wait "$launcher"
+    code=$?
+    sleep 0.5
+    after=$(left)
+    echo "controller killed on the robot PC: launcher exit $code ($(grep -o 'controller exited early; stopping the group' "$dir/out")), $after processes left"
+    [ "$code" = 4 ] && grep -q "controller exited early; stopping the group" "$dir/out" && [ "$after" = 0 ] || { echo "FAIL: a dying process across hosts"; tail "$dir/out"; exit 1; }
+    echo "two hosts stop ok"
+    ;;
+  *) echo "two_hosts.sh: unknown mode '$what' (lockstep, rt, stop, fault SIDE MS)" >&2; exit 2 ;;
 esac
