@@ -10,7 +10,9 @@ namespace davil {
 
 struct PlateauRule {
   double fraction = 0.02;
-  int min_points = 8;  // at eval_every 10: 80 updates, ~94k decisions, before the rule may stop a run
+  // At eval_every 10: 160 updates, ~187k decisions, before the rule may stop a run. 8 stopped the
+  // chair at 93k decisions with its validation and mean K still moving (README "Trained policies").
+  int min_points = 16;
 };
 
 bool plateaued(const std::vector<double>& validation, const PlateauRule& rule);

@@ -313,7 +313,7 @@ UpdateRow Trainer::run(const std::function<void(const UpdateRow&)>& progress) {
     if (progress) progress(row);
     if (opt_.until_plateau > 0 && !std::isnan(row.eval_tracking)) {
       validation_.push_back(row.eval_tracking);
-      if (plateaued(validation_, PlateauRule{opt_.until_plateau, 8})) {
+      if (plateaued(validation_, PlateauRule{opt_.until_plateau, PlateauRule().min_points})) {
         stopped_by_ = "plateau: validation tracking did not improve by " + std::to_string(opt_.until_plateau) +
                       " over the last quarter of " + std::to_string(validation_.size()) + " validations";
         break;
