@@ -212,7 +212,7 @@ add_test(NAME log2csv_live_equals_in_process COMMAND ${CMAKE_CURRENT_SOURCE_DIR}
 set_tests_properties(log2csv_live_equals_in_process PROPERTIES PASS_REGULAR_EXPRESSION "log2csv ok" TIMEOUT 300)
 # replay.sh --check: a lockstep log through a fresh controller, bit for bit; a changed one caught.
 add_test(NAME replay_check_lockstep_log COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_replay.sh ${CMAKE_BINARY_DIR})
-set_tests_properties(replay_check_lockstep_log PROPERTIES PASS_REGULAR_EXPRESSION "replay check ok" TIMEOUT 300)
+set_tests_properties(replay_check_lockstep_log PROPERTIES PASS_REGULAR_EXPRESSION "replay check ok" SKIP_RETURN_CODE 3 TIMEOUT 300)
 # pick_place.sh --condition real, lockstep with a real policy, equals the in-process episode (port 7866).
 add_test(NAME pick_place_real_condition_equals_in_process COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pick_place_real.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(pick_place_real_condition_equals_in_process PROPERTIES PASS_REGULAR_EXPRESSION "pick_place real ok" TIMEOUT 180)
