@@ -8,7 +8,7 @@ target_link_libraries(controller_bench PRIVATE davil_env)
 add_executable(learning_bench learning_bench.cc)
 target_link_libraries(learning_bench PRIVATE davil_env)
 
-# Optional: our Eigen network against libtorch on the policy's sizes (README "Learning"), built
+# Optional: our Eigen network against libtorch on the policy's sizes (docs/learning.md), built
 # only where libtorch-dev is installed; the project does not depend on it.
 find_package(Torch QUIET)
 if(Torch_FOUND)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The 1 kHz loop against this machine's floors, side by side in one run (README "Measured"):
+# The 1 kHz loop against this machine's floors, side by side in one run (docs/measured.md):
 #   1. scheduling floor: cyclictest (rt-tests), SCHED_FIFO 80, 1 ms interval, one thread per CPU;
 #      the share of wake-ups later than 200 us, 500 us and 1 ms;
 #   2. messaging floor: bench/lcm_pingpong, two processes at 1 kHz with ARM_STATE and

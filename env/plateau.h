@@ -11,7 +11,7 @@ namespace davil {
 struct PlateauRule {
   double fraction = 0.02;
   // At eval_every 10: 160 updates, ~187k decisions, before the rule may stop a run. 8 stopped the
-  // chair at 93k decisions with its validation and mean K still moving (README "Trained policies").
+  // chair at 93k decisions with its validation and mean K still moving (docs/learning.md ("Trained policies")).
   int min_points = 16;
 };
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The contract of --rt's fast bus (README "Message contract"): ARM_STATE and TORQUE_CMD at 1 kHz
+# The contract of --rt's fast bus (docs/processes.md ("Message contract")): ARM_STATE and TORQUE_CMD at 1 kHz
 # and the full-rate CONTROLLER_STATUS on the fast bus (port + 1000) only; the main bus, where the
 # policy, trajectory and tools listen, gets every 10th ARM_STATE and CONTROLLER_STATUS_10HZ, and
 # no TORQUE_CMD or full-rate status. Read back from lcm-logger files of both buses with log_info.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The compliance-aware variant (README "A compliance-aware variant"): Ours trained with the
+# The compliance-aware variant (docs/evaluation.md ("A compliance-aware variant")): Ours trained with the
 # internal-force reward term on (policies/ppo_compliant.conf, w_internal = 5), on the chair,
 # then run on the evaluation's 100 chair goals x 4 masses (seeds 20001-20100, ideal condition)
 # and compared, episode by episode, with Ours, best fixed K and IC from results/eval/episodes.csv.

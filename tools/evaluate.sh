@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The evaluation protocol, end to end (README "Evaluation"): every method on the same seeded
+# The evaluation protocol, end to end (docs/evaluation.md): every method on the same seeded
 # goals (build/tools/evaluate, both cores, resumable from DIR/episodes.csv), the traces of the
 # figures, then the report (DIR/report.md: Table I beside the paper's, the carry-only metric,
 # per mass, the real condition, internal force and peak torque) and the figures (spread.png,

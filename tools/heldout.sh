@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Held-out comparison of the per-object policies (README "Learning"): for every object and
+# Held-out comparison of the per-object policies (docs/learning.md): for every object and
 # condition, 13 goals per mass (52, seeds from 5001: never drawn in training, validation or the
 # landscape), the trained policy (policies/<condition>/ours_<object>.bin, greedy) against OIC
 # (K uniform over the same bins, fixed per episode) and the best fixed K of the landscape

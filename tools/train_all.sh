@@ -1,5 +1,5 @@
 #!/bin/bash
-# Trains every policy of the protocol (README "Learning"): Ours, Ours w/o EMA and RL+IC for the
+# Trains every policy of the protocol (docs/learning.md): Ours, Ours w/o EMA and RL+IC for the
 # six objects and all objects in the ideal condition, and Ours for the six in the real one (27),
 # plus the compliance-aware Ours on the chair (--config policies/ppo_compliant_v2.conf). Each run is
 # resumed from its checkpoint when one is there and skipped when its manifest says it finished,

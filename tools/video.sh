@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A short video of Ours carrying each object at 5 kg (README "Evaluation"): every object's
+# A short video of Ours carrying each object at 5 kg (docs/evaluation.md): every object's
 # episode on the first evaluation goal (seed 20001), the stiffness from its trained policy
 # (policies/ideal/ours_<object>.bin), rendered off screen at 25 frames per simulated second and
 # joined with ffmpeg (installed if missing) into one H.264 file.
