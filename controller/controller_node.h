@@ -21,7 +21,7 @@ namespace davil {
 
 struct ControllerNodeOptions {
   std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
-  std::string mode = "qp";
+  std::string mode = "qp";  // qp, ic, ic-osc or hold (gravity compensation at the start posture)
   std::string solver = "dual";
   Vector6d default_k = default_stiffness();
   double duration_s = 0;         // hold mode: stop after this much simulated time (0: until signalled)

@@ -27,7 +27,9 @@ for ch in ARM_STATE TORQUE_CMD CONTROLLER_STATUS PLAN TASK_REQUEST; do
   la=$(grep "^$ch " "$dir/a.info") lb=$(grep "^$ch " "$dir/b.info")
   [ -n "$la" ] || { echo "FAIL: the recorded log has no $ch"; fail=1; continue; }
   na=$(awk '{ print $2 }' <<<"$la") nb=$(awk '{ print $2 }' <<<"$lb")
-  ta=$(sed -n 's/.*\(ticks .*\)/\1/p' <<<"$la") tb=$(sed -n 's/.*\(ticks .*\)/\1/p' <<<"$lb")
+  # The tick range and the episodes; not the steps (a message lost makes a step of 2).
+  span() { sed -n 's/.*\(ticks [0-9]*\.\.[0-9]*\) step [0-9.]* \(in .*\)/\1 \2/p' <<<"$1"; }
+  ta=$(span "$la") tb=$(span "$lb")
   if [ -z "$nb" ] || [ $((nb * 100)) -lt $((na * 99)) ] || [ "$ta" != "$tb" ]; then
     echo "FAIL: $ch: recorded $na messages ($ta), replayed ${nb:-0} (${tb:-none})"; fail=1
   fi

@@ -10,6 +10,7 @@
 #include "controller/dual_active_set_solver.h"
 #include "controller/ic_controller.h"
 #include "controller/impedance_task.h"
+#include "controller/osc_ic_controller.h"
 #include "controller/qp_controller.h"
 #include "env/episode_runner.h"
 #include "env/workspace.h"
@@ -94,6 +95,48 @@ TEST(ControlLaws, ConventionalIcTorqueMatchesItsFormula) {
                      N * (cfg.k_null * (posture.segment<7>(7 * a) - q) - 2 * std::sqrt(cfg.k_null) * qd);
       EXPECT_LT((out.tau.segment<7>(7 * a) - tau).cwiseAbs().maxCoeff(), 1e-8 * (1 + tau.norm())) << k << " arm " << a;
       EXPECT_EQ(out.D[a], Matrix6d(Vector6d(2 * in.K[a].cwiseSqrt()).asDiagonal()));
+    }
+    EXPECT_EQ(out.qp_status, -1);
+  }
+}
+
+TEST(ControlLaws, OperationalSpaceIcTorqueMatchesItsFormula) {
+  // ic-osc, computed by hand from the model: Lambda = (J M^-1 J')^-1 by plain inverses,
+  // D = sqrt(Lambda) sqrt(K) + sqrt(K) sqrt(Lambda), f = K e + D ed, the dynamically consistent
+  // projector N = I - J' Jbar' with Jbar = M^-1 J' Lambda, and
+  //   tau = J' f + h + N M (K_null (q_r - q) - 2 sqrt(K_null) qd).
+  DualArmModel model;
+  OscIcControllerConfig cfg;
+  OscIcController osc(model, cfg);
+  std::mt19937 rng(11);
+  for (int k = 0; k < 100; ++k) {
+    ControlInput in = random_control_input(model, rng);
+    Vector14d posture = in.q + 0.2 * Vector14d::Random();
+    osc.set_posture(posture);
+    ControlOutput out;
+    osc.compute(in, &out);
+    std::array<ArmDynamics, 2> dyn;
+    model.compute(in.q, in.qd, in.finger_width, &dyn);
+    for (int a = 0; a < 2; ++a) {
+      const ArmDynamics& d = dyn[a];
+      Vector7d q = in.q.segment<7>(7 * a), qd = in.qd.segment<7>(7 * a);
+      const Eigen::Matrix<double, 7, 7> Mi = d.M.inverse();
+      const Matrix6d Lambda = (d.J * Mi * d.J.transpose()).inverse();
+      const Matrix6d sL = Eigen::SelfAdjointEigenSolver<Matrix6d>(Lambda).operatorSqrt();
+      const Matrix6d sK = in.K[a].cwiseSqrt().asDiagonal();
+      const Matrix6d D = sL * sK + sK * sL;
+      Vector6d e;
+      e << in.ref.ee[a].pose.p - d.tool.translation(), rotation_error(in.ref.ee[a].pose.q, Eigen::Quaterniond(d.tool.linear()));
+      const Vector6d f = in.K[a].asDiagonal() * e + D * (in.ref.ee[a].twist - d.J * qd);
+      const Eigen::Matrix<double, 7, 6> Jbar = Mi * d.J.transpose() * Lambda;
+      const Eigen::Matrix<double, 7, 7> N = Eigen::Matrix<double, 7, 7>::Identity() - d.J.transpose() * Jbar.transpose();
+      const Vector7d kn = cfg.k_null;
+      const Vector7d tau = d.J.transpose() * f + d.h +
+                           N * (d.M * (kn.cwiseProduct(posture.segment<7>(7 * a) - q) - 2 * kn.cwiseSqrt().cwiseProduct(qd)));
+      EXPECT_LT((out.tau.segment<7>(7 * a) - tau).cwiseAbs().maxCoeff(), 1e-7 * (1 + tau.norm())) << k << " arm " << a;
+      EXPECT_LT((out.D[a] - D).norm(), 1e-8 * D.norm()) << k;
+      // The null-space torque does not reach the tool: J M^-1 N M = 0 (dynamic consistency).
+      EXPECT_LT((d.J * Mi * N * d.M).norm(), 1e-6 * (1 + d.J.norm())) << k;
     }
     EXPECT_EQ(out.qp_status, -1);
   }

@@ -3,6 +3,8 @@
 // real time at 1 kHz completes an episode; killing the controller makes the sim fall back.
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include <davil/arm_state_t.hpp>
 #include <davil/controller_status_t.hpp>
 #include <davil/health_t.hpp>
@@ -407,10 +409,12 @@ TEST(ProcessGroup, KilledControllerMakesTheSimFallBackWithin25ms) {
 
 // The controller paused for 300 ms (SIGSTOP) mid-carry of a 5 kg object, in real time: the
 // driver's fallback holds the posture the arms had when the commands stopped (and the load they
-// carried), so the object sags less than 1 cm, no joint moves faster than 0.5 rad/s while held,
-// and the episode completes when the controller resumes. The plan waits for the held arms
-// (TaskController::delay_plan), so after the resume no joint is faster than 0.5 rad/s either:
-// the carry goes on from where it stopped instead of catching up 300 ms.
+// carried): after 200 ms held every joint is slower than 0.05 rad/s (after 100 ms: 0.078, with
+// libfranka's hold gains) and within 0.02 rad of where
+// the hold began, the object sags less than 1 cm, and the episode completes when the controller
+// resumes. The plan waits for the held arms (TaskController::resume_after_outage), so after the
+// resume no joint is faster than 0.5 rad/s either: the carry goes on from where it stopped
+// instead of catching up 300 ms.
 TEST(ProcessGroup, AControllerPausedMidCarryIsHeldAndTheEpisodeCompletes) {
   const std::string url = "udpm://239.255.76.67:7854?ttl=0";
   Group g(url, false, "stool", 5.0);
@@ -418,8 +422,9 @@ TEST(ProcessGroup, AControllerPausedMidCarryIsHeldAndTheEpisodeCompletes) {
   ASSERT_TRUE(c.wait([&] { return all_healthy(c); }, 20));
   c.send(make_task("stool", 5.0, 2, 0, 1));
   ASSERT_TRUE(c.wait([&] { return c.last_state.tick > 4500; }, 30));
-  double z0 = NAN, z_min = 1e9, max_qd_held = 0, max_qd_resume = 0;
-  int64_t held_ticks = 0;
+  double z0 = NAN, z_min = 1e9, max_qd_held = 0, max_qd_resume = 0, max_qd_settled = 0, max_drift = 0;
+  int64_t held_ticks = 0, first_held_tick = -1;
+  std::array<double, 14> q_hold{};
   bool paused = true;
   c.on_state_hook = [&](const arm_state_t& s) {
     double qd = 0;
@@ -433,6 +438,12 @@ TEST(ProcessGroup, AControllerPausedMidCarryIsHeldAndTheEpisodeCompletes) {
     if (s.fallback) {
       ++held_ticks;
       max_qd_held = std::max(max_qd_held, qd);
+      if (first_held_tick < 0) {
+        first_held_tick = s.tick;
+        for (int j = 0; j < 14; ++j) q_hold[size_t(j)] = s.q[size_t(j)];
+      }
+      for (int j = 0; j < 14; ++j) max_drift = std::max(max_drift, std::abs(s.q[size_t(j)] - q_hold[size_t(j)]));
+      if (s.tick - first_held_tick >= 200) max_qd_settled = std::max(max_qd_settled, qd);  // the hold itself
     }
   };
   g.controller->kill_now(SIGSTOP);
@@ -443,13 +454,15 @@ TEST(ProcessGroup, AControllerPausedMidCarryIsHeldAndTheEpisodeCompletes) {
   c.wait([] { return false; }, 0.5);
   c.on_state_hook = nullptr;
   ASSERT_TRUE(c.wait([&] { return c.done; }, 60)) << "the episode did not complete after the pause";
-  std::printf("paused 300 ms mid-carry: %lld ticks held by the driver, object sag %.2f mm, max |qd| held %.3f rad/s, "
-              "in the 0.5 s after the resume %.3f rad/s; episode %s, tracking %.4f m\n", (long long)held_ticks,
-              1e3 * (z0 - z_min), max_qd_held, max_qd_resume, c.status.success ? "placed" : "not placed",
-              c.status.tracking_error);
+  std::printf("paused 300 ms mid-carry: %lld ticks held by the driver, object sag %.2f mm, max |qd| held %.3f rad/s "
+              "(after 200 ms held %.4f), drift from the held posture %.4f rad, in the 0.5 s after the resume %.3f rad/s; "
+              "episode %s, tracking %.4f m\n", (long long)held_ticks, 1e3 * (z0 - z_min), max_qd_held, max_qd_settled, max_drift,
+              max_qd_resume, c.status.success ? "placed" : "not placed", c.status.tracking_error);
   EXPECT_GT(held_ticks, 100);  // the pause really put the driver in its fallback (~280 ticks; the client may miss some)
   EXPECT_LT(z0 - z_min, 0.01);
   EXPECT_LT(max_qd_held, 0.5);
+  EXPECT_LT(max_qd_settled, 0.05);
+  EXPECT_LT(max_drift, 0.02);
   EXPECT_LT(max_qd_resume, 0.5);
   EXPECT_FALSE(c.status.dropped);
 }

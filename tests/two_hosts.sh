@@ -7,9 +7,10 @@
 #                          digest and tracking error
 #   two_hosts.sh rt        a real-time episode across the link places the object; the policy's
 #                          decision latency across the link beside the one-host figure
-#   two_hosts.sh stop      the launcher's stops across hosts: Ctrl-C mid-carry leaves no process
-#                          in either namespace; the controller (robot PC) killed mid-carry stops
-#                          the group (exit 4, named)
+#   two_hosts.sh stop      the launcher across hosts: Ctrl-C mid-carry leaves no process in
+#                          either namespace; a second group from the same file is refused while
+#                          one runs; the controller (robot PC) killed mid-carry stops the group
+#                          (exit 4, named)
 #   two_hosts.sh fault SIDE MS  real time, stool at 5 kg: one end of the link (SIDE: robot or
 #                          workstation) down for MS ms about 7 s into the episode, then up;
 #                          prints what happened
@@ -144,6 +145,12 @@ case "$what" in
     launcher=$!
     for _ in $(seq 200); do grep -q "episode 1: plan" "$dir/out" 2> /dev/null && break; sleep 0.05; done
     sleep 2
+    # A second group from the same file while this one runs: refused, naming what it heard
+    # across the link, and nothing of it starts.
+    rc=0; second=$(run 2>&1) || rc=$?
+    echo "a second group on the same URL: exit $rc: $(grep -o 'another process group is alive on [^:]*:[^ ]*' <<<"$second" | head -1)"
+    [ "$rc" = 2 ] && grep -q "another process group is alive on udpm://239.255.76.67:7964?ttl=1: .*sim_server" <<<"$second" ||
+      { echo "FAIL: a second group across hosts was not refused: $second"; exit 1; }
     ip netns pids "$robot" | while read -r p; do grep -q "controller/controller" "/proc/$p/cmdline" 2> /dev/null && kill -KILL "$p"; done
     wait "$launcher"
     code=$?

@@ -10,7 +10,7 @@ packages=(
   build-essential cmake pkg-config python3
   liblcm-dev liblcm-bin liblcm-java default-jdk-headless libjchart2d-java
   libmujoco-dev libmujoco-samples libeigen3-dev liborocos-kdl-dev liburdfdom-dev libnlopt-cxx-dev
-  libgtest-dev libbenchmark-dev xvfb xauth libglfw3-dev libpng-dev ffmpeg libgl1-mesa-dri python3-matplotlib parallel rt-tests
+  libgtest-dev libbenchmark-dev xvfb xauth libglfw3-dev libpng-dev ffmpeg iproute2 libgl1-mesa-dri python3-matplotlib parallel rt-tests
   clang-14 libfuzzer-14-dev libclang-rt-14-dev
 )
 missing=()
