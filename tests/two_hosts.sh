@@ -35,22 +35,26 @@ if ! ip netns add "$robot" 2> "$dir/err"; then
   echo "two_hosts: skipped: cannot create a network namespace ($(cat "$dir/err")); run as root"
   exit 77
 fi
-set -e
-ip netns add "$ws"
-ip link add "$vr" type veth peer name "$vw"
-ip link set "$vr" netns "$robot"
-ip link set "$vw" netns "$ws"
-ip -n "$robot" addr add 10.77.0.1/24 dev "$vr"
-ip -n "$ws" addr add 10.77.0.2/24 dev "$vw"
-for ns in "$robot" "$ws"; do ip -n "$ns" link set lo up; done
-ip -n "$robot" link set "$vr" up
-ip -n "$ws" link set "$vw" up
-ip -n "$robot" route add 224.0.0.0/4 dev "$vr"
-ip -n "$ws" route add 224.0.0.0/4 dev "$vw"
-# The robot PC's fast bus never uses the link: its multicast group is routed on loopback.
-ip -n "$robot" link set lo multicast on
-ip -n "$robot" route add 239.255.76.68/32 dev lo
-set +e
+link_up() {
+  ip netns add "$ws" &&
+  ip link add "$vr" type veth peer name "$vw" &&
+  ip link set "$vr" netns "$robot" &&
+  ip link set "$vw" netns "$ws" &&
+  ip -n "$robot" addr add 10.77.0.1/24 dev "$vr" &&
+  ip -n "$ws" addr add 10.77.0.2/24 dev "$vw" &&
+  ip -n "$robot" link set lo up && ip -n "$ws" link set lo up &&
+  ip -n "$robot" link set "$vr" up &&
+  ip -n "$ws" link set "$vw" up &&
+  ip -n "$robot" route add 224.0.0.0/4 dev "$vr" &&
+  ip -n "$ws" route add 224.0.0.0/4 dev "$vw" &&
+  # The robot PC's fast bus never uses the link: its multicast group is routed on loopback.
+  ip -n "$robot" link set lo multicast on &&
+  ip -n "$robot" route add 239.255.76.68/32 dev lo
+}
+if ! link_up 2> "$dir/err"; then
+  echo "two_hosts: skipped: cannot join the namespaces with a veth pair ($(tr '\n' ' ' < "$dir/err"))"
+  exit 77
+fi
 
 object=chair mass=1 seed=1 policy="$here/policies/ideal/ours_chair.bin"
 [ "$what" = fault ] && object=stool mass=5
