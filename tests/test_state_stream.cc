@@ -205,3 +205,9 @@ TEST(HealthSilence, QuietFor5PeriodsIsReportedOnceAndItsReturnWithTheGap) {
   EXPECT_FALSE(back[0].silent);
   EXPECT_EQ(back[0].silent_us, 1900000);
 }
+
+TEST(HealthSilence, MadeUpProcessNamesCannotGrowIt) {
+  davil::HealthSilence s;
+  for (int i = 0; i < 1000; ++i) s.heard("p" + std::to_string(i), 0);
+  EXPECT_EQ(s.changes(10000000).size(), davil::HealthSilence::kMaxProcesses);
+}

@@ -17,7 +17,9 @@ class HealthSilence {
     bool silent;         // true: went quiet; false: heard again
     int64_t silent_us;   // how long it was quiet (for "heard again")
   };
+  static constexpr size_t kMaxProcesses = 16;  // a flood of made-up names cannot grow it
   void heard(const std::string& process, int64_t now_us) {
+    if (!seen_.count(process) && seen_.size() >= kMaxProcesses) return;
     Entry& e = seen_[process];
     if (e.silent) back_.push_back({process, false, now_us - e.last_us});
     e.last_us = now_us;
