@@ -76,12 +76,19 @@ int main(int argc, char** argv) {
     const int64_t every = flags.integer("every", 1, 1000000);
     std::set<int64_t> ticks;
     std::stringstream ts(flags.str("ticks"));
-    for (std::string t; std::getline(ts, t, ',');) ticks.insert(std::stoll(t));
+    for (std::string t; std::getline(ts, t, ',');) {
+      char* end = nullptr;
+      const long long v = std::strtoll(t.c_str(), &end, 10);
+      if (t.empty() || *end != '\0' || v < 0) throw std::invalid_argument("--ticks: '" + t + "' is not a tick (a whole number >= 0)");
+      ticks.insert(v);
+    }
     if (offscreen && out.empty() && video.empty()) throw std::invalid_argument("--offscreen needs --out DIR or --video FILE");
     if (!video.empty() && std::system("command -v ffmpeg > /dev/null 2>&1") != 0)
       throw std::runtime_error("--video needs ffmpeg (apt-get install ffmpeg; tools/setup.sh installs it)");
     const int W = int(flags.integer("width", 16, 8192)), H = int(flags.integer("height", 16, 8192));
 
+    // A bad log is named before any window opens.
+    const std::unique_ptr<lcm::LogFile> log = log_path.empty() ? nullptr : open_log(log_path);
     BusView view(run_id_from_flags(flags));
     SceneView sv(W, H, !offscreen, "DA-VIL viewer");
     std::unique_ptr<Scene> scene;
@@ -133,7 +140,6 @@ int main(int argc, char** argv) {
     int64_t next = 0, received = 0;
     if (!log_path.empty()) {
       // A log: every state is there, so the frames are exactly the ticks asked for.
-      const auto log = open_log(log_path);
       long long events = 0;
       while (const lcm::LogEvent* ev = log->readNextEvent()) {
         ++events;
