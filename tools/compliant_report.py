@@ -9,6 +9,7 @@ import sys
 from statistics import median
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from davil_common import boolean  # noqa: E402
 from eval_report import mean, paired_summary  # noqa: E402  (the evaluation's statistics)
 
 METHODS = [("ours-compliant", "Ours, compliance-aware (w_internal = 5)"), ("ours", "Ours"),
@@ -42,8 +43,8 @@ def main(argv):
         L.append("| %s | %.4f | %.1f | %.1f | %.1f | %.1f | %d | %d |" % (
             name, mean(f(m, "tracking_error")), mean(f(m, "max_internal_force")), median(f(m, "max_internal_force")),
             mean(f(m, "max_abs_torque")),
-            mean(f(m, "infeasible_ticks")), sum(int(by[(m,) + k]["success"]) for k in keys),
-            sum(int(by[(m,) + k]["dropped"]) for k in keys)))
+            mean(f(m, "infeasible_ticks")), sum(boolean(by[(m,) + k]["success"]) for k in keys),
+            sum(boolean(by[(m,) + k]["dropped"]) for k in keys)))
     L += ["", "Episode by episode against Ours (share of episodes where the variant is lower; mean difference "
           "variant − Ours, 95 % interval):", ""]
     for col, unit in (("tracking_error", "m"), ("max_internal_force", "N")):

@@ -13,8 +13,11 @@ import collections
 import csv
 import math
 import os
+import sys
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from davil_common import TABLE_I_ORDER, boolean  # noqa: E402
 
-OBJECTS = ["chair", "monitor", "laptop", "stockpot", "stool", "crate"]  # Table I's order
+OBJECTS = TABLE_I_ORDER
 MASSES = ["0.5", "1", "2.5", "5"]
 PAPER_METHODS = ["ours", "oic", "ic", "rl+ic", "ours-no-ema"]
 EXTRA = ["best-fixed", "ic-osc"]
@@ -80,8 +83,8 @@ def cell(rows, name="tracking_error"):
 def rate(rows):
     if not rows:
         return "-"
-    return "%d %% / %d" % (round(100.0 * sum(int(r["success"]) for r in rows) / len(rows)),
-                           sum(int(r["dropped"]) for r in rows))
+    return "%d %% / %d" % (round(100.0 * sum(boolean(r["success"]) for r in rows) / len(rows)),
+                           sum(boolean(r["dropped"]) for r in rows))
 
 
 def table(data, cond, methods, objects, metric, lines, with_paper=False, all_row=False):
@@ -156,8 +159,8 @@ def force_figure(data, out):
     for ax, obj in zip(axes.flat, OBJECTS):
         got, keys = data.shared("ideal", obj, MASSES, IDEAL)
         for mth in IDEAL:
-            held = [(float(r["max_internal_force"]), float(r["tracking_error"])) for r in got[mth] if int(r["dropped"]) == 0]
-            drop = [(float(r["max_internal_force"]), float(r["tracking_error"])) for r in got[mth] if int(r["dropped"]) != 0]
+            held = [(float(r["max_internal_force"]), float(r["tracking_error"])) for r in got[mth] if not boolean(r["dropped"])]
+            drop = [(float(r["max_internal_force"]), float(r["tracking_error"])) for r in got[mth] if boolean(r["dropped"])]
             if held:
                 ax.scatter([max(f, 0.1) for f, _ in held], [e for _, e in held], s=6, alpha=0.45, color=colors[mth],
                            label="%s (%d dropped)" % (NAMES[mth], len(drop)))
@@ -199,7 +202,7 @@ def ours_vs_best_fixed(data, L):
             L.append("| %s | %s | %s | %s | %d / %d | %.1f / %.1f | %.4f / %.4f |" % (
                 cond, obj, paired_cell(paired(data, cond, methods, "ours", "best-fixed", [obj])),
                 paired_cell(paired(data, cond, methods, "ours", "best-fixed", [obj], kept=True)),
-                sum(int(r["dropped"]) for r in o), sum(int(r["dropped"]) for r in b),
+                sum(boolean(r["dropped"]) for r in o), sum(boolean(r["dropped"]) for r in b),
                 median(col(o, "max_internal_force")), median(col(b, "max_internal_force")),
                 mean(col(o, "tracking_error")), mean(col(b, "tracking_error"))))
     L.append("")
@@ -228,7 +231,7 @@ def paired(data, cond, methods, a_, b_, objects=OBJECTS, kept=False):
     for obj in objects:
         got, keys = data.shared(cond, obj, MASSES, methods)
         for ra, rb in zip(got[a_], got[b_]):
-            if not kept or (int(ra["dropped"]) == 0 and int(rb["dropped"]) == 0):
+            if not kept or (not boolean(ra["dropped"]) and not boolean(rb["dropped"])):
                 d.append(float(ra["tracking_error"]) - float(rb["tracking_error"]))
     return paired_summary(d)
 
@@ -309,7 +312,7 @@ def readme_section(data, rows, csv_name):
                 L.append("| %s | %s | %d | %.4f | %.1f | %.1f | %.1f | %d | %d |" % (
                     cond, NAMES[m], len(rs), mean(col(rs, "tracking_error")), mean(col(rs, "max_internal_force")),
                     mean(col(rs, "max_abs_torque")), mean(col(rs, "infeasible_ticks")),
-                    sum(int(r["success"]) for r in rs), sum(int(r["dropped"]) for r in rs)))
+                    sum(boolean(r["success"]) for r in rs), sum(boolean(r["dropped"]) for r in rs)))
     wall = sum(float(r["wall_s"]) for r in rows)
     L += ["", "Compute: the episodes' wall times (`wall_s`, each measured in its worker thread, so it includes time "
           "the machine gave to other work) sum to %.2f h, %.2f s per episode." % (wall / 3600.0, wall / max(n, 1)), "", END]

@@ -8,6 +8,9 @@ import argparse
 import collections
 import csv
 import os
+import sys
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from davil_common import OBJECTS, boolean  # noqa: E402
 
 METHODS = ["ours", "oic", "best-fixed"]
 
@@ -31,7 +34,7 @@ def main():
                   "| object | goals | Ours (m) | OIC (m) | best fixed K (m) | Ours carry | Ours placed/dropped | "
                   "OIC placed/dropped | best placed/dropped | < OIC | < best | Ours mean K (kx ky kz / kφ kθ kψ) |",
                   "|---|---|---|---|---|---|---|---|---|---|---|---|"]
-        for obj in ["chair", "crate", "laptop", "monitor", "stockpot", "stool"]:
+        for obj in OBJECTS:
             m = by.get((cond, obj), {})
             if "ours" not in m:
                 lines.append("| %s | - | not evaluated yet | | | | | | | | | |" % obj)
@@ -44,8 +47,8 @@ def main():
             def pd(method):
                 if method not in m:
                     return "-"
-                return "%d/%d" % (sum(m[method][k]["success"] in ("1", "true") for k in keys),
-                                  sum(m[method][k]["dropped"] in ("1", "true") for k in keys))
+                return "%d/%d" % (sum(boolean(m[method][k]["success"]) for k in keys),
+                                  sum(boolean(m[method][k]["dropped"]) for k in keys))
             def fmt(method):
                 return "%.4f" % mean(method, "tracking_error") if method in m else "-"
             def share(other):

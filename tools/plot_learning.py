@@ -13,14 +13,17 @@ import csv
 import glob
 import math
 import os
+import sys
 
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from davil_common import OBJECTS as COMMON_OBJECTS  # noqa: E402
 
 VARIANTS = {"ours": ("Ours (QP)", "tab:blue"), "ours-no-ema": ("Ours w/o EMA", "tab:orange"),
             "rl-ic": ("RL+IC", "tab:green")}
-OBJECTS = ["chair", "crate", "laptop", "monitor", "stockpot", "stool", "all"]
+OBJECTS = COMMON_OBJECTS + ["all"]
 
 
 def read(path):
