@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """tools/eval_report.py's statistics on a fabricated CSV whose answers are known: the paired
 comparison (share of episodes, mean difference, its interval, the no-drop filter), the object
-wins and the rule that a cell only averages episodes every method shares."""
+wins, the rule that a cell only averages episodes every method shares, and exact Table I cells
+(mean ± sample std, the bold lowest, the success / drop column)."""
 import importlib.util
 import math
 import os
@@ -48,4 +49,24 @@ assert n == 9 and share < 0.5 and m > 0, (n, share, m)
 wins, k = er.ordering_wins(data, "ideal", er.IDEAL, "ours", "ic")
 assert (wins, k) == (1, 1), (wins, k)
 assert er.paired(data, "ideal", er.IDEAL, "ours", "ic", objects=["stool"]) is None
+# Table I's cells, exactly: mean ± sample standard deviation over the episodes every method of
+# the table shares (the extra seed-99 episode of Ours must not enter), bold on the row's lowest.
+lines = []
+er.table(data, "ideal", er.IDEAL, ["chair"], "tracking_error", lines)
+chair = next(l for l in lines if l.startswith("| chair |"))
+cells = [c.strip().strip("*") for c in chair.strip("|").split("|")]
+ours = [0.008] * 7 + [0.011] * 3
+mu = sum(ours) / 10
+sd = math.sqrt(sum((x - mu) ** 2 for x in ours) / 9)
+assert cells[1] == "10", cells
+assert cells[2 + er.IDEAL.index("ours")] == "%.4f ± %.4f" % (mu, sd) == "0.0089 ± 0.0014", cells
+best = [0.500] + [0.005] * 9
+mb, sb = sum(best) / 10, math.sqrt(sum((x - sum(best) / 10) ** 2 for x in best) / 9)
+assert cells[2 + er.IDEAL.index("best-fixed")] == "%.4f ± %.4f" % (mb, sb), cells
+others = [m for m in er.IDEAL if m not in ("ours", "best-fixed")]
+assert all(cells[2 + er.IDEAL.index(m)] == "0.0100 ± 0.0000" for m in others), cells
+assert "**0.0089 ± 0.0014**" in chair, chair  # the lowest mean of the row is Ours'
+# The success / drop column: 9 of 10 placed and 1 dropped for the best fixed K.
+got, keys = data.shared("ideal", "chair", er.MASSES, er.IDEAL)
+assert er.rate(got["best-fixed"]) == "90 % / 1" and er.rate(got["ours"]) == "100 % / 0", (er.rate(got["best-fixed"]),)
 print("eval_report statistics ok")
