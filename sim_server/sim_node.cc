@@ -11,6 +11,7 @@
 #include <cstdio>
 
 #include "node/bus.h"
+#include "node/health.h"
 #include "node/run_id.h"
 #include "node/sender_time.h"
 #include "node/histogram.h"
@@ -35,6 +36,7 @@ class SimNode : public LcmNode {
     measure();
     subs_.add(*fast_, channel::kTorqueCmd, this, &SimNode::on_command);
     subs_.add(lcm_, channel::kTaskRequest, this, &SimNode::on_task);
+    health_.watch(&subs_);
     state_msg_.num_joints = kDof;
     state_msg_.q.resize(kDof);
     state_msg_.qd.resize(kDof);
@@ -119,14 +121,16 @@ class SimNode : public LcmNode {
       episode_ = m->episode;
       task_utime_ = m->utime;
       has_task_ = true;
-      error_.clear();
+      health_.ok();
       answered_ = false;
       reset_pending_ = true;
       std::fprintf(stderr, "sim_server: episode %lld: %s at %g kg\n", (long long)episode_, c.object.c_str(), c.mass);
     } catch (const std::exception& e) {
-      error_ = std::string("task request rejected: ") + e.what();
+      // Named, not an error of the sim: it goes on serving (status stays healthy).
+      const std::string why = std::string("task request rejected: ") + e.what();
+      health_.warn(why);
       if (++rejected_tasks_ <= 10 || rejected_tasks_ % 1000 == 0)
-        std::fprintf(stderr, "sim_server: %s (%lld so far)\n", error_.c_str(), (long long)rejected_tasks_);
+        std::fprintf(stderr, "sim_server: %s (%lld so far)\n", why.c_str(), (long long)rejected_tasks_);
     }
   }
 
@@ -178,19 +182,12 @@ class SimNode : public LcmNode {
     rejected_since_publish_ = false;
   }
 
-  void maybe_health(int64_t now_us) {
-    if (now_us - last_health_us_ < 100000) return;
-    health_t h;
-    h.utime = wall_us();
+  void maybe_health(int64_t) {
+    if (!health_.due()) return;
+    health_t& h = health_.msg();
     h.run_id = run_.id();
     h.foreign_messages = run_.rejected();
-    h.undecodable_messages = subs_.undecodable();
-    h.handler_errors = subs_.handler_errors();
     h.replayed_messages = stale_messages_;
-    h.process = "sim_server";
-    h.status = 1;  // a rejected task is named, not an error of the sim: it goes on serving
-    h.message = error_.empty() && subs_.handler_errors() ? subs_.last_handler_error() : error_;
-    h.tick = scene_->tick();
     h.late_ticks = late_ticks_;
     h.period_p50_us = period_.percentile(0.5);
     h.period_p99_us = period_.percentile(0.99);
@@ -198,10 +195,9 @@ class SimNode : public LcmNode {
     h.latency_p50_us = latency_.percentile(0.5);
     h.latency_p99_us = latency_.percentile(0.99);
     h.latency_max_us = latency_.max();
-    lcm_.publish(channel::kHealth, &h);
+    health_.tick(scene_->tick());  // stamps, adds the subscriptions' counts, publishes
     period_.clear();
     latency_.clear();
-    last_health_us_ = now_us;
   }
 
   bool done() const { return opt_.duration_s > 0 && scene_->data()->time >= opt_.duration_s - 1e-9; }
@@ -295,10 +291,10 @@ class SimNode : public LcmNode {
   bool has_task_ = false;
   bool answered_ = false, reset_pending_ = false, rejected_since_publish_ = false;
   int64_t published_us_[1024]{};
-  int64_t last_health_us_ = 0, late_ticks_ = 0;
+  int64_t late_ticks_ = 0;
   SampleStats period_{2000}, latency_{2000};
   LogHistogram run_latency_, run_wake_, run_work_;  // whole run (real-time mode), reported at exit
-  std::string error_;
+  HealthReporter health_{lcm_, "sim_server"};
 };
 
 }  // namespace
