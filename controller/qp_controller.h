@@ -48,6 +48,7 @@ class QpController : public ControlLaw {
   // 0: the full QP (with its cuts) solved; 1..3: the fallback rung that produced the command.
   int last_fallback_level() const { return fallback_level_; }
   const Eigen::VectorXd& last_qdd() const { return result_.x; }
+  const Eigen::VectorXd& last_lambda() const { return result_.lambda; }  // > 0: an active row
   QpSolver& solver() { return *solver_; }
 
  private:

@@ -209,6 +209,61 @@ TEST(ControlLaws, EverySolvedQpOfAStiffFiveKgEpisodeMeetsItsLimits) {
   // below are where the rows bite.
 }
 
+// DISABLED: it fails today, and that is a finding (docs/controller.md, "Known defect"). Run it:
+//   build/tests/test_control_laws --gtest_also_run_disabled_tests --gtest_filter='*Hurried*'
+// Measured: 6467 ticks, 790 solved QPs, 372 with an active row; q 0.31 rad past a limit, |qd|
+// 21x its limit. With the plan at 1/1 speed the same K keeps every limit (0.26 rad and 19 % of
+// margin) but no row is active; at 2x or 3x, K 25600 also overruns; at 3x, K 12800 reaches 1.7x
+// the velocity limit. The QP goes infeasible, its fallback ladder drops the joint rows, and
+// nothing else holds the limits.
+TEST(ControlLaws, DISABLED_InClosedLoopAHurriedStiffFiveKgCarryStaysWithinTheLimitsTheQpHolds) {
+  // Built to reach the limits: the stiffest K of the policy's bins, 5 kg, the plan's stages in
+  // two thirds of their time. The simulated q and qd and the commanded torque must stay within
+  // the robot's limits on every tick, and the QP's rows be active (a multiplier > 0) on many
+  // ticks - so a row family taken out would let the closed loop cross a limit.
+  EpisodeRunner runner;
+  EpisodeConfig c;
+  c.task = make_task("stool", 5.0, 4);
+  const double f = 1.5;
+  c.timing.move /= f, c.timing.approach /= f, c.timing.close /= f;
+  c.timing.pick /= f, c.timing.place /= f, c.timing.settle /= f;
+  int active_ticks = 0, solved = 0;
+  double worst_q = -1e9, worst_qd = -1e9, worst_tau = -1e9;
+  c.on_controller = [&](TaskController& ctl) {
+    auto& qp = static_cast<QpController&>(ctl.law());
+    if (qp.last_fallback_level() != 0) return;
+    ++solved;
+    if (qp.last_lambda().size() > 0 && qp.last_lambda().maxCoeff() > 1e-9) ++active_ticks;
+  };
+  c.on_command = [&](int64_t, const PlanSample&, ControlOutput& cmd) {
+    for (int a = 0; a < 2; ++a) {
+      const ArmLimits& l = runner.model().arm(a).limits();
+      for (int j = 0; j < 7; ++j) worst_tau = std::max(worst_tau, std::abs(cmd.tau[7 * a + j]) / l.tau_max[j] - 1);
+    }
+  };
+  c.on_tick = [&](int64_t, const PlanSample&, const Scene& s) {
+    const Vector14 q = s.joint_positions(), qd = s.joint_velocities();
+    for (int a = 0; a < 2; ++a) {
+      const ArmLimits& l = runner.model().arm(a).limits();
+      for (int j = 0; j < 7; ++j) {
+        worst_q = std::max({worst_q, q[7 * a + j] - l.q_max[j], l.q_min[j] - q[7 * a + j]});
+        worst_qd = std::max(worst_qd, std::abs(qd[7 * a + j]) / l.qd_max[j] - 1);
+      }
+    }
+  };
+  Vector6d K;
+  const double kk = 100000;
+  K << kk, kk, kk, kk / 10, kk / 10, kk / 10;
+  FixedStiffness stiff(K);
+  EpisodeResult r = runner.run(c, stiff);
+  std::printf("%lld ticks, %d solved, %d with an active row; worst: q %.2e rad past a limit, qd %.2e, tau %.2e (scaled)\n",
+              (long long)r.ticks, solved, active_ticks, worst_q, worst_qd, worst_tau);
+  EXPECT_GT(active_ticks, 100);
+  EXPECT_LT(worst_q, 1e-3);
+  EXPECT_LT(worst_qd, 1e-3);
+  EXPECT_LE(worst_tau, 1e-9);
+}
+
 TEST(ControlLaws, RandomQpSolutionsMeetTheirLimitsAndTheLimitsBite) {
   DualArmModel model;
   QpControllerConfig cfg;
