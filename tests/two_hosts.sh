@@ -132,7 +132,10 @@ case "$what" in
   stop)
     left() { for ns in "$robot" "$ws"; do ip netns pids "$ns"; done | wc -l; }
     # In its own session, as a terminal's foreground group would be: Ctrl-C reaches all of it.
-    DAVIL_SKIP_SETUP=1 DAVIL_BUILD_DIR="$bin" setsid "$here/tools/pick_place.sh" --group "$dir/split.ini" --hosts "$hosts" > "$dir/out" 2>&1 &
+    # SIGINT back to its default first: a background job of a script starts with it ignored,
+    # and bash cannot trap a signal ignored at its start (a terminal's launcher can).
+    DAVIL_SKIP_SETUP=1 DAVIL_BUILD_DIR="$bin" setsid python3 -c 'import os, signal, sys; signal.signal(signal.SIGINT, signal.SIG_DFL); os.execvp(sys.argv[1], sys.argv[1:])' \
+      "$here/tools/pick_place.sh" --group "$dir/split.ini" --hosts "$hosts" > "$dir/out" 2>&1 &
     launcher=$!
     for _ in $(seq 200); do grep -q "episode 1: plan" "$dir/out" 2> /dev/null && break; sleep 0.05; done
     sleep 2
@@ -143,8 +146,7 @@ case "$what" in
     sleep 0.5
     after=$(left)
     echo "Ctrl-C mid-carry: launcher exit $code, processes in the namespaces $before before, $after after"
-    # 130 (the launcher's trap) or 4 (its watchdog saw a process end to the same signal first).
-    { [ "$code" = 130 ] || [ "$code" = 4 ]; } && [ "$before" -ge 5 ] && [ "$after" = 0 ] || { echo "FAIL: Ctrl-C across hosts"; tail "$dir/out"; exit 1; }
+    [ "$code" = 130 ] && [ "$before" -ge 5 ] && [ "$after" = 0 ] || { echo "FAIL: Ctrl-C across hosts"; tail "$dir/out"; exit 1; }
     run > "$dir/out" 2>&1 &
     launcher=$!
     for _ in $(seq 200); do grep -q "episode 1: plan" "$dir/out" 2> /dev/null && break; sleep 0.05; done
