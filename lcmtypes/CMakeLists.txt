@@ -37,7 +37,3 @@ target_link_libraries(davil_lcmtypes INTERFACE ${LCM_LIBRARY})
 # decoded doubles (tests/test_log_trace.cc). Everything that includes the message headers opts out.
 target_compile_options(davil_lcmtypes INTERFACE -fno-strict-aliasing)
 
-# Node runtime shared by every process: LCM subscription helpers and the real-time loop clock.
-add_library(davil_node STATIC node/safe_decode.cc node/rt_clock.cc node/stats.cc node/histogram.cc node/flags.cc node/process.cc node/realtime.cc node/run_id.cc node/bus.cc)
-target_include_directories(davil_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(davil_node PUBLIC davil_lcmtypes)

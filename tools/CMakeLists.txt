@@ -1,6 +1,6 @@
 add_executable(run_episodes run_episodes.cc)
 find_package(Threads REQUIRED)
-target_link_libraries(run_episodes PRIVATE davil_env davil_node Threads::Threads)
+target_link_libraries(run_episodes PRIVATE davil_env davil_runtime Threads::Threads)
 
 add_executable(episode episode.cc)
 target_link_libraries(episode PRIVATE davil_env davil_trajectory_node davil_controller_node davil_node)
@@ -14,20 +14,20 @@ add_library(davil_view STATIC scene_view.cc png_file.cc)
 target_include_directories(davil_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(davil_view PUBLIC davil_mujoco Eigen3::Eigen glfw OpenGL::GL PNG::PNG)
 add_executable(render_episode render_episode.cc)
-target_link_libraries(render_episode PRIVATE davil_env davil_node davil_view)
+target_link_libraries(render_episode PRIVATE davil_env davil_runtime davil_view)
 
 add_executable(measure_workspace measure_workspace.cc)
-target_link_libraries(measure_workspace PRIVATE davil_env davil_node)
+target_link_libraries(measure_workspace PRIVATE davil_env davil_runtime)
 
 add_executable(train train.cc)
-target_link_libraries(train PRIVATE davil_env davil_node)
+target_link_libraries(train PRIVATE davil_env davil_runtime)
 
 add_executable(bus_probe bus_probe.cc)
 target_link_libraries(bus_probe PRIVATE davil_node)
 
 add_executable(evaluate evaluate.cc)
 target_compile_definitions(evaluate PRIVATE DAVIL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-target_link_libraries(evaluate PRIVATE davil_env davil_node)
+target_link_libraries(evaluate PRIVATE davil_env davil_runtime)
 
 # A live run's trace from its lcm-logger file; the log-driven controller check.
 add_library(davil_log_trace STATIC log_file.cc log_trace.cc log_replay.cc log_summary.cc)
