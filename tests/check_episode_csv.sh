@@ -8,7 +8,8 @@ dir="$(mktemp -d)"
 trap 'rm -rf "$dir"' EXIT
 csv="$dir/e.csv"
 "$bin" --object crate --mass 1,5 --episodes 2 --jobs 2 --csv "$csv" > /dev/null
-"$bin" --object crate --mass 1,5 --episodes 2 --jobs 2 --csv "$csv" --resume | grep -q "resume: 4 episodes already"
+out=$("$bin" --object crate --mass 1,5 --episodes 2 --jobs 2 --csv "$csv" --resume)  # all of it: grep -q would close the pipe early
+grep -q "resume: 4 episodes already" <<<"$out"
 "$bin" --object crate --mass 1 --episodes 1 --law ic --csv "$csv" > /dev/null
 # A row cut off mid-write (a killed run) is dropped before the next run appends.
 printf 'qp,crate,1,ideal,9' >> "$csv"

@@ -11,7 +11,9 @@ dir="$(mktemp -d)"; trap 'rm -rf "$dir"' EXIT
 gf() { python3 "$here/tools/group_file.py" "$@" --bin "$bin"; }
 fail=0
 gf "$here/tools/groups/demo.ini" > /dev/null || { echo "FAIL: demo.ini"; fail=1; }
-gf "$here/tools/groups/split.ini" --hosts robot=netns:a,workstation=local | grep -q "^group_split=1" || { echo "FAIL: split.ini"; fail=1; }
+# Read all of the output before matching: grep -q would close the pipe early (a BrokenPipeError under pipefail).
+split_out=$(gf "$here/tools/groups/split.ini" --hosts robot=netns:a,workstation=local) && grep -q "^group_split=1" <<<"$split_out" \
+  || { echo "FAIL: split.ini: $split_out"; fail=1; }
 base='[group]
 lcm_url = udpm://239.255.76.67:7667?ttl=0'
 expect() {  # expect NAME "file text" "message part" [--hosts MAP]
