@@ -26,36 +26,42 @@ EpisodeRunner::EpisodeRunner(const std::string& models_dir)
       model_(models_dir + "/panda.urdf") {}
 
 Scene& EpisodeRunner::scene(const std::string& object, double mass, bool joint_friction) {
-  if (!scene_ || scene_->config().object != object || scene_->config().mass != mass ||
-      scene_->config().joint_friction != joint_friction)
-    scene_ = std::make_unique<Scene>(SceneConfig{models_dir_, object, mass, joint_friction});
-  return *scene_;
+  if (!sim_) {
+    ArmCondition c;
+    c.joint_friction = joint_friction;
+    sim_ = std::make_unique<SimCore>(SceneConfig{models_dir_, object, mass, joint_friction}, c);
+  } else if (sim_->condition().joint_friction != joint_friction) {
+    ArmCondition c = sim_->condition();
+    c.joint_friction = joint_friction;
+    sim_->set_condition(c);
+  }
+  sim_->select(object, mass);
+  return sim_->scene();
 }
 
 EpisodeResult EpisodeRunner::run(const EpisodeConfig& config, StiffnessSource& stiffness) {
   auto wall0 = std::chrono::steady_clock::now();
   const Task& task = config.task;
-  Scene& sc = scene(task.object, task.mass, config.condition.joint_friction);
-  StartState start = sc.standard_start();
-  task.start.to7(start.object_pose.data());
-  sc.reset(start);
-  GuardLimits limits = GuardLimits::for_scene(sc);
-  limits.delay_ticks = config.condition.delay_ticks;
-  CommandGuard guard(limits);
-  MeasurementNoise noise(config.condition);
-  noise.reset(uint64_t(task.seed));
+  scene(task.object, task.mass, config.condition.joint_friction);
+  SimCore& sim = *sim_;
+  sim.set_condition(config.condition);
+  sim.start(task.object, task.mass, [&] {
+    Eigen::Matrix<double, 7, 1> p;
+    task.start.to7(p.data());
+    return p;
+  }(), uint64_t(task.seed));
   TaskController ctl(model_, config.controller);
   if (config.input_hook) ctl.set_input_hook(config.input_hook);
-  SimState s = sc.state();
-  Plan plan = make_plan(task, grasps_, tool_poses(s), config.timing);
-  noise.apply(&s);
-  ctl.start(plan, view_of(s));
+  // The plan starts from the true tool poses (the trajectory's reading of the first state).
+  Plan plan = make_plan(task, grasps_, tool_poses(sim.scene().state()), config.timing);
+  ctl.start(plan, view_of(sim.state()));
   stiffness.reset(uint64_t(task.seed));
 
   EpisodeResult res;
   ControlOutput out;
   double qp_sum = 0;
   while (true) {
+    const SimState& s = sim.state();
     ArmStateView v = view_of(s);
     StiffnessPair K = stiffness.decide(v, ctl);
     ctl.step(v, K, &out);
@@ -72,15 +78,12 @@ EpisodeResult EpisodeRunner::run(const EpisodeConfig& config, StiffnessSource& s
     cmd.tau = out.tau.data();
     cmd.finger_width = out.finger_width;
     cmd.finger_force = out.finger_force;
-    guard.submit(cmd, s.tick);
-    // The driver's fallback holds with its own joint readings, not the reported (noised) ones.
-    sc.step(guard.input(s.tick, sc.bias(), sc.joint_positions(), sc.joint_velocities()));
-    s = sc.state();
-    noise.apply(&s);
-    if (config.on_tick) config.on_tick(s.tick, ctl.ref(), sc);
+    sim.submit(cmd);
+    sim.step();
+    if (config.on_tick) config.on_tick(sim.state().tick, ctl.ref(), sim.scene());
   }
   res.metrics = ctl.metrics();
-  res.ticks = s.tick;
+  res.ticks = sim.state().tick;
   res.qp_solve_us_mean = res.ticks ? qp_sum / double(res.ticks) : 0;
   if (res.ticks) res.mean_k /= double(res.ticks);
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

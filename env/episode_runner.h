@@ -1,8 +1,6 @@
-// EpisodeRunner: one pick-and-place episode in one process, no LCM: Scene + CommandGuard (the
-// same driver safety layer as sim_server) + TaskController + a StiffnessSource, stepped in
-// lockstep exactly as sim_server --lockstep and the controller process step over LCM. The
-// condition (ideal | real, arm_condition.h) adds friction, measurement noise and a tick of
-// delay on the driver side exactly as sim_server --condition does.
+// EpisodeRunner: one pick-and-place episode in one process, no LCM: the sim core (SimCore: Scene
+// + CommandGuard + condition, what sim_server wraps) + TaskController + a StiffnessSource,
+// stepped in lockstep exactly as sim_server --lockstep and the controller process step over LCM.
 #pragma once
 #include <functional>
 #include <memory>
@@ -10,9 +8,7 @@
 
 #include "controller/stiffness_source.h"
 #include "controller/task_controller.h"
-#include "sim_server/arm_condition.h"
-#include "sim_server/command_guard.h"
-#include "sim_server/scene.h"
+#include "sim_server/sim_core.h"
 
 namespace davil {
 
@@ -52,7 +48,7 @@ class EpisodeRunner {
   std::string models_dir_;
   GraspTable grasps_;
   DualArmModel model_;
-  std::unique_ptr<Scene> scene_;
+  std::unique_ptr<SimCore> sim_;  // made by the first scene() or run()
 };
 
 // What the controller sees of a (possibly noised) driver state (shared with the LCM nodes).

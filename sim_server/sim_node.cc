@@ -24,7 +24,7 @@ namespace {
 class SimNode : public LcmNode {
  public:
   SimNode(const SimNodeOptions& o)
-      : opt_(o), lcm_(o.lcm_url), noise_(o.condition), run_(o.run_id ? o.run_id : random_run_id()) {
+      : opt_(o), lcm_(o.lcm_url), sim_(o.scene, o.condition, o.stale_ms), run_(o.run_id ? o.run_id : random_run_id()) {
     require_good(lcm_, o.lcm_url);
     if (!o.fast_url.empty()) {
       fast_owned_ = std::make_unique<lcm::LCM>(o.fast_url);
@@ -32,8 +32,6 @@ class SimNode : public LcmNode {
       fast_ = fast_owned_.get();
     }
     std::fprintf(stderr, "sim_server: run id %s\n", run_id_text(run_.id()).c_str());
-    load(o.scene);
-    measure();
     subs_.add(*fast_, channel::kTorqueCmd, this, &SimNode::on_command);
     subs_.add(lcm_, channel::kTaskRequest, this, &SimNode::on_task);
     health_.watch(&subs_);
@@ -52,15 +50,6 @@ class SimNode : public LcmNode {
   }
 
  private:
-  void load(SceneConfig c) {
-    c.joint_friction = opt_.condition.joint_friction;
-    scene_ = std::make_unique<Scene>(c);
-    GuardLimits l = GuardLimits::for_scene(*scene_);
-    l.stale_ticks = opt_.stale_ms;
-    l.delay_ticks = opt_.condition.delay_ticks;
-    guard_ = std::make_unique<CommandGuard>(l);
-  }
-
   void on_command(const lcm::ReceiveBuffer*, const std::string&, const torque_command_t* m) {
     if (!run_.accept(m->run_id, "sim_server")) return;  // another group's controller, a replayed log
     if (m->episode != episode_) {  // a command answering another episode's state (a replay, a late one)
@@ -75,15 +64,16 @@ class SimNode : public LcmNode {
       c.finger_width[a] = m->finger_width[a];
       c.finger_force[a] = m->finger_force[a];
     }
-    Verdict v = guard_->submit(c, scene_->tick());
+    Verdict v = sim_.submit(c);
     if (v != Verdict::kAccepted) {
-      if (guard_->rejected() <= 10 || guard_->rejected() % 1000 == 0)
+      const int64_t rejected = sim_.guard().rejected();
+      if (rejected <= 10 || rejected % 1000 == 0)
         std::fprintf(stderr, "sim_server: rejected command seq %lld for tick %lld: %s (%lld rejected so far)\n",
-                     (long long)m->seq, (long long)m->state_tick, to_string(v), (long long)guard_->rejected());
+                     (long long)m->seq, (long long)m->state_tick, to_string(v), (long long)rejected);
       rejected_since_publish_ = true;
       return;
     }
-    if (m->state_tick == scene_->tick()) answered_ = true;
+    if (m->state_tick == sim_.state().tick) answered_ = true;
     int64_t& sent = published_us_[m->state_tick & 1023];
     if (!opt_.lockstep && sent > 0) {  // the first answer of a tick (not a copy of it)
       double us = double(monotonic_us() - sent);
@@ -106,25 +96,16 @@ class SimNode : public LcmNode {
       return;
     }
     try {
-      SceneConfig c = scene_->config();
-      c.object = m->object;
-      c.mass = m->mass;
-      if (c.object != scene_->config().object || c.mass != scene_->config().mass) load(c);
-      StartState s = scene_->standard_start();
-      for (int k = 0; k < 7; ++k) s.object_pose[k] = m->start_pose[k];
-      if (!(s.object_pose.allFinite() && s.object_pose.tail<4>().norm() > 0.5))
-        throw std::invalid_argument("task request start_pose is not a finite pose with a unit quaternion");
-      scene_->reset(s);
-      guard_->reset();
-      noise_.reset(uint64_t(m->seed));
-      measure();
+      Eigen::Matrix<double, 7, 1> pose;
+      for (int k = 0; k < 7; ++k) pose[k] = m->start_pose[k];
+      sim_.start(m->object, m->mass, pose, uint64_t(m->seed));
       episode_ = m->episode;
       task_utime_ = m->utime;
       has_task_ = true;
       health_.ok();
       answered_ = false;
       reset_pending_ = true;
-      std::fprintf(stderr, "sim_server: episode %lld: %s at %g kg\n", (long long)episode_, c.object.c_str(), c.mass);
+      std::fprintf(stderr, "sim_server: episode %lld: %s at %g kg\n", (long long)episode_, m->object.c_str(), m->mass);
     } catch (const std::exception& e) {
       // Named, not an error of the sim: it goes on serving (status stays healthy).
       const std::string why = std::string("task request rejected: ") + e.what();
@@ -135,21 +116,12 @@ class SimNode : public LcmNode {
   }
 
   void step() {
-    SimInput in = guard_->input(scene_->tick(), scene_->bias(), scene_->joint_positions(), scene_->joint_velocities());
-    scene_->step(in);
+    sim_.step();
     answered_ = false;
-    measure();
-  }
-
-  // The state as the driver reports it for this tick (noise drawn once per tick, so a
-  // republished state is the same message).
-  void measure() {
-    measured_ = scene_->state();
-    noise_.apply(&measured_);
   }
 
   void publish_state() {
-    const SimState& s = measured_;
+    const SimState& s = sim_.state();  // as the driver reports it (a republished state is the same)
     arm_state_t& m = state_msg_;
     m.utime = wall_us();
     m.run_id = run_.id();
@@ -170,10 +142,11 @@ class SimNode : public LcmNode {
     for (int k = 0; k < 7; ++k) m.object_pose[k] = s.object_pose[k];
     for (int k = 0; k < 6; ++k) m.object_twist[k] = s.object_twist[k];
     m.contact_count = s.contacts;
-    m.fallback = guard_->fallback();
-    m.commands_applied = guard_->applied();
-    m.commands_rejected = guard_->rejected();
-    m.commands_clamped = guard_->clamped();
+    const CommandGuard& g = sim_.guard();
+    m.fallback = g.fallback();
+    m.commands_applied = g.applied();
+    m.commands_rejected = g.rejected();
+    m.commands_clamped = g.clamped();
     published_us_[s.tick & 1023] = monotonic_us();
     fast_->publish(channel::kArmState, &m);
     // With a fast bus, the main bus (policy, trajectory, tools) gets every 10th state: enough
@@ -195,12 +168,12 @@ class SimNode : public LcmNode {
     h.latency_p50_us = latency_.percentile(0.5);
     h.latency_p99_us = latency_.percentile(0.99);
     h.latency_max_us = latency_.max();
-    health_.tick(scene_->tick());  // stamps, adds the subscriptions' counts, publishes
+    health_.tick(sim_.state().tick);  // stamps, adds the subscriptions' counts, publishes
     period_.clear();
     latency_.clear();
   }
 
-  bool done() const { return opt_.duration_s > 0 && scene_->data()->time >= opt_.duration_s - 1e-9; }
+  bool done() const { return opt_.duration_s > 0 && sim_.scene().data()->time >= opt_.duration_s - 1e-9; }
 
   int run_lockstep(const std::atomic<bool>& stop) {
     publish_state();
@@ -227,7 +200,7 @@ class SimNode : public LcmNode {
       }
       if (now - waiting_since > opt_.timeout_ms * 1000) {
         std::fprintf(stderr, "sim_server: lockstep timeout: no valid command for tick %lld within %lld ms\n",
-                     (long long)scene_->tick(), (long long)opt_.timeout_ms);
+                     (long long)sim_.state().tick, (long long)opt_.timeout_ms);
         return 3;
       }
     }
@@ -235,7 +208,7 @@ class SimNode : public LcmNode {
   }
 
   int run_realtime(const std::atomic<bool>& stop) {
-    RtClock clock(int64_t(scene_->timestep() * 1e9));
+    RtClock clock(int64_t(sim_.timestep() * 1e9));
     int64_t prev = monotonic_us();
     while (!stop && !done()) {
       drain(lcm_);
@@ -262,7 +235,7 @@ class SimNode : public LcmNode {
     std::fprintf(stderr,
                  "sim_server: %lld ticks, %lld late, %lld commands rejected; state->command latency over %llu commands: "
                  "p50 %.0f us, p99 %.0f us, p99.9 %.0f us, max %.0f us\n",
-                 (long long)scene_->tick(), (long long)late_ticks_, (long long)guard_->rejected(), (unsigned long long)run_latency_.count(),
+                 (long long)sim_.state().tick, (long long)late_ticks_, (long long)sim_.guard().rejected(), (unsigned long long)run_latency_.count(),
                  run_latency_.percentile(0.5), run_latency_.percentile(0.99), run_latency_.percentile(0.999),
                  run_latency_.max());
     // What late ticks are made of: the scheduler waking us late (cyclictest's measure) or the
@@ -281,11 +254,8 @@ class SimNode : public LcmNode {
   lcm::LCM* fast_ = &lcm_;  // ARM_STATE and TORQUE_CMD (SimNodeOptions::fast_url)
   static constexpr int64_t kMainStateEvery = 10;
   Subscriptions subs_;
-  std::unique_ptr<Scene> scene_;
-  std::unique_ptr<CommandGuard> guard_;
-  MeasurementNoise noise_;
+  SimCore sim_;     // the scene behind its guard, with the condition
   RunFilter run_;  // our run: commands and task requests of any other are rejected and counted
-  SimState measured_;
   arm_state_t state_msg_{};
   int64_t episode_ = 0, rejected_tasks_ = 0, stale_messages_ = 0, task_utime_ = 0;
   bool has_task_ = false;

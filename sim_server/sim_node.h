@@ -1,21 +1,18 @@
-// SimNode: sim_server's LCM face. Publishes ARM_STATE every tick, feeds TORQUE_CMD through the
-// CommandGuard into the Scene, resets on TASK_REQUEST and reports HEALTH at 10 Hz.
+// SimNode: sim_server's LCM face, a thin adapter around SimCore (sim_core.h: the Scene behind
+// its CommandGuard, and the condition). Publishes ARM_STATE every tick, submits TORQUE_CMD to
+// the core, starts an episode on TASK_REQUEST and reports HEALTH at 10 Hz.
 //  - lockstep: steps only when an accepted command answering the last state arrives; while
 //    waiting it republishes the state every 50 ms (late joiners, lost packets) and gives up
 //    with an error after `timeout_ms`.
 //  - real-time: 1 kHz on absolute deadlines, counting late ticks; the guard falls back to
 //    gravity compensation + damping when commands go stale.
 #pragma once
-#include <memory>
-
-#include "node/lcm_node.h"
 #include <atomic>
 #include <memory>
 #include <string>
 
-#include "sim_server/arm_condition.h"
-#include "sim_server/command_guard.h"
-#include "sim_server/scene.h"
+#include "node/lcm_node.h"
+#include "sim_server/sim_core.h"
 
 namespace davil {
 
