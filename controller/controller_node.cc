@@ -16,8 +16,8 @@
 #include <optional>
 #include <stdexcept>
 
+#include "controller/controller_core.h"
 #include "controller/state_stream.h"
-#include "controller/task_controller.h"
 #include "node/bus.h"
 #include "node/run_id.h"
 #include "node/sender_time.h"
@@ -30,33 +30,25 @@ namespace davil {
 
 namespace {
 
-// controller_status_t.controller: 0 QP variable impedance, 1 conventional IC, 2 gravity hold, 3 ic-osc.
-int8_t controller_code(const std::string& mode) {
-  if (mode == "qp") return 0;
-  if (mode == "ic") return 1;
-  if (mode == "hold") return 2;
-  return 3;  // ic-osc (the constructor refuses any other mode)
+ControllerCoreConfig core_config(const ControllerNodeOptions& o) {
+  ControllerCoreConfig c;
+  c.mode = o.mode;
+  c.controller.solver = o.solver;
+  c.default_k = o.default_k;
+  c.hold_duration_s = o.duration_s;
+  return c;
 }
 
 class ControllerNode : public LcmNode {
  public:
   explicit ControllerNode(const ControllerNodeOptions& o)
-      : opt_(o), run_(o.run_id), lcm_(o.lcm_url), health_(lcm_, "controller") {
+      : opt_(o), run_(o.run_id), lcm_(o.lcm_url), health_(lcm_, "controller"), core_(model_, core_config(o)) {
     require_good(lcm_, o.lcm_url);
     if (!o.fast_url.empty()) {
       fast_owned_ = std::make_unique<lcm::LCM>(o.fast_url);
       require_good(*fast_owned_, o.fast_url);
       fast_ = fast_owned_.get();
     }
-    if (o.mode != "hold" && o.mode != "qp" && o.mode != "ic" && o.mode != "ic-osc")
-      throw std::invalid_argument("unknown controller mode '" + o.mode + "': valid modes are qp, ic, ic-osc, hold");
-    if (o.mode != "hold") {
-      TaskControllerConfig c;
-      c.law = o.mode;
-      c.solver = o.solver;
-      ctl_.emplace(model_, c);
-    }
-    k_ = {o.default_k, o.default_k};
     subs_.add(*fast_, channel::kArmState, this, &ControllerNode::on_state);
     subs_.add(lcm_, channel::kPlan, this, &ControllerNode::on_plan);
     subs_.add(lcm_, channel::kStiffness, this, &ControllerNode::on_stiffness);
@@ -67,7 +59,7 @@ class ControllerNode : public LcmNode {
 
   int run(const std::atomic<bool>& stop) override {
     int64_t last_state = monotonic_us();
-    while (!stop && !finished_) {
+    while (!stop && !core_.finished()) {
       if (handle_either(lcm_, *fast_, 10000)) last_state = std::max(last_state, last_state_us_);
       if (pending_) {  // re-checks the stiffness deadline while nothing arrives
         arm_state_t s = *pending_;
@@ -89,7 +81,7 @@ class ControllerNode : public LcmNode {
                       (long long)stream_.replayed(), (long long)stream_.stale(), (long long)stream_.implausible(), (long long)stream_.contradicting());
         health_.warn(b);
       }
-      health_.tick(answered_tick_);
+      health_.tick(core_.last_tick());
       if (opt_.state_timeout_ms > 0 && monotonic_us() - last_state > opt_.state_timeout_ms * 1000) {
         std::fprintf(stderr, "controller: no ARM_STATE for %lld ms\n", (long long)opt_.state_timeout_ms);
         return 3;
@@ -109,12 +101,11 @@ class ControllerNode : public LcmNode {
                    "max %.0f us\n",
                    (long long)decisions_applied_, (unsigned long long)run_decision_.count(), run_decision_.percentile(0.5),
                    run_decision_.percentile(0.99), run_decision_.max());
-    if (opt_.mode == "hold" && have_first_) {
-      double drift = (last_q_ - q0_).cwiseAbs().maxCoeff();
-      std::printf("joint drift: %.3e rad (max over 14 joints after %.3f s)\n", drift, last_time_ - t0_);
-      std::printf("driver: %lld of %lld ticks applied our command, %lld rejected, %lld in fallback\n",
-                  (long long)hold_applied_, (long long)hold_ticks_, (long long)hold_rejected_,
-                  (long long)hold_fallback_ticks_);
+    const ControllerCore::HoldReport h = core_.hold_report();
+    if (h.held) {
+      std::printf("joint drift: %.3e rad (max over 14 joints after %.3f s)\n", h.drift_rad, h.seconds);
+      std::printf("driver: %lld of %lld ticks applied our command, %lld rejected, %lld in fallback\n", (long long)h.applied,
+                  (long long)h.ticks, (long long)h.rejected, (long long)h.fallback_ticks);
     }
     return 0;
   }
@@ -134,9 +125,9 @@ class ControllerNode : public LcmNode {
   // copy naming another episode cannot take the running one's plan away.
   void on_plan(const lcm::ReceiveBuffer*, const std::string&, const plan_t* m) {
     if (!ours(m->run_id)) return;
-    if (plans_.count(m->episode) || (started_ && m->episode < answered_episode_)) return;
+    if (core_.ready_for(m->episode) || (core_.started() && m->episode < core_.episode())) return;  // a repeat or a late one
     try {
-      plans_.emplace(m->episode, from_msg(*m));
+      core_.add_plan(m->episode, from_msg(*m));
       health_.ok();
     } catch (const std::exception& e) {
       health_.warn(std::string("plan rejected: ") + e.what());
@@ -145,57 +136,40 @@ class ControllerNode : public LcmNode {
                      (long long)rejected_plans_);
       return;
     }
-    while (plans_.size() > 4) {  // keep the running episode's and the nearest ones after it
-      auto last = std::prev(plans_.end());
-      plans_.erase(last->first == answered_episode_ ? plans_.begin() : last);
-    }
     if (pending_ && pending_->episode == m->episode) {
       arm_state_t s = *pending_;
       try_answer(s, pending_key_);
     }
   }
 
-  const Plan* plan_for(int64_t episode) const {
-    auto it = plans_.find(episode);
-    return it == plans_.end() ? nullptr : &it->second;
-  }
-
   void on_stiffness(const lcm::ReceiveBuffer*, const std::string&, const stiffness_t* m) {
     if (!ours(m->run_id)) return;
-    StiffnessPair k;
+    StiffnessDecision d;
     for (int a = 0; a < 2; ++a)
-      for (int i = 0; i < 6; ++i) {
-        if (!std::isfinite(m->k[a][i]) || m->k[a][i] < 0 || m->k[a][i] > kMaxStiffness) {
-          ++rejected_stiffness_;
-          char b[200];
-          std::snprintf(b, sizeof b, "STIFFNESS rejected: arm %d axis %d is %g, outside [0, %g] (%lld rejected)", a, i, m->k[a][i],
-                        kMaxStiffness, (long long)rejected_stiffness_);
-          health_.warn(b);
-          return;
-        }
-        k[a][i] = m->k[a][i];
+      for (int i = 0; i < 6; ++i) d.k[a][i] = m->k[a][i];
+    d.episode = m->episode;
+    d.state_tick = m->state_tick;
+    d.utime = m->utime;
+    switch (core_.offer_stiffness(d, stream_.has_head() ? &stream_.head() : nullptr)) {
+      case StiffnessVerdict::kOutOfRange: {
+        ++rejected_stiffness_;
+        for (int a = 0; a < 2; ++a)
+          if (auto why = stiffness_fault(d.k[a])) {
+            health_.warn("STIFFNESS rejected: arm " + std::to_string(a) + " " + *why + " (" + std::to_string(rejected_stiffness_) +
+                         " rejected)");
+            break;
+          }
+        return;
       }
-    if (m->episode < answered_episode_) return;  // a late decision for an episode that is over
-    // Decisions only advance: an older or repeated one (a replay, a copy) is dropped, and so is
-    // one from a state far ahead of any published (a corrupted copy would hold off the real ones).
-    if (m->episode < k_episode_ || (m->episode == k_episode_ && m->state_tick <= k_tick_) || !supersedes(m->utime, k_utime_)) {
-      ++stale_stiffness_;
-      return;
-    }
-    if (stream_.has_head() && (m->episode > stream_.head().episode + 1 ||
-                               (m->episode == stream_.head().episode && m->state_tick > stream_.head().tick + kAheadTicks) ||
-                               (m->episode > stream_.head().episode && m->state_tick > kAheadTicks))) {
-      ++stale_stiffness_;
-      return;
+      case StiffnessVerdict::kLate: return;  // a late decision for an episode that is over
+      case StiffnessVerdict::kNotNewer:
+      case StiffnessVerdict::kAhead: ++stale_stiffness_; return;
+      case StiffnessVerdict::kApplied: break;
     }
     // The decision's latency on this host's clock: from the state's arrival here to its answer's.
     const StateArrival& a = arrival_[size_t(m->state_tick) % arrival_.size()];
     if (a.episode == m->episode && a.tick == m->state_tick) run_decision_.add(double(monotonic_us() - a.us));
     ++decisions_applied_;
-    k_ = k;
-    k_episode_ = m->episode;
-    k_tick_ = m->state_tick;
-    k_utime_ = m->utime;
     policy_alive_ = true;
     if (pending_) {
       arm_state_t s = *pending_;
@@ -222,9 +196,9 @@ class ControllerNode : public LcmNode {
   // Answers s unless it must wait: for its episode's plan, or (--await-stiffness N, lockstep
   // with a policy) at every N-th tick for the STIFFNESS decided from this very state.
   void try_answer(const arm_state_t& s, const StateKey& key) {
-    const bool need_plan = opt_.mode != "hold" && plan_for(s.episode) == nullptr;
-    const bool need_k = opt_.mode != "hold" && opt_.await_stiffness > 0 && policy_alive_ && s.tick % opt_.await_stiffness == 0 &&
-                        !(k_episode_ == s.episode && k_tick_ >= s.tick);
+    const bool need_plan = !core_.ready_for(s.episode);
+    const bool need_k = !core_.hold() && opt_.await_stiffness > 0 && policy_alive_ && s.tick % opt_.await_stiffness == 0 &&
+                        !core_.has_decision_for(s.episode, s.tick);
     if (need_plan || need_k) {
       if (!pending_ || pending_->episode != s.episode || pending_->tick != s.tick) pending_since_us_ = monotonic_us();
       pending_ = s;  // answered as soon as what it waits for arrives
@@ -249,42 +223,11 @@ class ControllerNode : public LcmNode {
 
   void answer(const arm_state_t& s) {
     auto t_in = std::chrono::steady_clock::now();
-    ArmStateView v = view_of(s);
-    bool new_episode = s.episode != answered_episode_ || !started_;
-    // States missed for longer than the driver's staleness limit: the driver held the arms
-    // (its fallback), so the plan waits for them (TaskController::resume_after_outage).
-    const int64_t missed = new_episode ? 0 : s.tick - answered_tick_ - 1;
-    answered_episode_ = s.episode;
-    answered_tick_ = s.tick;
-    answered_us_ = monotonic_us();
     ControlOutput out;
-    if (opt_.mode == "hold") {
-      out.tau = model_.bias(v.q, v.qd, v.finger_width);
-      out.finger_width = v.finger_width;
-      out.finger_force = {kMaxGrip, kMaxGrip};
-      if (!have_first_) {
-        q0_ = v.q;
-        t0_ = s.sim_time;
-        have_first_ = true;
-      }
-      last_q_ = v.q;
-      last_time_ = s.sim_time;
-      // What the driver did with our commands: a hold that the sim's own fallback did for us
-      // (every command rejected or stale) would drift just as little, so it is reported too.
-      if (s.tick > 2 && s.fallback) ++hold_fallback_ticks_;
-      hold_applied_ = s.commands_applied;
-      hold_rejected_ = s.commands_rejected;
-      hold_ticks_ = s.tick;
-      if (opt_.duration_s > 0 && s.sim_time - t0_ >= opt_.duration_s - 1e-9) finished_ = true;
-    } else {
-      if (new_episode) ctl_->start(*plan_for(s.episode), v);
-      if (missed > kHeldTicks) ctl_->resume_after_outage(s.tick);
-      ctl_->step(v, k_, &out);
-    }
+    core_.tick(s.episode, view_of(s), {s.sim_time, bool(s.fallback), s.commands_applied, s.commands_rejected}, &out);
     // The law alone, so that the exit line can tell it from the publish (a multicast send is
     // delivered to every subscriber's socket inside the sender's syscall).
     run_law_.add(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t_in).count());
-    started_ = true;
     cmd_.utime = wall_us();
     cmd_.seq = ++seq_;
     cmd_.run_id = run_.id();
@@ -299,26 +242,27 @@ class ControllerNode : public LcmNode {
     double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t_in).count();
     compute_.add(us);
     run_compute_.add(us);
-    if (opt_.mode != "hold") publish_status(s, out, us);
+    if (!core_.hold()) publish_status(s, out, us);
   }
 
   void publish_status(const arm_state_t& s, const ControlOutput& out, double tick_us) {
     controller_status_t& st = status_;
-    const PlanSample& ref = ctl_->ref();
-    const EpisodeMetrics& m = ctl_->metrics();
+    const PlanSample& ref = core_.task()->ref();
+    const EpisodeMetrics& m = core_.task()->metrics();
+    const StiffnessPair& k = core_.stiffness();
     st.utime = wall_us();
     st.run_id = run_.id();
     st.tick = seq_;
     st.state_tick = s.tick;
     st.episode = s.episode;
     st.stage = int8_t(ref.stage);
-    st.controller = controller_code(opt_.mode);
+    st.controller = status_code(core_.mode());
     for (int a = 0; a < 2; ++a) {
       ref.ee[a].pose.to7(st.x_ref[a]);
       out.x[a].to7(st.x[a]);
       for (int i = 0; i < 6; ++i) {
         st.ee_error[a][i] = out.ee_error[a][i];
-        st.k[a][i] = k_[a][i];
+        st.k[a][i] = k[a][i];
       }
       for (int i = 0; i < 36; ++i) st.d[a][i] = out.D[a](i / 6, i % 6);
       st.ee_tracking_error[a] = m.ee_error(a);
@@ -344,10 +288,7 @@ class ControllerNode : public LcmNode {
     last_stage_ = st.stage;
   }
 
-  static constexpr double kMaxGrip = 70.0;
   static constexpr int64_t kAwaitStiffnessMs = 2000;
-  static constexpr int64_t kAheadTicks = 100;  // a decision may come from a state we have not answered yet
-  static constexpr int64_t kHeldTicks = 20;  // sim_server --stale-ms default: beyond it the driver holds
   int64_t pending_since_us_ = 0, stiffness_timeouts_ = 0;
   bool policy_alive_ = true;
   ControllerNodeOptions opt_;
@@ -358,25 +299,18 @@ class ControllerNode : public LcmNode {
   Subscriptions subs_;
   HealthReporter health_;
   DualArmModel model_;
-  std::optional<TaskController> ctl_;
-  std::map<int64_t, Plan> plans_;  // by episode
+  ControllerCore core_;  // the plans, the K in force, the law or the hold
   std::optional<arm_state_t> pending_;
-  StiffnessPair k_;
   torque_command_t cmd_{};
   controller_status_t status_{};
-  int64_t k_episode_ = -1, k_tick_ = -1, k_utime_ = 0;
   int8_t last_stage_ = -1;
-  int64_t answered_us_ = 0, rejected_plans_ = 0;
+  int64_t rejected_plans_ = 0;
   StateStream stream_;  // which ARM_STATEs are the next of our stream, which copies or strangers
   StateKey pending_key_;
   bool second_publisher_reported_ = false;
   int64_t reported_dropped_ = 0;
   static constexpr const char* kSecondPublisher = "a second ARM_STATE publisher on this run";
-  int64_t seq_ = 0, answered_tick_ = -1, answered_episode_ = -1, last_state_us_ = 0, rejected_stiffness_ = 0, stale_stiffness_ = 0;
-  bool started_ = false, have_first_ = false, finished_ = false;
-  int64_t hold_applied_ = 0, hold_rejected_ = 0, hold_ticks_ = 0, hold_fallback_ticks_ = 0;
-  Vector14d q0_ = Vector14d::Zero(), last_q_ = Vector14d::Zero();
-  double t0_ = 0, last_time_ = 0;
+  int64_t seq_ = 0, last_state_us_ = 0, rejected_stiffness_ = 0, stale_stiffness_ = 0;
   SampleStats compute_{2000};
   LogHistogram run_compute_, run_law_;  // whole run, reported at exit
   struct StateArrival {

@@ -1,6 +1,7 @@
-// ControllerNode: the controller process's LCM face. Answers every ARM_STATE with a TORQUE_CMD
-// for the same tick (so it runs unchanged against a lockstep or a real-time sim_server) and a
-// CONTROLLER_STATUS; reports HEALTH. Modes:
+// ControllerNode: the controller process's LCM face, an adapter around ControllerCore
+// (controller_core.h: the plans, the K in force, the law or the hold). Answers every ARM_STATE
+// with a TORQUE_CMD for the same tick (so it runs unchanged against a lockstep or a real-time
+// sim_server) and a CONTROLLER_STATUS; reports HEALTH. Modes (ControlMode):
 //   qp   - the QP variable impedance controller (TaskController) following the episode's PLAN
 //   ic   - the classical impedance baseline, same plan
 //   ic-osc - impedance with the QP's operational-space damping and no QP, same plan
@@ -9,19 +10,19 @@
 // falls back). Until the plan of a new episode arrives it does not answer that episode's states.
 // K comes from STIFFNESS (per arm); before the first one the default; a stale K is kept.
 #pragma once
-#include <memory>
-
-#include "node/lcm_node.h"
 #include <atomic>
+#include <memory>
 #include <string>
 
+#include "controller/control_mode.h"
 #include "controller/stiffness_source.h"
+#include "node/lcm_node.h"
 
 namespace davil {
 
 struct ControllerNodeOptions {
   std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
-  std::string mode = "qp";  // qp, ic, ic-osc or hold (gravity compensation at the start posture)
+  ControlMode mode = ControlMode::kQp;
   std::string solver = "dual";
   Vector6d default_k = default_stiffness();
   double duration_s = 0;         // hold mode: stop after this much simulated time (0: until signalled)

@@ -14,7 +14,7 @@ void IcController::compute(const ControlInput& in, ControlOutput* out) {
     e.head<3>() = ref.pose.p - d.tool.translation();
     e.tail<3>() = rotation_error(ref.pose.q, Eigen::Quaterniond(d.tool.linear()));
     Vector6d ed = ref.twist - d.J * qd;
-    Vector6d k = in.K[a].cwiseMax(0.0);
+    const Vector6d& k = in.K[a];  // >= 0: checked where it enters (stiffness_fault)
     Vector6d damping = 2.0 * k.cwiseSqrt();
     Vector6d f = k.cwiseProduct(e) + damping.cwiseProduct(ed);
     Matrix6d JJt = d.J * d.J.transpose() + cfg_.pinv_damping * cfg_.pinv_damping * Matrix6d::Identity();

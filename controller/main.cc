@@ -9,7 +9,7 @@ int main(int argc, char** argv) {
   davil::Flags flags("controller", "Answers every ARM_STATE with a TORQUE_CMD; reports HEALTH.");
   davil::ControllerNodeOptions o;
   flags.add("lcm-url", o.lcm_url, "LCM bus (keep ttl=0: traffic stays on this host)");
-  flags.add("mode", o.mode, "qp (QP variable impedance), ic (conventional impedance), ic-osc (impedance with operational-space damping) or hold (gravity compensation)");
+  flags.add("mode", "qp", "qp (QP variable impedance), ic (conventional impedance), ic-osc (impedance with operational-space damping) or hold (gravity compensation)");
   flags.add("solver", o.solver, "qp mode: dual (Goldfarb-Idnani, default) or slsqp (NLopt reference, slow)");
   flags.add("k", "", "default stiffness kx,ky,kz,kphi,ktheta,kpsi before any STIFFNESS message (default 1500,1500,1500,150,150,150)");
   flags.add("duration", "0", "hold mode: stop after this many simulated seconds (0: until SIGINT/SIGTERM)");
@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   return davil::run_process("controller", [&](const std::atomic<bool>& stop) {
     davil::realtime_from_flags(flags, "controller");
     o.lcm_url = flags.str("lcm-url");
-    o.mode = flags.str("mode");
+    o.mode = davil::parse_control_mode(flags.str("mode"));
     o.solver = flags.str("solver");
     if (!flags.str("k").empty()) o.default_k = davil::parse_stiffness(flags.str("k"));
     o.duration_s = flags.num("duration", 0, 1e9);

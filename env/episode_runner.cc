@@ -1,6 +1,9 @@
 #include "env/episode_runner.h"
 
 #include <chrono>
+#include <stdexcept>
+
+#include "controller/controller_core.h"
 
 namespace davil {
 
@@ -50,11 +53,16 @@ EpisodeResult EpisodeRunner::run(const EpisodeConfig& config, StiffnessSource& s
     task.start.to7(p.data());
     return p;
   }(), uint64_t(task.seed));
-  TaskController ctl(model_, config.controller);
+  ControllerCoreConfig cc;
+  cc.mode = parse_control_mode(config.controller.law);
+  if (cc.mode == ControlMode::kHold) throw std::invalid_argument("an episode needs a control law (qp, ic or ic-osc), not hold");
+  cc.controller = config.controller;
+  ControllerCore core(model_, cc);
+  TaskController& ctl = *core.task();
   if (config.input_hook) ctl.set_input_hook(config.input_hook);
   // The plan starts from the true tool poses (the trajectory's reading of the first state).
-  Plan plan = make_plan(task, grasps_, tool_poses(sim.scene().state()), config.timing);
-  ctl.start(plan, view_of(sim.state()));
+  core.add_plan(0, make_plan(task, grasps_, tool_poses(sim.scene().state()), config.timing));
+  core.begin(0, view_of(sim.state()));
   stiffness.reset(uint64_t(task.seed));
 
   EpisodeResult res;
@@ -63,8 +71,9 @@ EpisodeResult EpisodeRunner::run(const EpisodeConfig& config, StiffnessSource& s
   while (true) {
     const SimState& s = sim.state();
     ArmStateView v = view_of(s);
-    StiffnessPair K = stiffness.decide(v, ctl);
-    ctl.step(v, K, &out);
+    const StiffnessPair K = stiffness.decide(v, ctl);
+    core.set_stiffness(K);
+    core.tick(0, v, {s.time, sim.guard().fallback(), sim.guard().applied(), sim.guard().rejected()}, &out);
     if (config.on_controller) config.on_controller(ctl);
     if (ctl.done() || (config.stop_when_dropped && ctl.metrics().dropped())) break;
     if (config.on_command) config.on_command(s.tick, ctl.ref(), out);

@@ -1,6 +1,7 @@
-// EpisodeRunner: one pick-and-place episode in one process, no LCM: the sim core (SimCore: Scene
-// + CommandGuard + condition, what sim_server wraps) + TaskController + a StiffnessSource,
-// stepped in lockstep exactly as sim_server --lockstep and the controller process step over LCM.
+// EpisodeRunner: one pick-and-place episode in one process, no LCM. It wires the cores the
+// processes wrap - SimCore (Scene + CommandGuard + condition: sim_server) and ControllerCore
+// (the plan, the K in force, the law: controller) - with a StiffnessSource, stepped in lockstep
+// exactly as sim_server --lockstep and the controller process step over LCM.
 #pragma once
 #include <functional>
 #include <memory>

@@ -31,11 +31,17 @@ struct TorqueCommand {
 enum class Verdict { kAccepted, kWrongSize, kNotFinite, kOutOfRange, kFromFuture };
 const char* to_string(Verdict v);
 
+inline Vector14 default_tau_max() {
+  Vector14 t;
+  for (int i = 0; i < kDof; ++i) t[i] = kJointTorqueMax[size_t(i % kArmDof)];
+  return t;
+}
+
 struct GuardLimits {
-  Vector14 tau_max = Vector14::Constant(87.0);  // Nm, per joint (Scene: from the model's actuators)
-  double tau_rate_max = 1000.0;                  // Nm/s
-  double dt = 0.001;                             // s per tick
-  int64_t stale_ticks = 20;                      // Franka stops after 20 lost 1 ms packets
+  Vector14 tau_max = default_tau_max();         // Nm, per joint (Scene: from the model's actuators)
+  double tau_rate_max = kTorqueRateMax;         // Nm/s
+  double dt = kTickSeconds;                     // s per tick
+  int64_t stale_ticks = kStaleTicks;            // the driver's fallback beyond this command age
   Vector14 hold_stiffness = Vector14::Zero();    // Nm/rad, fallback PD about the held posture
   Vector14 hold_damping = Vector14::Zero();      // Nm s/rad
   int delay_ticks = 0;                           // 0 or 1

@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
   flags.add("condition", "ideal", "ideal (the paper's simulation) or real (joint friction, state noise, one tick of actuation delay)");
   flags.add_bool("lockstep", "step only when the command answering the last state arrives");
   flags.add("timeout-ms", "10000", "lockstep: exit with an error after this long without a valid command");
-  flags.add("stale-ms", "20", "real-time: fall back to gravity compensation + damping after this command age");
+  flags.add("stale-ms", std::to_string(davil::kStaleTicks), "real-time: fall back to gravity compensation + damping after this command age");
   flags.add("duration", "0", "stop after this many simulated seconds (0: run until SIGINT/SIGTERM)");
   davil::add_realtime_flags(flags);
   davil::add_run_id_flag(flags);

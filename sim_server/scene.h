@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "robot/limits.h"
+
 namespace davil {
 
 using Vector7 = Eigen::Matrix<double, 7, 1>;
@@ -21,8 +23,6 @@ using Vector6 = Eigen::Matrix<double, 6, 1>;
 constexpr int kNumArms = 2;  // 0 = left, 1 = right
 constexpr int kArmDof = 7;
 constexpr int kDof = kNumArms * kArmDof;
-constexpr double kMaxFingerWidth = 0.08;  // m, Franka Hand opening
-constexpr double kMaxGripForce = 70.0;    // N per finger
 
 // Object masses the scene offers (the paper's set), kg.
 const std::vector<double>& object_masses();

@@ -25,6 +25,7 @@ endforeach()
 
 davil_gtest(test_task_fidelity 300 davil_env)
 davil_gtest(test_control_laws 300 davil_env)
+davil_gtest(test_controller_core 120 davil_env)
 davil_gtest(test_command_guard 60 davil_sim)
 davil_gtest(test_sim_core 60 davil_sim)
 davil_gtest(test_rt_clock 60 davil_runtime)

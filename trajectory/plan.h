@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "robot/limits.h"
 #include "trajectory/grasp_table.h"
 #include "trajectory/motion.h"
 
@@ -38,7 +39,7 @@ struct PlanTiming {
   double pick = 3.0, place = 3.0, settle = 0.5;    // s
   double pregrasp_offset = 0.08;                   // m
   double waypoint_rise_min = 0.10, waypoint_rise_max = 0.30;  // waypoint z above the start, m
-  double open_width = 0.08, grip_force = 70.0;     // hand open (m), squeeze force when closed (N)
+  double open_width = kMaxFingerWidth, grip_force = kMaxGripForce;  // hand open (m), squeeze force when closed (N)
 };
 
 struct PlanPhase {
