@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "rl/policy_file.h"
+#include "policy/policy_file.h"
 
 namespace davil {
 

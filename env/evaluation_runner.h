@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "env/evaluation.h"
-#include "env/policy.h"
+#include "policy/policy.h"
 #include "env/tick_trace.h"
 
 namespace davil {

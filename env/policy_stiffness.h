@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "controller/stiffness_source.h"
-#include "env/policy_core.h"
+#include "policy/policy_core.h"
 #include "env/reward.h"
 #include "rl/ppo.h"
 

@@ -6,7 +6,7 @@
 // penalty.
 #pragma once
 #include "controller/episode_metrics.h"
-#include "env/train_config.h"
+#include "policy/train_config.h"
 
 namespace davil {
 

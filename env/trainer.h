@@ -16,9 +16,9 @@
 #include <vector>
 
 #include "env/episode_runner.h"
-#include "env/policy.h"
+#include "policy/policy.h"
 #include "env/plateau.h"
-#include "env/train_config.h"
+#include "policy/train_config.h"
 
 namespace davil {
 

@@ -15,7 +15,7 @@
 
 #include "controller/arm_state_msg.h"
 #include "controller/state_stream.h"
-#include "env/policy_core.h"
+#include "policy/policy_core.h"
 #include "node/bus.h"
 #include "node/health.h"
 #include "node/run_id.h"

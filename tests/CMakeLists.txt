@@ -153,7 +153,7 @@ set_tests_properties(run_episodes_jobs_deterministic PROPERTIES TIMEOUT 180)
 add_test(NAME run_episodes_csv COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_episode_csv.sh $<TARGET_FILE:run_episodes>)
 set_tests_properties(run_episodes_csv PROPERTIES PASS_REGULAR_EXPRESSION "episode csv ok: 6 rows" TIMEOUT 120)
 
-davil_gtest(test_rl 300 davil_rl)
+davil_gtest(test_rl 300 davil_policy)
 davil_gtest(test_ppo_trust_region 120 davil_rl)
 davil_gtest(test_plateau 60 davil_env)
 

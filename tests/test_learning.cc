@@ -9,7 +9,7 @@
 #include <set>
 
 #include "controller/stiffness_bins.h"
-#include "env/observation.h"
+#include "policy/observation.h"
 #include "env/policy_stiffness.h"
 #include "env/reward.h"
 #include "env/trainer.h"

@@ -11,7 +11,7 @@
 
 #include "rl/actor_critic.h"
 #include "rl/adam.h"
-#include "rl/policy_file.h"
+#include "policy/policy_file.h"
 #include "rl/ppo.h"
 #include "rl/running_norm.h"
 

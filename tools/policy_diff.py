@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Compares two policy files (rl/policy_file.h, format 1): every parameter, and the header line
+"""Compares two policy files (policy/policy_file.h, format 1): every parameter, and the header line
 by line. Provenance that a re-run changes by design (the command's --out path, the wall time)
 is reported but does not count; the FNV-1a checksum covers it, so it is not compared.
 Exit 0 when the parameters and the rest of the header are identical, 1 when not, 2 on a file

@@ -1,4 +1,4 @@
-#include "rl/policy_file.h"
+#include "policy/policy_file.h"
 
 #include <cstdio>
 #include <cstring>

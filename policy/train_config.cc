@@ -1,4 +1,4 @@
-#include "env/train_config.h"
+#include "policy/train_config.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-// Policy: a trained stiffness policy loaded from its weights file (rl/policy_file.h) and checked
+// Policy: a trained stiffness policy loaded from its weights file (policy/policy_file.h) and checked
 // against this build - the observation size (kObsDim), the action's bin table
 // (StiffnessBins::policy()) and the policy rate - so a file from another build is refused with
 // the mismatch named. act() normalises a raw observation with the file's statistics and picks
@@ -8,8 +8,8 @@
 #include <random>
 #include <string>
 
-#include "env/observation.h"
-#include "rl/policy_file.h"
+#include "policy/observation.h"
+#include "policy/policy_file.h"
 
 namespace davil {
 

@@ -1,4 +1,4 @@
-#include "env/policy_core.h"
+#include "policy/policy_core.h"
 
 namespace davil {
 

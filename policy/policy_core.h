@@ -5,7 +5,7 @@
 #pragma once
 #include <random>
 
-#include "env/policy.h"
+#include "policy/policy.h"
 
 namespace davil {
 

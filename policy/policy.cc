@@ -1,10 +1,10 @@
-#include "env/policy.h"
+#include "policy/policy.h"
 
 #include <cmath>
 #include <stdexcept>
 
 #include "controller/stiffness_bins.h"
-#include "env/train_config.h"
+#include "policy/train_config.h"
 
 namespace davil {
 

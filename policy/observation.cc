@@ -1,4 +1,4 @@
-#include "env/observation.h"
+#include "policy/observation.h"
 
 #include <cmath>
 
