@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <vector>
 
+#include "env/rollout_recorder.h"
 #include "env/policy_stiffness.h"
 #include "env/trainer.h"
 #include "env/workspace.h"
@@ -73,8 +74,9 @@ int main(int argc, char** argv) {
   rl::Rollout rollout;
   std::vector<Eigen::VectorXd> raw;
   for (int e = 0; e < episodes; ++e) {
-    PolicyStiffness src(policy, false, cfg.reward);
-    src.record_into(&rollout, &raw);
+    PolicyStiffness src(policy, false);
+    RolloutRecorder recorder(cfg.reward, policy.period_ticks(), &rollout, &raw);
+    src.observe(&recorder);
     EpisodeConfig c;
     c.task = make_task("chair", 5.0, 100 + e);
     c.stop_when_dropped = true;

@@ -39,7 +39,7 @@ EpisodeRow run_on(EpisodeRunner& runner, Workspace& ws, const std::map<std::stri
   UniformStiffness uniform = oic_stiffness();
   std::unique_ptr<PolicyStiffness> learned;
   if (m.source == EvalMethod::Source::policy)
-    learned = std::make_unique<PolicyStiffness>(*policies.at(m.policy), true, RewardConfig());
+    learned = std::make_unique<PolicyStiffness>(*policies.at(m.policy), true);
   StiffnessSource& K = learned                                      ? static_cast<StiffnessSource&>(*learned)
                        : m.source == EvalMethod::Source::uniform ? static_cast<StiffnessSource&>(uniform)
                                                                  : fixed;

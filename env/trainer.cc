@@ -1,5 +1,7 @@
 #include "env/trainer.h"
 
+#include "env/rollout_recorder.h"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -231,7 +233,7 @@ double Trainer::validate(bool oic) {
     c.task = make_task(s.workspace, s.boxes.at(object), object, mass, kValidationSeedBase + i, 0, i);
     c.condition = ArmCondition::by_name(opt_.condition);
     c.controller.law = opt_.law;
-    PolicyStiffness learned(policy, true, cfg_.reward);  // its own copy: one per thread
+    PolicyStiffness learned(policy, true);  // its own copy: one per thread
     UniformStiffness uniform = oic_stiffness();
     StiffnessSource& src = oic ? static_cast<StiffnessSource&>(uniform) : learned;
     err[size_t(i)] = s.runner.run(c, src).metrics.tracking_error();
@@ -258,12 +260,13 @@ UpdateRow Trainer::run(const std::function<void(const UpdateRow&)>& progress) {
       c.condition = ArmCondition::by_name(opt_.condition);
       c.controller.law = opt_.law;
       c.stop_when_dropped = true;
-      PolicyStiffness src(policy, false, cfg_.reward);  // its own copy: one per thread
-      src.record_into(&o.rollout, &o.raw);
+      PolicyStiffness src(policy, false);  // its own copy: one per thread
+      RolloutRecorder recorder(cfg_.reward, policy.period_ticks(), &o.rollout, &o.raw);
+      src.observe(&recorder);
       EpisodeResult r = s.runner.run(c, src);
-      src.finish(r.metrics);
+      recorder.finish(r.metrics);
       o.metrics = r.metrics;
-      o.ret = src.reward().total();
+      o.ret = recorder.reward().total();
       for (const Vector6d& k : src.k_trace()) {
         o.mean_kt += k.head<3>().mean() / double(src.k_trace().size());
         o.mean_kr += k.tail<3>().mean() / double(src.k_trace().size());

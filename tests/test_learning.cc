@@ -238,7 +238,7 @@ TEST(PolicyFileCheck, AFileFromAnotherBuildIsRefusedNamingTheMismatch) {
 
 TEST(PolicySource, DecidesAtThePolicyRateAndHoldsKBetween) {
   Policy p = test_policy(2);
-  PolicyStiffness src(p, true, RewardConfig());
+  PolicyStiffness src(p, true);
   EpisodeRunner runner;
   EpisodeConfig c;
   c.task = make_task("stool", 1.0, 5);
@@ -263,7 +263,7 @@ TEST(PolicySource, DecidesAtThePolicyRateAndHoldsKBetween) {
   }
   EXPECT_GT(distinct.size(), 1u);  // the K depends on the state
   // Greedy: the same episode again gives the same K sequence and torques.
-  PolicyStiffness again(p, true, RewardConfig());
+  PolicyStiffness again(p, true);
   EXPECT_EQ(runner.run(c, again).metrics.torque_digest(), r.metrics.torque_digest());
   EXPECT_EQ(again.k_trace(), src.k_trace());
 }

@@ -177,7 +177,7 @@ TEST(ProcessGroup, LockstepWithThePolicyServerReproducesTheInProcessPolicyEpisod
   EpisodeConfig cfg;
   cfg.task = make_task("monitor", 2.5, 13, 0, 1);
   cfg.condition = ArmCondition::by_name("real");
-  PolicyStiffness K(policy, true, RewardConfig());
+  PolicyStiffness K(policy, true);
   EpisodeResult local = runner.run(cfg, K);
 
   const std::string url = "udpm://239.255.76.67:7848?ttl=0";

@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
     FixedStiffness fixed(default_stiffness());
     std::unique_ptr<PolicyStiffness> learned;
     if (!flags.str("policy").empty())
-      learned = std::make_unique<PolicyStiffness>(Policy::load(flags.str("policy")), true, RewardConfig());
+      learned = std::make_unique<PolicyStiffness>(Policy::load(flags.str("policy")), true);
     StiffnessSource& K = learned ? static_cast<StiffnessSource&>(*learned) : fixed;
     view.camera().distance = flags.num("distance");
     view.camera().azimuth = flags.num("azimuth");

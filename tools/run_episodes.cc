@@ -175,7 +175,7 @@ int main(int argc, char** argv) {
         list.size(), jobs,
         [&] {
           auto w = std::make_unique<Worker>(k);
-          if (policy) w->learned = std::make_unique<PolicyStiffness>(*policy, true, RewardConfig());
+          if (policy) w->learned = std::make_unique<PolicyStiffness>(*policy, true);
           return w;
         },
         [&](std::unique_ptr<Worker>& w, size_t j) {
