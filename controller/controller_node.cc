@@ -18,6 +18,7 @@
 
 #include "controller/controller_core.h"
 #include "controller/state_stream.h"
+#include "controller/status_msg.h"
 #include "node/bus.h"
 #include "node/run_id.h"
 #include "node/sender_time.h"
@@ -248,7 +249,6 @@ class ControllerNode : public LcmNode {
   void publish_status(const arm_state_t& s, const ControlOutput& out, double tick_us) {
     controller_status_t& st = status_;
     const PlanSample& ref = core_.task()->ref();
-    const EpisodeMetrics& m = core_.task()->metrics();
     const StiffnessPair& k = core_.stiffness();
     st.utime = wall_us();
     st.run_id = run_.id();
@@ -265,7 +265,6 @@ class ControllerNode : public LcmNode {
         st.k[a][i] = k[a][i];
       }
       for (int i = 0; i < 36; ++i) st.d[a][i] = out.D[a](i / 6, i % 6);
-      st.ee_tracking_error[a] = m.ee_error(a);
     }
     ref.object.pose.to7(st.object_ref);
     for (int k = 0; k < 7; ++k) st.object[k] = s.object_pose[k];
@@ -274,15 +273,7 @@ class ControllerNode : public LcmNode {
     st.qp_iterations = out.qp_iterations;
     st.qp_solve_us = out.qp_solve_us;
     st.tick_us = tick_us;
-    st.tracking_error = m.tracking_error();
-    st.carry_error = m.carry_error();
-    st.max_abs_torque = m.max_abs_torque();
-    st.max_internal_force = m.max_internal_force();
-    st.max_object_error = m.max_object_error();
-    st.infeasible_ticks = m.infeasible_ticks();
-    st.dropped = m.dropped();
-    st.success = m.success();
-    st.torque_digest = int64_t(m.torque_digest());
+    write_metrics(core_.task()->metrics(), &st);
     fast_->publish(channel::kControllerStatus, &st);
     if (seq_ % 100 == 0 || st.stage != last_stage_) lcm_.publish(channel::kControllerStatus10Hz, &st);
     last_stage_ = st.stage;
