@@ -200,14 +200,14 @@ set_tests_properties(evaluate_quick PROPERTIES PASS_REGULAR_EXPRESSION "evaluate
 # tools/policy_diff.py: what a re-run may change (provenance) and what it may not (parameters, header).
 add_test(NAME policy_diff COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_policy_diff.sh)
 set_tests_properties(policy_diff PROPERTIES PASS_REGULAR_EXPRESSION "policy_diff ok" TIMEOUT 60)
-# results/compliant/summary.md is what the committed episode CSVs say (tools/compliant_report.py).
-add_test(NAME compliant_summary_matches_csv COMMAND sh -c "/usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/compliant_report.py ${CMAKE_SOURCE_DIR}/results/compliant/episodes.csv ${CMAKE_SOURCE_DIR}/results/eval/episodes.csv | diff - ${CMAKE_SOURCE_DIR}/results/compliant/summary.md && echo compliant summary in sync")
+# results/compliant/summary.md is what the committed episode CSVs say (tools/analysis/compliant_report.py).
+add_test(NAME compliant_summary_matches_csv COMMAND sh -c "/usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/analysis/compliant_report.py ${CMAKE_SOURCE_DIR}/results/compliant/episodes.csv ${CMAKE_SOURCE_DIR}/results/eval/episodes.csv | diff - ${CMAKE_SOURCE_DIR}/results/compliant/summary.md && echo compliant summary in sync")
 set_tests_properties(compliant_summary_matches_csv PROPERTIES PASS_REGULAR_EXPRESSION "compliant summary in sync" TIMEOUT 60)
 # eval_report.py's statistics (paired comparison, shared episodes, object wins) on known data.
 add_test(NAME eval_report_statistics COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_eval_report.py)
 set_tests_properties(eval_report_statistics PROPERTIES PASS_REGULAR_EXPRESSION "eval_report statistics ok" TIMEOUT 60)
-# The README's results section is what the committed episode CSV says (tools/eval_report.py).
-add_test(NAME readme_results_match_csv COMMAND python3 ${CMAKE_SOURCE_DIR}/tools/eval_report.py
+# The README's results section is what the committed episode CSV says (tools/analysis/eval_report.py).
+add_test(NAME readme_results_match_csv COMMAND python3 ${CMAKE_SOURCE_DIR}/tools/analysis/eval_report.py
   ${CMAKE_SOURCE_DIR}/results/eval --no-figures --check-readme ${CMAKE_SOURCE_DIR}/README.md)
 set_tests_properties(readme_results_match_csv PROPERTIES PASS_REGULAR_EXPRESSION "readme results in sync" TIMEOUT 60)
 add_test(NAME log2csv_live_equals_in_process COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_log2csv.sh ${CMAKE_BINARY_DIR})
@@ -248,10 +248,10 @@ set_tests_properties(log_under_load_reaches_the_episode_end PROPERTIES ENVIRONME
 # replayed once, then each target (7 decode paths, 4 processes' handlers) fuzzed for 6 s.
 add_test(NAME fuzz_targets_6s_each COMMAND sh -c "${CMAKE_SOURCE_DIR}/tools/fuzz.sh --regressions && ${CMAKE_SOURCE_DIR}/tools/fuzz.sh --seconds 6")
 set_tests_properties(fuzz_targets_6s_each PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
-# Three cells of the fault matrix (tools/fault_matrix.py; the whole matrix is results/faults/):
+# Three cells of the fault matrix (tools/analysis/fault_matrix.py; the whole matrix is results/faults/):
 # the controller stopped 300 ms and the sim 2 s mid-carry hold the object and place it; the
 # policy_server killed and restarted by hand, and the carry goes on (port 7891).
-add_test(NAME fault_matrix_three_cells COMMAND python3 ${CMAKE_SOURCE_DIR}/tools/fault_matrix.py
+add_test(NAME fault_matrix_three_cells COMMAND python3 ${CMAKE_SOURCE_DIR}/tools/analysis/fault_matrix.py
   --cells controller:stop300,sim_server:stop2000,policy_server:kill --port 7891)
 set_tests_properties(fault_matrix_three_cells PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
   PASS_REGULAR_EXPRESSION "fault matrix ok" TIMEOUT 300 RUN_SERIAL TRUE)

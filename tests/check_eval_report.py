@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""tools/eval_report.py's statistics on a fabricated CSV whose answers are known: the paired
+"""tools/analysis/eval_report.py's statistics on a fabricated CSV whose answers are known: the paired
 comparison (share of episodes, mean difference, its interval, the no-drop filter), the object
 wins, the rule that a cell only averages episodes every method shares, and exact Table I cells
 (mean ± sample std, the bold lowest, the success / drop column)."""
@@ -9,7 +9,7 @@ import os
 import sys
 
 here = os.path.dirname(os.path.abspath(__file__))
-spec = importlib.util.spec_from_file_location("eval_report", os.path.join(here, "..", "tools", "eval_report.py"))
+spec = importlib.util.spec_from_file_location("eval_report", os.path.join(here, "..", "tools", "analysis", "eval_report.py"))
 er = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(er)
 

@@ -28,5 +28,5 @@ assert len(live) >= 0.9 * len(ref), (len(live), len(ref))
 assert any(float(r["k_x"]) > 0 for r in live) and max(float(r["object_error"]) for r in live) > 0
 print("log2csv ok: %d of %d ticks, identical to the in-process trace" % (len(live), len(ref)))
 PY
-/usr/bin/python3 "$here/tools/plot_trace.py" "$dir/live.csv" --object chair --k-mass 2.5 --torque-masses 2.5 --out "$dir/fig" > /dev/null
+/usr/bin/python3 "$here/tools/analysis/plot_trace.py" "$dir/live.csv" --object chair --k-mass 2.5 --torque-masses 2.5 --out "$dir/fig" > /dev/null
 test -s "$dir/fig/k_chair_2.5kg.png" && test -s "$dir/fig/torque_chair.png"

@@ -29,10 +29,8 @@ add_executable(evaluate evaluate.cc)
 target_compile_definitions(evaluate PRIVATE DAVIL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(evaluate PRIVATE davil_env davil_runtime)
 
-# A live run's trace from its lcm-logger file; the log-driven controller check.
-add_library(davil_log_trace STATIC log_file.cc log_trace.cc log_replay.cc log_summary.cc)
-target_include_directories(davil_log_trace PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(davil_log_trace PUBLIC davil_env davil_node)
+# A live run's trace from its lcm-logger file; the log-driven controller check (tools/log/).
+add_subdirectory(log)
 add_executable(log2csv log2csv.cc)
 target_link_libraries(log2csv PRIVATE davil_log_trace)
 add_executable(log_info log_info.cc)

@@ -36,6 +36,6 @@ fi
 echo "$sum" > results/compliant/policy.sha256
 "$build/tools/run_episodes" --policy "$policy" --object chair --mass all --episodes 100 --seed 20001 \
   --jobs "$jobs" --csv results/compliant/episodes.csv --resume --method ours-compliant | tail -1
-/usr/bin/python3 "$here/tools/compliant_report.py" results/compliant/episodes.csv results/eval/episodes.csv \
+/usr/bin/python3 "$here/tools/analysis/compliant_report.py" results/compliant/episodes.csv results/eval/episodes.csv \
   > results/compliant/summary.md
 cat results/compliant/summary.md

@@ -27,6 +27,6 @@ done
 # Into the committed results: the README's generated results section follows the CSV.
 readme=()
 [ "$(cd "$out" && pwd)" = "$here/results/eval" ] && readme=(--readme "$here/README.md")
-/usr/bin/python3 "$here/tools/eval_report.py" "$out" "${readme[@]}"
-/usr/bin/python3 "$here/tools/plot_trace.py" "$out/trace_chair.csv" --object chair --k-mass 5 \
+/usr/bin/python3 "$here/tools/analysis/eval_report.py" "$out" "${readme[@]}"
+/usr/bin/python3 "$here/tools/analysis/plot_trace.py" "$out/trace_chair.csv" --object chair --k-mass 5 \
   --torque-masses 5,2.5,0.5 --out "$out" --title-suffix " (Ours, ideal)"

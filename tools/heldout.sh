@@ -4,7 +4,7 @@
 # landscape), the trained policy (policies/<condition>/ours_<object>.bin, greedy) against OIC
 # (K uniform over the same bins, fixed per episode) and the best fixed K of the landscape
 # (results/landscape/best_fixed_k.csv), on the same goals. Appends to one episode CSV and resumes
-# from it; then tools/heldout_report.py writes the summary. Objects without a trained policy are
+# from it; then tools/analysis/heldout_report.py writes the summary. Objects without a trained policy are
 # skipped (and said so).
 #   tools/heldout.sh [--goals 13] [--jobs 2] [--only baselines|policies] [--out DIR]
 set -euo pipefail
@@ -44,4 +44,4 @@ for cond in ideal real; do
     fi
   done
 done
-/usr/bin/python3 "$here/tools/heldout_report.py" "$csv" --out "$out"
+/usr/bin/python3 "$here/tools/analysis/heldout_report.py" "$csv" --out "$out"

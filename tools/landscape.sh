@@ -3,7 +3,7 @@
 # K_rot = K_trans / 10) plus a few off-diagonal mixes, for the QP, the conventional IC and
 # ic-osc, every object, 0.5 and 5 kg, both conditions, N goals a cell, in process on both cores.
 # Appends to one episode CSV and resumes from it (a killed run loses no finished episode), then
-# draws the figures and the summary (best fixed K per object) with tools/plot_landscape.py.
+# draws the figures and the summary (best fixed K per object) with tools/analysis/plot_landscape.py.
 #   tools/landscape.sh [--out DIR] [--goals N] [--jobs N] [--quick]
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
@@ -41,4 +41,4 @@ for cond in "${conditions[@]}"; do
     done
   done
 done
-/usr/bin/python3 "$here/tools/plot_landscape.py" "$csv" --out "$out"
+/usr/bin/python3 "$here/tools/analysis/plot_landscape.py" "$csv" --out "$out"

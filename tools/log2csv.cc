@@ -1,11 +1,11 @@
 // log2csv: the per-tick trace CSV (env/tick_trace.h) of a live run from its lcm-logger file, so
-// tools/plot_trace.py draws the stiffness and torque figures of a run over LCM as of one in
+// tools/analysis/plot_trace.py draws the stiffness and torque figures of a run over LCM as of one in
 // process. usage: log2csv --log FILE --out TRACE.csv [--episode N]
 #include <cstdio>
 #include <fstream>
 
 #include "node/flags.h"
-#include "tools/log_trace.h"
+#include "tools/log/log_trace.h"
 
 int main(int argc, char** argv) {
   davil::Flags flags("log2csv", "Writes the per-tick trace (stage, K, torques, object error) of an lcm-logger file as CSV.");

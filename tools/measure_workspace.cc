@@ -1,6 +1,6 @@
 // measure_workspace: measures each object's goal workspace (env/workspace.h) and writes it to
 // models/workspace.txt; with --points DIR also writes, per object, the reachable candidates and
-// 100 goals sampled from the new box (CSV: kind,x,y,z,yaw_deg) for tools/plot_workspace.py.
+// 100 goals sampled from the new box (CSV: kind,x,y,z,yaw_deg) for tools/analysis/plot_workspace.py.
 #include <cmath>
 #include <cstdio>
 #include <fstream>

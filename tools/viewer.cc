@@ -17,7 +17,7 @@
 #include <sstream>
 
 #include "bus_view.h"
-#include "log_file.h"
+#include "tools/log/log_file.h"
 #include "node/bus.h"
 #include "node/flags.h"
 #include "node/histogram.h"

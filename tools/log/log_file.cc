@@ -1,4 +1,4 @@
-#include "tools/log_file.h"
+#include "tools/log/log_file.h"
 
 #include <filesystem>
 #include <stdexcept>

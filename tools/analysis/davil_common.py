@@ -4,7 +4,7 @@ import csv
 import os
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-OBJECTS = sorted(f[:-4] for f in os.listdir(os.path.join(HERE, "..", "models", "objects")) if f.endswith(".xml"))
+OBJECTS = sorted(f[:-4] for f in os.listdir(os.path.join(HERE, "..", "..", "models", "objects")) if f.endswith(".xml"))
 TABLE_I_ORDER = ["chair", "monitor", "laptop", "stockpot", "stool", "crate"]  # the paper's Table I
 assert sorted(TABLE_I_ORDER) == OBJECTS, "Table I's objects are not models/objects/: %s" % OBJECTS
 

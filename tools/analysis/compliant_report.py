@@ -2,7 +2,7 @@
 """The compliance-aware variant against the evaluation's methods on the same chair episodes
 (tools/compliant.sh): per method the mean tracking error, peak internal force, infeasible ticks
 and drops, and episode by episode against Ours.
-  tools/compliant_report.py results/compliant/episodes.csv results/eval/episodes.csv"""
+  tools/analysis/compliant_report.py results/compliant/episodes.csv results/eval/episodes.csv"""
 import csv
 import os
 import sys

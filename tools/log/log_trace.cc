@@ -1,4 +1,4 @@
-#include "tools/log_trace.h"
+#include "tools/log/log_trace.h"
 
 #include "node/safe_decode.h"
 
@@ -14,7 +14,7 @@
 #include <stdexcept>
 
 #include "node/bus.h"
-#include "tools/log_file.h"
+#include "tools/log/log_file.h"
 
 namespace davil {
 

@@ -13,7 +13,7 @@ at the stall; for the others (whose stall does not stop the carry), tracking wit
 run without a fault; placed after a stall or a restart; after a kill of sim_server, controller or the episode tool, the group
 stopped with the reason named.
 
-usage: tools/fault_matrix.py [--cells controller:stop300,sim_server:kill,...] [--out FILE] [--port 7890]
+usage: tools/analysis/fault_matrix.py [--cells controller:stop300,sim_server:kill,...] [--out FILE] [--port 7890]
 """
 import argparse
 import os
@@ -25,11 +25,10 @@ import sys
 import tempfile
 import time
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from lcm_log import events  # noqa: E402
-
 HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(HERE)
+ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+from lcm_log import events  # noqa: E402  (tools/lcm_log.py: the launcher reads logs with it too)
 BUILD = os.environ.get("DAVIL_BUILD_DIR", os.path.join(ROOT, "build"))
 PROCESSES = ["sim_server", "controller", "trajectory", "policy_server", "episode"]
 FAULTS = ["stop300", "stop2000", "kill"]
@@ -187,7 +186,7 @@ def main():
                     "(mid-carry). Object moved: the largest distance of the object from its position at the stall, during the "
                     "stall (a kill: its first 300 ms): sim_server and controller must hold it within 1 cm; a stall of the others "
                     "does not stop the carry, so the object moves on with the plan, and their aim is a tracking error within "
-                    f"10 % of the run without a fault ({baseline:.6f} m). Max joint speed: over the stall and the second after it. Made by `tools/fault_matrix.py "
+                    f"10 % of the run without a fault ({baseline:.6f} m). Max joint speed: over the stall and the second after it. Made by `tools/analysis/fault_matrix.py "
                     f"--out {a.out}`.\n\n" + "\n".join(table) + "\n")
     print("fault matrix " + ("ok" if all_ok else "FAILED"))
     sys.exit(0 if all_ok else 1)

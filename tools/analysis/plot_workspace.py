@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Top views of each object's goal workspace: the reachable candidates measure_workspace found
 (grey) and 100 goals sampled from it (coloured by height), with the arm bases and the start.
-  python3 tools/plot_workspace.py docs/workspace   (reads workspace_<object>.csv, writes .png)"""
+  python3 tools/analysis/plot_workspace.py docs/workspace   (reads workspace_<object>.csv, writes .png)"""
 import csv
 import glob
 import os
