@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Every shell script's --help prints its usage and exits 0 at once, without side effects: no
-# build, no process started, no file written under the build or results (not policies: a
-# training may be running in the background).
+# Every shell and Python script's --help prints its usage and exits 0 at once, without side
+# effects: no build, no process started, no file written under the build, results or models (not
+# policies: a training may be running in the background).
 set -euo pipefail
 case "${1:-}" in -h|--help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;; esac  # usage: the lines above
 here="$(cd "$(dirname "$0")/.." && pwd)"
@@ -16,7 +16,12 @@ for f in "$here"/tools/*.sh "$here"/tests/*.sh "$here"/bench/*.sh; do
   if [ "$rc" != 0 ] || [ -z "$out" ]; then echo "FAIL ${f#$here/}: rc $rc, output: $(head -c 200 <<<"$out")"; fail=1; fi
   if grep -qE "Built target|Scanning dependencies|Building CXX" <<<"$out"; then echo "FAIL ${f#$here/}: --help started a build"; fail=1; fi
 done
-touched="$(find "$build" "$here/results" -newer "$marker" -type f -not -path "$build/Testing/*" 2>/dev/null | head -5)"
+for f in "$here"/tools/*.py "$here"/tools/analysis/*.py; do
+  n=$((n + 1))
+  rc=0; out="$(cd /tmp && timeout 10 /usr/bin/python3 "$f" --help 2>&1 < /dev/null)" || rc=$?
+  if [ "$rc" != 0 ] || [ -z "$out" ]; then echo "FAIL ${f#$here/}: rc $rc, output: $(head -c 200 <<<"$out")"; fail=1; fi
+done
+touched="$(find "$build" "$here/results" "$here/models" -newer "$marker" -type f -not -path "$build/Testing/*" 2>/dev/null | head -5)"
 [ -z "$touched" ] || { echo "FAIL: --help wrote files: $touched"; fail=1; }
 pgrep -f "$build/(sim_server|controller|trajectory|policy_server)/" > /dev/null && { echo "FAIL: a --help left a process running"; fail=1; }
 [ "$fail" = 0 ] && echo "scripts_help ok: $n scripts"

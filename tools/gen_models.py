@@ -469,6 +469,9 @@ def write_grasps():
 
 def main():
     global ROOT
+    if len(sys.argv) == 2 and sys.argv[1] in ("-h", "--help"):
+        print(__doc__.strip())
+        sys.exit(0)
     if len(sys.argv) == 3 and sys.argv[1] == "--out":
         ROOT = sys.argv[2]
     elif len(sys.argv) != 1:

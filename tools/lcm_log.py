@@ -22,3 +22,7 @@ def events(path, start=0):
             if len(channel) < clen or len(data) < dlen:
                 return
             yield f.tell(), channel.decode("utf-8", "replace"), data
+
+
+if __name__ == "__main__":  # a module; run as a script it says what it is
+    print(__doc__.strip())

@@ -23,3 +23,7 @@ def read_rows(path):
     """Every row of a CSV file with a header, as dicts."""
     with open(path, newline="") as f:
         return list(csv.DictReader(f))
+
+
+if __name__ == "__main__":  # a module; run as a script it says what it is
+    print(__doc__.strip())

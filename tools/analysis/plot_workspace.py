@@ -11,6 +11,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+if len(sys.argv) > 1 and sys.argv[1] in ("-h", "--help"):
+    print(__doc__.strip())
+    sys.exit(0)
 d = sys.argv[1] if len(sys.argv) > 1 else "docs/workspace"
 files = sorted(glob.glob(os.path.join(d, "workspace_*.csv")))
 if not files:
