@@ -3,6 +3,7 @@
 #include "env/episode_runner.h"
 #include "env/ordered_pool.h"
 #include "env/policy_stiffness.h"
+#include "env/stiffness_choice.h"
 #include "env/workspace.h"
 
 namespace davil {
@@ -35,14 +36,10 @@ EpisodeRow run_on(EpisodeRunner& runner, Workspace& ws, const std::map<std::stri
   c.task = make_task(ws, box->second, e.object, e.mass, e.seed, e.grasp);
   c.condition = ArmCondition::by_name(e.condition);
   c.controller.law = m.law;
-  FixedStiffness fixed(m.k);
-  UniformStiffness uniform = oic_stiffness();
-  std::unique_ptr<PolicyStiffness> learned;
-  if (m.source == EvalMethod::Source::policy)
-    learned = std::make_unique<PolicyStiffness>(*policies.at(m.policy), true);
-  StiffnessSource& K = learned                                      ? static_cast<StiffnessSource&>(*learned)
-                       : m.source == EvalMethod::Source::uniform ? static_cast<StiffnessSource&>(uniform)
-                                                                 : fixed;
+  StiffnessSources sources;
+  StiffnessSource& K = sources.get(m.source == EvalMethod::Source::policy    ? StiffnessChoice::learned(*policies.at(m.policy))
+                                   : m.source == EvalMethod::Source::uniform ? StiffnessChoice::uniform()
+                                                                             : StiffnessChoice::fixed(m.k));
   if (trace) record_trace(c, runner.scene(e.object, e.mass, c.condition.joint_friction), trace);
   EpisodeResult r = runner.run(c, K);
   return episode_row(e.method, e.condition, c.task, r);

@@ -1,6 +1,7 @@
 #include "env/trainer.h"
 
 #include "env/rollout_recorder.h"
+#include "env/stiffness_choice.h"
 
 #include <chrono>
 #include <cmath>
@@ -233,9 +234,8 @@ double Trainer::validate(bool oic) {
     c.task = make_task(s.workspace, s.boxes.at(object), object, mass, kValidationSeedBase + i, 0, i);
     c.condition = ArmCondition::by_name(opt_.condition);
     c.controller.law = opt_.law;
-    PolicyStiffness learned(policy, true);  // its own copy: one per thread
-    UniformStiffness uniform = oic_stiffness();
-    StiffnessSource& src = oic ? static_cast<StiffnessSource&>(uniform) : learned;
+    StiffnessSources sources;  // its own: one per thread
+    StiffnessSource& src = sources.get(oic ? StiffnessChoice::uniform() : StiffnessChoice::learned(policy));
     err[size_t(i)] = s.runner.run(c, src).metrics.tracking_error();
   });
   double sum = 0;

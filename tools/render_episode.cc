@@ -5,11 +5,13 @@
 
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
 
 #include "env/episode_runner.h"
 #include "env/policy_stiffness.h"
+#include "env/stiffness_choice.h"
 #include "env/workspace.h"
 #include "node/flags.h"
 #include "png_file.h"
@@ -49,11 +51,10 @@ int main(int argc, char** argv) {
     EpisodeRunner runner;
     const ArmCondition condition = ArmCondition::by_name(flags.str("condition"));
     Scene& scene = runner.scene(flags.str("object"), flags.num("mass"), condition.joint_friction);
-    FixedStiffness fixed(default_stiffness());
-    std::unique_ptr<PolicyStiffness> learned;
-    if (!flags.str("policy").empty())
-      learned = std::make_unique<PolicyStiffness>(Policy::load(flags.str("policy")), true);
-    StiffnessSource& K = learned ? static_cast<StiffnessSource&>(*learned) : fixed;
+    std::optional<Policy> policy;
+    if (!flags.str("policy").empty()) policy = Policy::load(flags.str("policy"));
+    StiffnessSources sources;
+    StiffnessSource& K = sources.get(policy ? StiffnessChoice::learned(*policy) : StiffnessChoice::fixed(default_stiffness()));
     view.camera().distance = flags.num("distance");
     view.camera().azimuth = flags.num("azimuth");
     view.camera().elevation = flags.num("elevation");
@@ -69,7 +70,7 @@ int main(int argc, char** argv) {
       if (every > 0 ? (tick - 1) % every != 0 : !ticks.count(tick)) return;
       char label[128];
       std::snprintf(label, sizeof label, "%s %.1f kg  t = %.2f s  %s  %s", s.config().object.c_str(), s.config().mass,
-                    double(tick) * 0.001, stage_name(ref.stage), learned ? "K: policy" : "K: fixed");
+                    double(tick) * 0.001, stage_name(ref.stage), policy ? "K: policy" : "K: fixed");
       view.draw(s.model(), const_cast<mjData*>(s.data()), {}, bare ? "" : label, "");
       const std::vector<unsigned char> rgb = view.pixels();
       char path[512];

@@ -15,6 +15,7 @@
 #include "env/episode_runner.h"
 #include "env/ordered_pool.h"
 #include "env/policy_stiffness.h"
+#include "env/stiffness_choice.h"
 #include "env/tick_trace.h"
 #include "env/workspace.h"
 #include "node/flags.h"
@@ -74,8 +75,8 @@ int main(int argc, char** argv) {
   int code = 0;
   if (!flags.parse(argc, argv, &code)) return code;
   try {
-    const std::string ksrc = flags.str("k-source"), law = flags.str("law");
-    if (ksrc != "fixed" && ksrc != "uniform") throw std::invalid_argument("--k-source must be fixed or uniform, not '" + ksrc + "'");
+    const std::string law = flags.str("law");
+    const StiffnessChoice::Kind ksrc = StiffnessChoice::parse_kind(flags.str("k-source"));
     const Vector6d k = flags.str("k").empty() ? default_stiffness() : parse_stiffness(flags.str("k"));
     const ArmCondition condition = ArmCondition::by_name(flags.str("condition"));
     const int jobs = int(flags.integer("jobs", 1, 256));
@@ -85,7 +86,7 @@ int main(int argc, char** argv) {
     if (!policy_path.empty()) policy = std::make_unique<Policy>(Policy::load(policy_path));  // refused here, naming the mismatch
     const std::string method = !flags.str("method").empty() ? flags.str("method")
                                : policy                     ? (law == "qp" ? "ours" : "rl+" + law)
-                               : ksrc == "uniform"          ? "oic"
+                               : ksrc == StiffnessChoice::Kind::kUniform ? "oic"
                                                             : law;
     const auto boxes = load_workspace(flags.str("workspace"));
     std::vector<std::string> objects = flags.str("object") == "all" ? GraspTable::load(GraspTable::default_path()).objects()
@@ -165,25 +166,19 @@ int main(int argc, char** argv) {
     struct Worker {  // a thread's simulator and stiffness sources
       EpisodeRunner runner;
       Workspace ws;
-      FixedStiffness fixed;
-      UniformStiffness uniform = oic_stiffness();
-      std::unique_ptr<PolicyStiffness> learned;
-      explicit Worker(const Vector6d& k) : fixed(k) {}
+      StiffnessSources sources;
     };
+    const StiffnessChoice choice = policy ? StiffnessChoice::learned(*policy)
+                                   : ksrc == StiffnessChoice::Kind::kUniform ? StiffnessChoice::uniform()
+                                                                             : StiffnessChoice::fixed(k);
     std::vector<EpisodeMetrics> results;
     run_in_order(
         list.size(), jobs,
-        [&] {
-          auto w = std::make_unique<Worker>(k);
-          if (policy) w->learned = std::make_unique<PolicyStiffness>(*policy, true);
-          return w;
-        },
+        [&] { return std::make_unique<Worker>(); },
         [&](std::unique_ptr<Worker>& w, size_t j) {
           EpisodeRunner& runner = w->runner;
-          PolicyStiffness* learned = w->learned.get();
-          StiffnessSource& K = learned ? static_cast<StiffnessSource&>(*learned)
-                               : ksrc == "fixed" ? static_cast<StiffnessSource&>(w->fixed)
-                                                 : w->uniform;
+          StiffnessSource& K = w->sources.get(choice);
+          PolicyStiffness* learned = policy ? w->sources.learned() : nullptr;
           EpisodeConfig c;
           const Job& job = list[j];
           c.task = make_task(w->ws, boxes.at(job.object), job.object, job.mass, job.seed, int(flags.integer("grasp")));
