@@ -4,7 +4,7 @@
 #      the share of wake-ups later than 200 us, 500 us and 1 ms;
 #   2. messaging floor: bench/lcm_pingpong, two processes at 1 kHz with ARM_STATE and
 #      TORQUE_CMD-sized messages and nothing computed, with and without --rt (CPUs 0 and 1);
-#   3. the process group: a 9.7 s crate pick-and-place (tools/pick_place.sh), with and without
+#   3. the process group: a 9.7 s crate pick-and-place (tools/launch/pick_place.sh), with and without
 #      --rt: sim_server's state->command latency and late ticks, the controller's compute time.
 # Then the ratios of the Live-system issue's aims: group p50 <= 1.5x and p99 <= 2x the ping-pong's
 # (with --rt), late ticks <= 2x the share of cyclictest wake-ups later than 500 us.
@@ -50,7 +50,7 @@ for mode in plain rt; do
   echo "$mode $line"
   read -r t l a b < <(echo "$line" | sed -n 's/.*: \([0-9]*\) ticks, \([0-9]*\) late.* p50 \([0-9]*\) us, p99 \([0-9]*\) us.*/\1 \2 \3 \4/p')
   ticks[pp_$mode]=$t late[pp_$mode]=$l p50[pp_$mode]=$a p99[pp_$mode]=$b
-  DAVIL_SKIP_SETUP=1 DAVIL_BUILD_DIR="$bin" "$here/tools/pick_place.sh" --object crate \
+  DAVIL_SKIP_SETUP=1 DAVIL_BUILD_DIR="$bin" "$here/tools/launch/pick_place.sh" --object crate \
     --lcm-url "udpm://239.255.76.67:7864?ttl=0" "${flags[@]}" > "$dir/group_$mode" 2>&1
   grep -E "^tracking error|state->command latency|compute per command" "$dir/group_$mode" | sed "s/^/$mode /"
   read -r t l a b < <(sed -n 's/^sim_server: \([0-9]*\) ticks, \([0-9]*\) late.* p50 \([0-9]*\) us, p99 \([0-9]*\) us.*/\1 \2 \3 \4/p' "$dir/group_$mode")

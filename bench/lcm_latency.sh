@@ -6,5 +6,5 @@
 set -euo pipefail
 case "${1:-}" in -h|--help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;; esac  # usage: the lines above
 here="$(cd "$(dirname "$0")/.." && pwd)"
-"$here/tools/pick_place.sh" --object crate --lcm-url "udpm://239.255.76.67:7861?ttl=0" "$@" 2>&1 |
+"$here/tools/launch/pick_place.sh" --object crate --lcm-url "udpm://239.255.76.67:7861?ttl=0" "$@" 2>&1 |
   grep -E "tracking error|state->command latency"

@@ -1,6 +1,6 @@
 // ControlMode: what the controller process runs. The three laws of the paper's comparison share
 // the plan, the posture task and the metrics (TaskController); hold is gravity compensation at
-// the current posture with no plan (tools/hold.sh's drift check).
+// the current posture with no plan (tools/launch/hold.sh's drift check).
 #pragma once
 #include <cstdint>
 #include <stdexcept>

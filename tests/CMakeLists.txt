@@ -59,7 +59,7 @@ endforeach()
 
 # lcm-spy starts on Java 17 with our types on its classpath (headless X server).
 add_test(NAME lcm_spy_finds_project_types
-  COMMAND sh -c "xvfb-run -a timeout 8 ${CMAKE_SOURCE_DIR}/tools/lcm-spy.sh --lcm-url 'udpm://239.255.76.67:7821?ttl=0'; true"
+  COMMAND sh -c "xvfb-run -a timeout 8 ${CMAKE_SOURCE_DIR}/tools/launch/lcm-spy.sh --lcm-url 'udpm://239.255.76.67:7821?ttl=0'; true"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 file(GLOB LCM_TYPE_FILES ${CMAKE_SOURCE_DIR}/lcmtypes/*.lcm)
 list(LENGTH LCM_TYPE_FILES N_LCM_TYPES)
@@ -69,7 +69,7 @@ set_tests_properties(lcm_spy_finds_project_types PROPERTIES
 # Gravity compensation over LCM holds both arms (drift below 1e-3 rad) with our commands: none
 # rejected, no tick in the driver's fallback (which would hold as still on its own).
 add_test(NAME hold_over_lcm
-  COMMAND ${CMAKE_SOURCE_DIR}/tools/hold.sh --lcm-url "udpm://239.255.76.67:7822?ttl=0")
+  COMMAND ${CMAKE_SOURCE_DIR}/tools/launch/hold.sh --lcm-url "udpm://239.255.76.67:7822?ttl=0")
 set_tests_properties(hold_over_lcm PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
   PASS_REGULAR_EXPRESSION "joint drift: [0-9.]+e-(0[4-9]|[1-9][0-9]) rad[^\n]*\ndriver: [0-9]+ of [0-9]+ ticks applied our command, 0 rejected, 0 in fallback" TIMEOUT 60 RUN_SERIAL TRUE)
 
@@ -83,7 +83,7 @@ set_tests_properties(demo_pick_place_over_lcm PROPERTIES
 
 # The launcher refuses a URL that could leave the host, and a bad object is a clear error.
 # It must fail and say why: the refusal message, not any failure (a crash would also fail).
-add_test(NAME pick_place_rejects_ttl COMMAND bash -c "out=$(DAVIL_SKIP_SETUP=1 ${CMAKE_SOURCE_DIR}/tools/pick_place.sh --lcm-url 'udpm://239.255.76.67:7824?ttl=1' 2>&1); rc=$?; echo \"$out\"; echo \"exit $rc\"")
+add_test(NAME pick_place_rejects_ttl COMMAND bash -c "out=$(DAVIL_SKIP_SETUP=1 ${CMAKE_SOURCE_DIR}/tools/launch/pick_place.sh --lcm-url 'udpm://239.255.76.67:7824?ttl=1' 2>&1); rc=$?; echo \"$out\"; echo \"exit $rc\"")
 set_tests_properties(pick_place_rejects_ttl PROPERTIES PASS_REGULAR_EXPRESSION "the LCM URL must carry exactly one ttl=0 \\(traffic stays on this host\\), not 'udpm://239.255.76.67:7824\\?ttl=1'\nexit 2")
 
 # Every script's --help: usage, exit 0, nothing built, started or written.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Group files: the two in tools/groups/ read; each kind of bad file is refused with an error
+# Group files: the two in tools/launch/groups/ read; each kind of bad file is refused with an error
 # naming the file's line: unknown process, unknown key, unknown host, a flag without its value, an
 # unknown flag, a launcher flag, two buses on one URL, ttl=1 on one host, a split group without a
 # fast bus or with the 1 kHz pair apart, a section given twice.
@@ -8,11 +8,11 @@ case "${1:-}" in -h|--help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0
 here="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${DAVIL_BUILD_DIR:-$here/build}"
 dir="$(mktemp -d)"; trap 'rm -rf "$dir"' EXIT
-gf() { python3 "$here/tools/group_file.py" "$@" --bin "$bin"; }
+gf() { python3 "$here/tools/launch/group_file.py" "$@" --bin "$bin"; }
 fail=0
-gf "$here/tools/groups/demo.ini" > /dev/null || { echo "FAIL: demo.ini"; fail=1; }
+gf "$here/tools/launch/groups/demo.ini" > /dev/null || { echo "FAIL: demo.ini"; fail=1; }
 # Read all of the output before matching: grep -q would close the pipe early (a BrokenPipeError under pipefail).
-split_out=$(gf "$here/tools/groups/split.ini" --hosts robot=netns:a,workstation=local) && grep -q "^group_split=1" <<<"$split_out" \
+split_out=$(gf "$here/tools/launch/groups/split.ini" --hosts robot=netns:a,workstation=local) && grep -q "^group_split=1" <<<"$split_out" \
   || { echo "FAIL: split.ini: $split_out"; fail=1; }
 base='[group]
 lcm_url = udpm://239.255.76.67:7667?ttl=0'
@@ -60,7 +60,7 @@ expect twice "$base
 expect nogroup "[episode]" "$dir/nogroup.ini:1: no [group] section"
 gf /no/such.ini > /dev/null 2>&1; [ $? = 2 ] || { echo "FAIL: a missing file"; fail=1; }
 # The launcher passes the error on and starts nothing.
-out=$(DAVIL_SKIP_SETUP=1 "$here/tools/pick_place.sh" --group "$dir/host.ini" 2>&1); rc=$?
+out=$(DAVIL_SKIP_SETUP=1 "$here/tools/launch/pick_place.sh" --group "$dir/host.ini" 2>&1); rc=$?
 [ $rc = 2 ] && grep -q "unknown host 'robot'" <<<"$out" || { echo "FAIL: pick_place.sh --group: exit $rc: $out"; fail=1; }
 [ $fail = 0 ] && echo "group files ok"
 exit $fail

@@ -11,7 +11,7 @@ build="$1"
 dir="$(mktemp -d)"
 trap 'rm -rf "$dir"' EXIT
 url="udpm://239.255.76.67:7827?ttl=0"
-DAVIL_SKIP_SETUP=1 DAVIL_BUILD_DIR="$build" "$here/tools/pick_place.sh" --lockstep --object chair --mass 2.5 --seed 3 \
+DAVIL_SKIP_SETUP=1 DAVIL_BUILD_DIR="$build" "$here/tools/launch/pick_place.sh" --lockstep --object chair --mass 2.5 --seed 3 \
   --lcm-url "$url" --log "$dir/run.lcm" --timeout 150 > "$dir/run.out" 2>&1 || { cat "$dir/run.out"; exit 1; }
 "$build/tools/log2csv" --log "$dir/run.lcm" --out "$dir/live.csv"
 "$build/tools/run_episodes" --object chair --mass 2.5 --seed 3 --trace "$dir/inproc.csv" > /dev/null

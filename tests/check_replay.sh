@@ -11,7 +11,7 @@ build="$1"
 dir="$(mktemp -d)"
 trap 'rm -rf "$dir"' EXIT
 export DAVIL_BUILD_DIR="$build" DAVIL_SKIP_SETUP=1
-"$here/tools/pick_place.sh" --lockstep --object crate --mass 5 --seed 4 --lcm-url "udpm://239.255.76.67:7832?ttl=0" \
+"$here/tools/launch/pick_place.sh" --lockstep --object crate --mass 5 --seed 4 --lcm-url "udpm://239.255.76.67:7832?ttl=0" \
   --policy "$here/policies/ideal/ours_chair.bin" --log "$dir/run.lcm" --timeout 150 > "$dir/run.out" 2>&1 || { cat "$dir/run.out"; exit 1; }
 # K must move, or a controller that ignored STIFFNESS would pass too.
 kinds=$(python3 - "$dir/run.lcm" "$here/tools" <<'PY'
@@ -28,7 +28,7 @@ PY
 echo "distinct K in the log's STIFFNESS: $kinds"
 [ "$kinds" -ge 3 ] || { echo "the policy's K did not move: the check would not see STIFFNESS handling"; exit 1; }
 rc=0
-"$here/tools/replay.sh" "$dir/run.lcm" --check > "$dir/same.out" 2>&1 || rc=$?
+"$here/tools/launch/replay.sh" "$dir/run.lcm" --check > "$dir/same.out" 2>&1 || rc=$?
 cat "$dir/same.out"
 n=$(sed -n 's/.* \([0-9]*\) logged torque commands compared, \([0-9]*\) bit-identical.*/\1 \2/p' "$dir/same.out")
 read -r compared identical <<<"$n"
@@ -43,7 +43,7 @@ else
   echo "an unchanged controller was reported different (exit $rc)"; exit 1
 fi
 rc=0
-"$here/tools/replay.sh" "$dir/run.lcm" --check --controller "--mode ic" > "$dir/diff.out" 2>&1 || rc=$?
+"$here/tools/launch/replay.sh" "$dir/run.lcm" --check --controller "--mode ic" > "$dir/diff.out" 2>&1 || rc=$?
 cat "$dir/diff.out"
 [ "$rc" = 1 ] || { echo "a different controller was not reported (exit $rc)"; exit 1; }
 grep -q "first difference at state tick" "$dir/diff.out"

@@ -13,7 +13,7 @@ sed 's/^policy_rate_hz = [0-9]*/policy_rate_hz = 40/' "$here/policies/ppo.conf" 
 "$bin/tools/train" --object chair --steps 50 --seed 1 --out "$work/p40.bin" --jobs 1 --config "$work/p40.conf" --eval-every 0 > /dev/null 2>&1
 grep -aq '^rate_hz 40' "$work/p40.bin" || { echo "FAIL: the test policy is not 40 Hz"; exit 1; }
 if chrt -f 1 true 2> /dev/null; then
-  rc=0; out=$(DAVIL_SKIP_SETUP=1 "$here/tools/pick_place.sh" --rt --policy "$work/p40.bin" --lcm-url "$U" 2>&1) || rc=$?
+  rc=0; out=$(DAVIL_SKIP_SETUP=1 "$here/tools/launch/pick_place.sh" --rt --policy "$work/p40.bin" --lcm-url "$U" 2>&1) || rc=$?
   [ "$rc" = 2 ] && grep -q "decides at 40 Hz, every 25 ticks, but with --rt the main bus carries every 10th state" <<<"$out" ||
     { echo "FAIL: launcher: exit $rc: $out"; exit 1; }
   echo "launcher refuses: ok"

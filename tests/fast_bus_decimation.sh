@@ -19,7 +19,7 @@ for b in main fast; do
   timeout 60 chrt -f 20 lcm-logger --lcm-url="$u&recv_buf_size=4194304" --quiet --force "$dir/$b.lcm" &
   loggers+=($!)
 done
-DAVIL_SKIP_SETUP=1 "$here/tools/pick_place.sh" --rt --lcm-url "$url" --object crate --timeout 60 > "$dir/run" 2>&1
+DAVIL_SKIP_SETUP=1 "$here/tools/launch/pick_place.sh" --rt --lcm-url "$url" --object crate --timeout 60 > "$dir/run" 2>&1
 code=$?
 sleep 0.3
 for p in "${loggers[@]}"; do kill -INT "$p" 2>/dev/null; done

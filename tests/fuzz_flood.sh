@@ -28,8 +28,8 @@ args=(--lcm-url "$url" --object "$object" --mass 5 --seed 2 --timeout 120)
 kinds="synthetic,replay,flip,truncate,append" capture=1 min_secs=8
 # A lockstep episode runs faster than real time (about 4 s here): a shorter capture and flood.
 if [ -n "$replay" ]; then args+=(--lockstep); kinds="replay" capture=0.3 min_secs=2; fi
-"$here/tools/pick_place.sh" "${args[@]}" > "$dir/calm" 2>&1 || { echo "baseline failed"; tail "$dir/calm"; exit 1; }
-"$here/tools/pick_place.sh" "${args[@]}" > "$dir/flood" 2>&1 &
+"$here/tools/launch/pick_place.sh" "${args[@]}" > "$dir/calm" 2>&1 || { echo "baseline failed"; tail "$dir/calm"; exit 1; }
+"$here/tools/launch/pick_place.sh" "${args[@]}" > "$dir/flood" 2>&1 &
 launcher=$!
 for _ in $(seq 100); do grep -q "pick_place.sh: run id" "$dir/flood" && break; sleep 0.1; done
 run_id=$(sed -n 's/^pick_place.sh: run id \([0-9a-f]*\) .*/\1/p' "$dir/flood")

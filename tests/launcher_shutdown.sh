@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# tools/pick_place.sh leaves no process behind: (1) interrupted with Ctrl-C (SIGINT to the whole
+# tools/launch/pick_place.sh leaves no process behind: (1) interrupted with Ctrl-C (SIGINT to the whole
 # process group) mid-episode, (1b) SIGINT and SIGTERM to the launcher alone (a supervisor,
 # `timeout`, `kill PID`: only its cleanup trap can stop the children), (2) when one process of
 # the group dies (the controller is killed): the launcher stops the rest at once and exits
@@ -11,7 +11,7 @@ left() { pgrep -f "$1" | grep -v "^$$\$" || true; }
 fail() { echo "FAIL: $*"; pkill -f "$2" 2>/dev/null; exit 1; }
 
 url1="udpm://239.255.76.67:7881?ttl=0"
-setsid "$here/tools/pick_place.sh" --lcm-url "$url1" --object crate > /dev/null 2>&1 &
+setsid "$here/tools/launch/pick_place.sh" --lcm-url "$url1" --object crate > /dev/null 2>&1 &
 launcher=$!
 sleep 4
 [ -n "$(left "7881")" ] || fail "group did not start" 7881
@@ -22,7 +22,7 @@ echo "Ctrl-C: no process left"
 
 for sig in INT TERM; do
   url1b="udpm://239.255.76.67:7883?ttl=0"
-  setsid "$here/tools/pick_place.sh" --lcm-url "$url1b" --object crate > /dev/null 2>&1 &
+  setsid "$here/tools/launch/pick_place.sh" --lcm-url "$url1b" --object crate > /dev/null 2>&1 &
   launcher=$!
   sleep 4
   [ -n "$(left "7883")" ] || fail "group did not start" 7883
@@ -33,7 +33,7 @@ for sig in INT TERM; do
 done
 
 url2="udpm://239.255.76.67:7882?ttl=0"
-"$here/tools/pick_place.sh" --lcm-url "$url2" --object crate > /tmp/launcher_$$.log 2>&1 &
+"$here/tools/launch/pick_place.sh" --lcm-url "$url2" --object crate > /tmp/launcher_$$.log 2>&1 &
 launcher=$!
 sleep 4
 pkill -KILL -f "controller/controller --run-id [0-9a-f]* --lcm-url udpm://239.255.76.67:7882" || fail "no controller to kill" 7882

@@ -10,5 +10,5 @@ url="udpm://239.255.76.67:7826?ttl=0"
 sim=$!
 trap 'kill $sim 2>/dev/null; wait 2>/dev/null' EXIT
 sleep 1.5
-DAVIL_SKIP_SETUP=1 "$here/tools/pick_place.sh" --lcm-url "$url" 2>&1; echo "pick_place exit $?"
-"$here/tools/replay.sh" "$here/README.md" --lcm-url "$url" 2>&1; echo "replay exit $?"
+DAVIL_SKIP_SETUP=1 "$here/tools/launch/pick_place.sh" --lcm-url "$url" 2>&1; echo "pick_place exit $?"
+"$here/tools/launch/replay.sh" "$here/README.md" --lcm-url "$url" 2>&1; echo "replay exit $?"

@@ -16,7 +16,7 @@ fail=0
 for mode in realtime lockstep; do
   extra=()
   [ $mode = lockstep ] && extra=(--lockstep)
-  "$here/tools/pick_place.sh" --lcm-url "udpm://239.255.76.67:7871?ttl=0" --object crate --mass 5 "${extra[@]}" \
+  "$here/tools/launch/pick_place.sh" --lcm-url "udpm://239.255.76.67:7871?ttl=0" --object crate --mass 5 "${extra[@]}" \
     --log "$dir/$mode.log" --timeout 120 > "$dir/$mode.out" 2>&1 || { echo "$mode: launcher failed"; tail -5 "$dir/$mode.out"; fail=1; continue; }
   "$bin/tools/log_info" --log "$dir/$mode.log" > "$dir/$mode.info"
   cmd=$(awk '$1 == "TORQUE_CMD" { for (i = 1; i <= NF; ++i) if ($i == "ticks") { split($(i + 1), r, "\\.\\."); print r[2] } }' "$dir/$mode.info")

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Records a lockstep episode with `pick_place.sh --log`, replays it with tools/replay.sh onto a
+# Records a lockstep episode with `pick_place.sh --log`, replays it with tools/launch/replay.sh onto a
 # second bus while lcm-logger records that bus, and compares the two logs' summaries (log_info):
 # per channel of the group, the same tick range, episodes and steps, and at least 99 % of the
 # messages (a replay is UDP like the run).
@@ -8,14 +8,14 @@ case "${1:-}" in -h|--help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0
 here="$(cd "$(dirname "$0")/.." && pwd)"
 dir="$(mktemp -d)"
 trap 'kill $logger 2>/dev/null || true; rm -rf "$dir"' EXIT
-"$here/tools/pick_place.sh" --lockstep --object crate --lcm-url "udpm://239.255.76.67:7851?ttl=0" --log "$dir/a.lcm"
+"$here/tools/launch/pick_place.sh" --lockstep --object crate --lcm-url "udpm://239.255.76.67:7851?ttl=0" --log "$dir/a.lcm"
 # The re-recording logger as the launcher runs its own: a 4 MB socket buffer, SCHED_FIFO where
 # permitted (at normal priority on a busy machine it misses a few % of a burst).
 rt=(); chrt -f 1 true 2> /dev/null && rt=(chrt -f 20)
 "${rt[@]}" lcm-logger --lcm-url="udpm://239.255.76.67:7852?ttl=0&recv_buf_size=4194304" --quiet "$dir/b.lcm" &
 logger=$!
 sleep 0.5
-"$here/tools/replay.sh" "$dir/a.lcm" --lcm-url "udpm://239.255.76.67:7852?ttl=0" --speed 1
+"$here/tools/launch/replay.sh" "$dir/a.lcm" --lcm-url "udpm://239.255.76.67:7852?ttl=0" --speed 1
 sleep 0.5
 kill -INT $logger; wait $logger || true
 bin="${DAVIL_BUILD_DIR:-$here/build}"

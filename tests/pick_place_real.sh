@@ -10,7 +10,7 @@ build="$1"
 dir="$(mktemp -d)"
 trap 'rm -rf "$dir"' EXIT
 args=(--policy "$here/policies/real/ours_stool.bin" --object stool --mass 5 --seed 31337)
-DAVIL_BUILD_DIR="$build" timeout 120 "$here/tools/pick_place.sh" --lockstep --condition real "${args[@]}" \
+DAVIL_BUILD_DIR="$build" timeout 120 "$here/tools/launch/pick_place.sh" --lockstep --condition real "${args[@]}" \
   --lcm-url "udpm://239.255.76.67:7866?ttl=0" > "$dir/lcm.out" 2>&1
 live=$(sed -n 's/^tracking error: //p' "$dir/lcm.out")
 [ -n "$live" ] || { echo "no tracking error over LCM"; tail -20 "$dir/lcm.out"; exit 1; }

@@ -9,14 +9,14 @@ build="${DAVIL_BUILD_DIR:-$here/build}"
 marker="$(mktemp)"; trap 'rm -f "$marker"' EXIT
 sleep 1.1  # mtimes have 1 s resolution on some filesystems
 fail=0 n=0
-for f in "$here"/tools/*.sh "$here"/tests/*.sh "$here"/bench/*.sh; do
+for f in "$here"/tools/*.sh "$here"/tools/launch/*.sh "$here"/tests/*.sh "$here"/bench/*.sh; do
   [ "$(basename "$f")" = lcm_url.sh ] && continue  # sourced, not run
   n=$((n + 1))
   rc=0; out="$(cd /tmp && timeout 10 bash "$f" --help 2>&1 < /dev/null)" || rc=$?
   if [ "$rc" != 0 ] || [ -z "$out" ]; then echo "FAIL ${f#$here/}: rc $rc, output: $(head -c 200 <<<"$out")"; fail=1; fi
   if grep -qE "Built target|Scanning dependencies|Building CXX" <<<"$out"; then echo "FAIL ${f#$here/}: --help started a build"; fail=1; fi
 done
-for f in "$here"/tools/*.py "$here"/tools/analysis/*.py; do
+for f in "$here"/tools/*.py "$here"/tools/analysis/*.py "$here"/tools/launch/*.py; do
   n=$((n + 1))
   rc=0; out="$(cd /tmp && timeout 10 /usr/bin/python3 "$f" --help 2>&1 < /dev/null)" || rc=$?
   if [ "$rc" != 0 ] || [ -z "$out" ]; then echo "FAIL ${f#$here/}: rc $rc, output: $(head -c 200 <<<"$out")"; fail=1; fi

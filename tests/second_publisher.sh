@@ -12,7 +12,7 @@ url="udpm://239.255.76.67:7834?ttl=0"
 cleanup() { kill $dup 2>/dev/null; wait 2>/dev/null; rm -rf "$dir"; }
 dup=""
 trap cleanup EXIT
-DAVIL_SKIP_SETUP=1 "$here/tools/pick_place.sh" --lcm-url "$url" --object crate --timeout 60 > "$dir/log" 2>&1 &
+DAVIL_SKIP_SETUP=1 "$here/tools/launch/pick_place.sh" --lcm-url "$url" --object crate --timeout 60 > "$dir/log" 2>&1 &
 launcher=$!
 for _ in $(seq 100); do grep -q "pick_place.sh: run id" "$dir/log" && break; sleep 0.1; done
 run_id=$(sed -n 's/^pick_place.sh: run id \([0-9a-f]*\) .*/\1/p' "$dir/log")

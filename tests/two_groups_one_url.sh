@@ -10,10 +10,10 @@ dir="$(mktemp -d)"
 trap 'rm -rf "$dir"' EXIT
 url="udpm://239.255.76.67:7833?ttl=0"
 export DAVIL_SKIP_SETUP=1 DAVIL_ALLOW_SHARED_BUS=1
-"$here/tools/pick_place.sh" --lcm-url "$url" --object chair --mass 1 --timeout 90 > "$dir/a" 2>&1 &
+"$here/tools/launch/pick_place.sh" --lcm-url "$url" --object chair --mass 1 --timeout 90 > "$dir/a" 2>&1 &
 a=$!
 sleep 0.3
-"$here/tools/pick_place.sh" --lcm-url "$url" --object crate --mass 5 --seed 2 --timeout 90 > "$dir/b" 2>&1 &
+"$here/tools/launch/pick_place.sh" --lcm-url "$url" --object crate --mass 5 --seed 2 --timeout 90 > "$dir/b" 2>&1 &
 b=$!
 wait $a; ra=$?
 wait $b; rb=$?

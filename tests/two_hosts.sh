@@ -2,7 +2,7 @@
 # Two hosts on this machine: network namespaces "robot PC" (sim_server + controller, their 1 kHz
 # traffic on a fast bus routed on the robot's loopback) and "workstation" (trajectory,
 # policy_server, the episode tool), joined by a veth pair; the group started from a group file
-# (tools/pick_place.sh --group --hosts NAME=netns:NS), the main bus at ttl=1 across the link.
+# (tools/launch/pick_place.sh --group --hosts NAME=netns:NS), the main bus at ttl=1 across the link.
 #   two_hosts.sh lockstep  a trained policy's lockstep episode equals the in-process one: torque
 #                          digest and tracking error
 #   two_hosts.sh rt        a real-time episode across the link places the object; the policy's
@@ -78,7 +78,7 @@ host = workstation
 host = workstation
 EOF
 hosts="robot=netns:$robot,workstation=netns:$ws"
-run() { DAVIL_SKIP_SETUP=1 DAVIL_BUILD_DIR="$bin" timeout 150 "$here/tools/pick_place.sh" --group "$dir/split.ini" --hosts "$hosts" "$@"; }
+run() { DAVIL_SKIP_SETUP=1 DAVIL_BUILD_DIR="$bin" timeout 150 "$here/tools/launch/pick_place.sh" --group "$dir/split.ini" --hosts "$hosts" "$@"; }
 field() { sed -n "s/.*$1 \([0-9a-f.]*\).*/\1/p" "$2" | head -1; }
 
 case "$what" in
@@ -104,7 +104,7 @@ case "$what" in
     # robot's clock), across the link and then on one host in the same run.
     lat=$(sed -n 's/^controller: policy decisions: //p' "$dir/out")
     [ -n "$lat" ] || { echo "FAIL: no decision latency across the link"; exit 1; }
-    DAVIL_SKIP_SETUP=1 DAVIL_BUILD_DIR="$bin" timeout 150 "$here/tools/pick_place.sh" --object "$object" --mass "$mass" --seed "$seed" \
+    DAVIL_SKIP_SETUP=1 DAVIL_BUILD_DIR="$bin" timeout 150 "$here/tools/launch/pick_place.sh" --object "$object" --mass "$mass" --seed "$seed" \
       --policy "$policy" --lcm-url "udpm://239.255.76.67:7965?ttl=0" > "$dir/one" 2>&1
     one=$(sed -n 's/^controller: policy decisions: //p' "$dir/one")
     echo "real time, tracking across the link $live m, on one host $(sed -n 's/^tracking error: //p' "$dir/one") m"
@@ -135,7 +135,7 @@ case "$what" in
     # SIGINT back to its default first: a background job of a script starts with it ignored,
     # and bash cannot trap a signal ignored at its start (a terminal's launcher can).
     DAVIL_SKIP_SETUP=1 DAVIL_BUILD_DIR="$bin" setsid python3 -c 'import os, signal, sys; signal.signal(signal.SIGINT, signal.SIG_DFL); os.execvp(sys.argv[1], sys.argv[1:])' \
-      "$here/tools/pick_place.sh" --group "$dir/split.ini" --hosts "$hosts" > "$dir/out" 2>&1 &
+      "$here/tools/launch/pick_place.sh" --group "$dir/split.ini" --hosts "$hosts" > "$dir/out" 2>&1 &
     launcher=$!
     for _ in $(seq 200); do grep -q "episode 1: plan" "$dir/out" 2> /dev/null && break; sleep 0.05; done
     sleep 2

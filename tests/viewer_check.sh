@@ -13,7 +13,7 @@ bin="${DAVIL_BUILD_DIR:-$here/build}"
 dir="$(mktemp -d)"; trap 'pkill -f -- "udpm://239.255.76.67:796[67]" 2> /dev/null; rm -rf "$dir"' EXIT
 command -v xvfb-run > /dev/null || { echo "viewer check skipped: no xvfb-run"; exit 77; }
 mkdir -p "$dir/viewer" "$dir/render" "$dir/live"
-DAVIL_SKIP_SETUP=1 DAVIL_BUILD_DIR="$bin" timeout 150 "$here/tools/pick_place.sh" --lockstep --log "$dir/run.lcmlog" \
+DAVIL_SKIP_SETUP=1 DAVIL_BUILD_DIR="$bin" timeout 150 "$here/tools/launch/pick_place.sh" --lockstep --log "$dir/run.lcmlog" \
   --lcm-url "udpm://239.255.76.67:7966?ttl=0" > "$dir/pp.out" 2>&1 || { echo "FAIL: the lockstep run"; tail "$dir/pp.out"; exit 1; }
 xvfb-run -a "$bin/tools/viewer" --log "$dir/run.lcmlog" --offscreen --bare --ticks 4700 --out "$dir/viewer" > /dev/null || exit 1
 xvfb-run -a "$bin/tools/render_episode" --bare --ticks 4600,4700 --out "$dir/render" > /dev/null || exit 1
@@ -31,7 +31,7 @@ if command -v ffprobe > /dev/null; then
 fi
 
 U="udpm://239.255.76.67:7967?ttl=0"
-DAVIL_SKIP_SETUP=1 DAVIL_BUILD_DIR="$bin" DAVIL_ALLOW_SHARED_BUS=1 timeout 150 "$here/tools/pick_place.sh" --lcm-url "$U" > "$dir/live.out" 2>&1 &
+DAVIL_SKIP_SETUP=1 DAVIL_BUILD_DIR="$bin" DAVIL_ALLOW_SHARED_BUS=1 timeout 150 "$here/tools/launch/pick_place.sh" --lcm-url "$U" > "$dir/live.out" 2>&1 &
 group=$!
 sleep 0.5
 xvfb-run -a "$bin/tools/viewer" --lcm-url "$U" --offscreen --every 40 --out "$dir/live" --seconds 12 > "$dir/viewer.out" 2>&1

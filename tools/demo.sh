@@ -9,4 +9,4 @@ set -euo pipefail
 case "${1:-}" in -h|--help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;; esac  # usage: the lines above
 here="$(cd "$(dirname "$0")/.." && pwd)"
 [ -n "${DAVIL_SKIP_SETUP:-}" ] || "$here/tools/setup.sh" > /dev/null
-exec "$here/tools/pick_place.sh" --object chair --mass 1 --policy "$here/policies/ideal/ours_chair.bin" "$@"
+exec "$here/tools/launch/pick_place.sh" --object chair --mass 1 --policy "$here/policies/ideal/ours_chair.bin" "$@"

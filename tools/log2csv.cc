@@ -9,7 +9,7 @@
 
 int main(int argc, char** argv) {
   davil::Flags flags("log2csv", "Writes the per-tick trace (stage, K, torques, object error) of an lcm-logger file as CSV.");
-  flags.add("log", "", "lcm-logger file (tools/pick_place.sh --log FILE)");
+  flags.add("log", "", "lcm-logger file (tools/launch/pick_place.sh --log FILE)");
   flags.add("out", "", "trace CSV to write");
   flags.add("episode", "-1", "only this episode (default: every episode in the log)");
   int code = 0;

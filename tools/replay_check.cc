@@ -1,5 +1,5 @@
 // replay_check: feeds a recorded log's PLAN, STIFFNESS and ARM_STATE to the controller listening
-// on --lcm-url (a fresh one, on a private bus: tools/replay.sh --check starts it) and compares
+// on --lcm-url (a fresh one, on a private bus: tools/launch/replay.sh --check starts it) and compares
 // every torque it sends with the logged one (tools/log/log_replay.h). Exit 0: every compared torque
 // bit-identical; 1: a difference (the first differing tick is printed); 2: an error; 3:
 // inconclusive - identical up to a state the log misses, different after it (the controller

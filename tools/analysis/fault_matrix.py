@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The fault matrix: one process of a real-time group stalled or killed mid-carry.
 
-Each cell runs tools/pick_place.sh (the stool at 5 kg, real time, the chair policy served by
+Each cell runs tools/launch/pick_place.sh (the stool at 5 kg, real time, the chair policy served by
 policy_server, the bus logged) and, 6.5 s into the episode (ARM_STATE tick 6500, read from the
 log as it is written), stops one process with SIGSTOP for 300 ms or 2 s and continues it, or
 kills it (and, for trajectory and policy_server, restarts it by hand 300 ms later with the same
@@ -57,7 +57,7 @@ def pid_of(name, port):
 def run_cell(process, fault, port, workdir, baseline):
     url = f"udpm://239.255.76.67:{port}?ttl=0"
     log = os.path.join(workdir, f"{process}_{fault}.lcm")
-    cmd = [os.path.join(ROOT, "tools", "pick_place.sh"), "--object", "stool", "--mass", "5", "--seed", "2",
+    cmd = [os.path.join(ROOT, "tools", "launch", "pick_place.sh"), "--object", "stool", "--mass", "5", "--seed", "2",
            "--policy", os.path.join(ROOT, "policies", "ideal", "ours_chair.bin"), "--lcm-url", url, "--log", log,
            "--timeout", "40"]
     env = dict(os.environ, DAVIL_SKIP_SETUP="1")
@@ -146,7 +146,7 @@ def run_cell(process, fault, port, workdir, baseline):
 def run_baseline(port, workdir):
     """The same carry without a fault: its tracking error."""
     url = f"udpm://239.255.76.67:{port}?ttl=0"
-    cmd = [os.path.join(ROOT, "tools", "pick_place.sh"), "--object", "stool", "--mass", "5", "--seed", "2",
+    cmd = [os.path.join(ROOT, "tools", "launch", "pick_place.sh"), "--object", "stool", "--mass", "5", "--seed", "2",
            "--policy", os.path.join(ROOT, "policies", "ideal", "ours_chair.bin"), "--lcm-url", url, "--timeout", "40"]
     text = subprocess.run(cmd, capture_output=True, text=True, env=dict(os.environ, DAVIL_SKIP_SETUP="1")).stdout
     m = re.search(r"^tracking error: ([0-9.]+)", text, re.M)

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # lcm-spy with this project's message types on the classpath. Debian's /usr/bin/lcm-spy passes
 # -Xincgc, which Java 17 refuses, so start lcm.spy.Spy directly.
-# usage: tools/lcm-spy.sh [--lcm-url URL]   (default: the demo's bus)
+# usage: tools/launch/lcm-spy.sh [--lcm-url URL]   (default: the demo's bus)
 set -euo pipefail
 case "${1:-}" in -h|--help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;; esac  # usage: the lines above
-here="$(cd "$(dirname "$0")/.." && pwd)"
+here="$(cd "$(dirname "$0")/../.." && pwd)"
 build="${DAVIL_BUILD_DIR:-$here/build}"
 jar="$build/davil_lcmtypes.jar"
 [ -f "$jar" ] || { echo "lcm-spy.sh: $jar not found: run tools/setup.sh first" >&2; exit 2; }

@@ -2,7 +2,7 @@
 # Starts the process group (sim_server, trajectory, controller) on one LCM URL, waits until each
 # reports healthy, runs one pick-and-place episode, prints its tracking error and shuts every
 # process down - also on Ctrl-C, and at once if any process dies.
-# usage: tools/pick_place.sh [--lockstep] [--object chair] [--mass 1] [--seed 1] [--grasp 0]
+# usage: tools/launch/pick_place.sh [--lockstep] [--object chair] [--mass 1] [--seed 1] [--grasp 0]
 #                            [--condition ideal|real] [--mode qp|ic|ic-osc] [--solver dual|slsqp] [--k kx,ky,kz,kr,kp,kyaw]
 #                            [--policy FILE|fixed|uniform] [--lcm-url URL] [--log FILE] [--timeout S] [--rt]
 # --policy FILE: the trained stiffness policy served by policy_server (with --lockstep the
@@ -17,7 +17,7 @@
 # each process' host and extra flags, the bus, the options above; docs/groups.md). Flags given
 # on the command line override the file's options.
 set -uo pipefail
-here="$(cd "$(dirname "$0")/.." && pwd)"
+here="$(cd "$(dirname "$0")/../.." && pwd)"
 bin="${DAVIL_BUILD_DIR:-$here/build}"
 url="udpm://239.255.76.67:7667?ttl=0"
 object=chair mass=1 seed=1 grasp=0 condition=ideal mode=qp solver=dual k="" log="" lockstep="" timeout=120 policy= rt=0
@@ -32,7 +32,7 @@ for i in "${!args[@]}"; do
   esac
 done
 if [ -n "$group" ]; then
-  parsed=$(python3 "$here/tools/group_file.py" "$group" --bin "$bin" --hosts "$hosts") || exit 2
+  parsed=$(python3 "$here/tools/launch/group_file.py" "$group" --bin "$bin" --hosts "$hosts") || exit 2
   eval "$parsed"
 fi
 host_lcm_logger="$host_episode"  # the log is taken where the episode tool runs
@@ -58,7 +58,7 @@ while [ $# -gt 0 ]; do
     *) echo "pick_place.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
-. "$here/tools/lcm_url.sh"
+. "$here/tools/launch/lcm_url.sh"
 # A group over several hosts has had its ttl=1 (and its pair's ttl=0 fast bus) checked by
 # group_file.py; everything else stays on this host.
 [ "$group_split" = 1 ] || require_local_url "$url" pick_place.sh

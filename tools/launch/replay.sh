@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Plays a log recorded with `tools/pick_place.sh --log FILE` (lcm-logger) back onto an LCM bus,
-# e.g. to watch it with tools/lcm-spy.sh. Logs decode with the message contract they were
+# Plays a log recorded with `tools/launch/pick_place.sh --log FILE` (lcm-logger) back onto an LCM bus,
+# e.g. to watch it with tools/launch/lcm-spy.sh. Logs decode with the message contract they were
 # recorded with (the type fingerprints must match this build's lcmtypes).
 # Refuses to play onto a bus where a process group is alive (its controller would take the log's
 # states for its own) unless --force.
@@ -9,11 +9,11 @@
 # ic", and --await-stiffness set from the log's decisions) on a private bus, and every torque it
 # sends is compared with the logged one (build/tools/replay_check): exit 0 when all are
 # bit-identical (a lockstep log through an unchanged controller), 1 with the first differing tick.
-# usage: tools/replay.sh FILE [--lcm-url URL] [--speed FACTOR] [--force]
-#        tools/replay.sh FILE --check [--controller "FLAGS"]
+# usage: tools/launch/replay.sh FILE [--lcm-url URL] [--speed FACTOR] [--force]
+#        tools/launch/replay.sh FILE --check [--controller "FLAGS"]
 set -euo pipefail
 case "${1:-}" in -h|--help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;; esac  # usage: the lines above
-[ $# -ge 1 ] || { echo "usage: tools/replay.sh FILE [--lcm-url URL] [--speed FACTOR] | FILE --check [--controller FLAGS]" >&2; exit 2; }
+[ $# -ge 1 ] || { echo "usage: tools/launch/replay.sh FILE [--lcm-url URL] [--speed FACTOR] | FILE --check [--controller FLAGS]" >&2; exit 2; }
 file="$1"; shift
 [ -f "$file" ] || { echo "replay.sh: no log file '$file'" >&2; exit 2; }
 url="udpm://239.255.76.67:7667?ttl=0" speed=1 force=0 check=0 ctl_flags=""
@@ -29,7 +29,7 @@ while [ $# -gt 0 ]; do
 done
 . "$(cd "$(dirname "$0")" && pwd)/lcm_url.sh"
 require_local_url "$url" replay.sh
-bin="${DAVIL_BUILD_DIR:-$(cd "$(dirname "$0")/.." && pwd)/build}"
+bin="${DAVIL_BUILD_DIR:-$(cd "$(dirname "$0")/../.." && pwd)/build}"
 if [ "$check" = 1 ]; then
   # A private bus: a port no group is on (HEALTH not heard), TTL 0.
   for _ in 1 2 3 4 5 6 7 8; do

@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
-"""Reads a process-group file (INI, Python's configparser) for tools/pick_place.sh --group.
+"""Reads a process-group file (INI, Python's configparser) for tools/launch/pick_place.sh --group.
 
   group_file.py FILE --bin BUILD_DIR [--hosts NAME=KIND[:TARGET],...]
 
 Prints shell assignments for the launcher, or one error naming the file and line (exit 2).
-The file (docs/groups.md; examples in tools/groups/):
+The file (docs/groups.md; examples in tools/launch/groups/):
 
   [group]                  # required: the bus, and any of the launcher's own options
   lcm_url = udpm://239.255.76.67:7667?ttl=0
@@ -196,7 +196,7 @@ def read(path, build, hosts):
 
 
 def main():
-    ap = argparse.ArgumentParser(description="Reads a process-group file for tools/pick_place.sh --group.")
+    ap = argparse.ArgumentParser(description="Reads a process-group file for tools/launch/pick_place.sh --group.")
     ap.add_argument("file")
     ap.add_argument("--bin", required=True, help="the build directory")
     ap.add_argument("--hosts", default="", help="NAME=netns:NS|ssh:TARGET|local,...")
