@@ -27,7 +27,9 @@ cxx=$(command -v clang++-14 || command -v clang++ || true)
   echo "fuzz.sh: needs clang 14 with libFuzzer (apt-get install clang-14 libfuzzer-14-dev libclang-rt-14-dev; tools/setup.sh installs them)" >&2; exit 2; }
 build="${DAVIL_FUZZ_BUILD_DIR:-$here/build-fuzz}"
 if [ ! -f "$build/CMakeCache.txt" ]; then
-  CC="${cxx/clang++/clang}" CXX="$cxx" cmake -S "$here" -B "$build" -DDAVIL_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo > "$build.configure.log" 2>&1 ||
+  CC="${cxx/clang++/clang}" CXX="$cxx" cmake -S "$here" -B "$build" -DDAVIL_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG" \
+    > "$build.configure.log" 2>&1 ||
     { cat "$build.configure.log"; exit 1; }
 fi
 cmake --build "$build" --target fuzz_targets -j"$(nproc)" > "$build/build.log" 2>&1 || { tail -30 "$build/build.log"; exit 1; }
