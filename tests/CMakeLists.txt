@@ -97,7 +97,7 @@ foreach(bad "ttl=05" "ttl=1&ttl=0" "ttl=0x1" "noquery")
   if(bad STREQUAL "noquery")
     set(u "udpm://239.255.76.67:7824")
   endif()
-  add_test(NAME launchers_parse_ttl_${id} COMMAND sh -c "for s in pick_place.sh replay.sh hold.sh; do f=${CMAKE_SOURCE_DIR}/tools/$s; if [ $s = replay.sh ]; then $f ${CMAKE_SOURCE_DIR}/README.md --lcm-url '${u}'; else DAVIL_SKIP_SETUP=1 $f --lcm-url '${u}'; fi; echo \"exit $?\"; done")
+  add_test(NAME launchers_parse_ttl_${id} COMMAND sh -c "for s in pick_place.sh replay.sh hold.sh; do f=${CMAKE_SOURCE_DIR}/tools/launch/$s; if [ $s = replay.sh ]; then $f ${CMAKE_SOURCE_DIR}/README.md --lcm-url '${u}'; else DAVIL_SKIP_SETUP=1 $f --lcm-url '${u}'; fi; echo \"exit $?\"; done")
   set_tests_properties(launchers_parse_ttl_${id} PROPERTIES
     PASS_REGULAR_EXPRESSION "pick_place.sh: the LCM URL must[^\n]*\nexit 2\n.*replay.sh: the LCM URL must[^\n]*\nexit 2\n.*hold.sh: the LCM URL must[^\n]*\nexit 2" TIMEOUT 30)
 endforeach()
