@@ -5,27 +5,32 @@
 # (K uniform over the same bins, fixed per episode) and the best fixed K of the landscape
 # (results/landscape/best_fixed_k.csv), on the same goals. Appends to one episode CSV and resumes
 # from it; then tools/analysis/heldout_report.py writes the summary. Objects without a trained policy are
-# skipped (and said so).
+# skipped (and said so). --policies DIR reads DIR/<condition>/ours_<object>.bin instead (the
+# retraining's policies/v3, before it replaces policies/); --conditions picks ideal, real or both.
 #   tools/heldout.sh [--goals 13] [--jobs 2] [--only baselines|policies] [--out DIR]
+#                    [--policies DIR] [--conditions "ideal real"]
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 build="${DAVIL_BUILD_DIR:-$here/build}"
 run="${RUN_EPISODES_BIN:-$build/tools/run_episodes}"
-out="$here/results/heldout" goals=13 jobs=2 only=""
+out="$here/results/heldout" goals=13 jobs=2 only="" policies="$here/policies" conditions="ideal real"
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) out="$2"; shift 2 ;;
     --goals) goals="$2"; shift 2 ;;
     --jobs) jobs="$2"; shift 2 ;;
     --only) only="$2"; shift 2 ;;
-    -h|--help) sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --policies) policies="$(cd "$2" && pwd)"; shift 2 ;;
+    --conditions) conditions="$2"; shift 2 ;;
+    -h|--help) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "heldout.sh: unknown flag '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
 mkdir -p "$out"
 csv="$out/heldout.csv"
 common=(--mass all --episodes "$goals" --seed 5001 --jobs "$jobs" --csv "$csv" --resume)
-for cond in ideal real; do
+for cond in $conditions; do
+  case "$cond" in ideal|real) ;; *) echo "heldout.sh: unknown condition '$cond' (ideal, real)" >&2; exit 2 ;; esac
   for obj in chair crate laptop monitor stockpot stool; do
     if [ "$only" != policies ]; then
       best=$(awk -F, -v c="$cond" -v o="$obj" '$1 == c && $2 == o { print $3","$4","$5","$6","$7","$8 }' \
@@ -35,7 +40,7 @@ for cond in ideal real; do
       "$run" --object "$obj" --condition "$cond" --k "$best" --method best-fixed "${common[@]}" | tail -n 1 | sed "s|^|$cond $obj best-fixed: |"
     fi
     if [ "$only" != baselines ]; then
-      policy="$here/policies/$cond/ours_$obj.bin"
+      policy="$policies/$cond/ours_$obj.bin"
       if [ -f "$policy" ] && [ -f "${policy%.bin}.manifest" ]; then
         "$run" --object "$obj" --condition "$cond" --policy "$policy" --method ours "${common[@]}" | tail -n 1 | sed "s|^|$cond $obj ours: |"
       else
