@@ -163,6 +163,8 @@ target_compile_definitions(test_evaluation PRIVATE DAVIL_SOURCE_DIR="${CMAKE_SOU
 gtest_discover_tests(test_evaluation PROPERTIES TIMEOUT 60 LABELS unit)
 
 davil_gtest(test_learning 300 davil_env)
+davil_gtest(test_stiffness_choice 60 davil_env)
+target_compile_definitions(test_stiffness_choice PRIVATE DAVIL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_compile_definitions(test_learning PRIVATE DAVIL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # --rt: sim_server and controller under SCHED_FIFO with memory locked where permitted (else the
