@@ -20,7 +20,7 @@ while [ $# -gt 0 ]; do
     --goals) goals="$2"; shift 2 ;;
     --jobs) jobs="$2"; shift 2 ;;
     --only) only="$2"; shift 2 ;;
-    --policies) policies="$(cd "$2" && pwd)"; shift 2 ;;
+    --policies) [ -d "$2" ] || { echo "heldout.sh: --policies: no directory '$2'" >&2; exit 2; }; policies="$(cd "$2" && pwd)"; shift 2 ;;
     --conditions) conditions="$2"; shift 2 ;;
     -h|--help) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "heldout.sh: unknown flag '$1' (see --help)" >&2; exit 2 ;;
