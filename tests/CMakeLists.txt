@@ -53,7 +53,10 @@ find_program(MUJOCO_TESTXML mujoco-testxml REQUIRED)
 file(GLOB SCENES ${CMAKE_SOURCE_DIR}/models/scene_*.xml)
 foreach(scene ${SCENES})
   get_filename_component(n ${scene} NAME_WE)
-  add_test(NAME mujoco_testxml_${n} COMMAND ${MUJOCO_TESTXML} ${scene} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  # Each in its own directory: testxml saves and reloads its file in the working directory, so
+  # two at once in one directory can read each other's half-written file (seen under -j2).
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/testxml_${n})
+  add_test(NAME mujoco_testxml_${n} COMMAND ${MUJOCO_TESTXML} ${scene} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/testxml_${n})
   set_tests_properties(mujoco_testxml_${n} PROPERTIES FAIL_REGULAR_EXPRESSION "[Ee]rror")
 endforeach()
 
