@@ -6,6 +6,8 @@
 //     (Scene::step alone on the same scene): ratio, and the real-time factor
 //  4. the same controller ticks replayed back to back and paced at 1 kHz (sleeping to each
 //     deadline, as the live controller does): what idling between ticks costs the next one
+//  5. the same states through the paper's joint limit rows and through the braking bounds
+//     (--limit-rows braking), back to back, alternating: the bounds' cost as a ratio
 // usage: controller_bench [every-nth-problem-for-slsqp]
 #include <algorithm>
 #include <chrono>
@@ -119,8 +121,10 @@ int main(int argc, char** argv) {
   Plan plan = make_plan(c.task, runner.grasps(), tool_poses(sc.state()), c.timing);
   runner.run(st, K);
   StiffnessPair k{default_stiffness(), default_stiffness()};
-  auto replay = [&](bool paced) {
-    TaskController ctl(runner.model(), TaskControllerConfig{});
+  auto replay = [&](bool paced, JointLimitRows rows = JointLimitRows::kPaper) {
+    TaskControllerConfig cfg;
+    cfg.qp.limit_rows = rows;
+    TaskController ctl(runner.model(), cfg);
     ctl.start(plan, first);
     ControlOutput out;
     std::vector<double> us;
@@ -144,5 +148,15 @@ int main(int argc, char** argv) {
               "(sleeping between ticks) p50 %.1f us, p99 %.1f us: %.2fx at the median, %.2fx at p99\n",
               states.size(), pct(hot, 0.5), pct(hot, 0.99), pct(paced, 0.5), pct(paced, 0.99),
               pct(paced, 0.5) / pct(hot, 0.5), pct(paced, 0.99) / pct(hot, 0.99));
+
+  // 5. Three rounds each, alternating, so a busy neighbour weighs on both alike.
+  std::vector<double> paper, braking;
+  for (int round = 0; round < 3; ++round) {
+    for (double u : replay(false, JointLimitRows::kPaper)) paper.push_back(u);
+    for (double u : replay(false, JointLimitRows::kBraking)) braking.push_back(u);
+  }
+  std::printf("controller tick with the paper's limit rows p50 %.1f us (p99 %.1f), with the braking bounds p50 %.1f us "
+              "(p99 %.1f): %.2fx at the median\n",
+              pct(paper, 0.5), pct(paper, 0.99), pct(braking, 0.5), pct(braking, 0.99), pct(braking, 0.5) / pct(paper, 0.5));
   return 0;
 }

@@ -17,6 +17,10 @@ struct ControlInput {
   std::array<double, 2> finger_width{};
   PlanSample ref;                 // references sampled from the plan at this tick
   std::array<Vector6d, 2> K{};    // stiffness per arm: kx ky kz (N/m), k_phi k_theta k_psi (Nm/rad)
+  // The torque commanded last tick, which the driver's rate limit counts from (none at an
+  // episode's start or after an outage, when the driver's hold applied its own).
+  Vector14d tau_prev = Vector14d::Zero();
+  bool has_tau_prev = false;
 };
 
 struct ControlOutput {

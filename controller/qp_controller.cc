@@ -1,7 +1,10 @@
 #include "controller/qp_controller.h"
 
+#include <algorithm>
 #include <chrono>
+#include <stdexcept>
 
+#include "controller/braking_bound.h"
 #include "controller/impedance_task.h"
 
 namespace davil {
@@ -9,6 +12,12 @@ namespace davil {
 namespace {
 constexpr int kBoxRows = 28, kTorqueRows = 28;  // both arms: 2 x 7 lower/upper
 constexpr int kFixedRows = kBoxRows + kTorqueRows;
+}
+
+JointLimitRows parse_limit_rows(const std::string& name) {
+  if (name == "paper") return JointLimitRows::kPaper;
+  if (name == "braking") return JointLimitRows::kBraking;
+  throw std::invalid_argument("limit rows '" + name + "': choose paper or braking");
 }
 
 QpController::QpController(const DualArmModel& model, std::unique_ptr<QpSolver> solver, const QpControllerConfig& config)
@@ -39,6 +48,16 @@ void QpController::build(const ControlInput& in) {
       int i = 7 * a + j;
       double lo = std::max(2.0 * (lim.q_min[j] - q[j] - qd[j] * h) / (h * h), (-lim.qd_max[j] - qd[j]) / dt);
       double hi = std::min(2.0 * (lim.q_max[j] - q[j] - qd[j] * h) / (h * h), (lim.qd_max[j] - qd[j]) / dt);
+      if (cfg_.limit_rows == JointLimitRows::kBraking) {
+        // One joint at a time: a torque change dtau moves its acceleration by dtau / M_jj, and
+        // braking toward q_max takes -tau_max against the bias h (toward q_min, +tau_max).
+        const double share = cfg_.braking_share, m = d.M(j, j), t = lim.tau_max[j];
+        const double jerk = share * cfg_.torque_rate_max / m;
+        BrakingCapacity up{jerk, share * std::max(t + d.h[j], 0.1 * t) / m};
+        BrakingCapacity down{jerk, share * std::max(t - d.h[j], 0.1 * t) / m};
+        hi = std::min(hi, braking_upper_bound(q[j], qd[j], lim.q_max[j], lim.qd_max[j], up, dt));
+        lo = std::max(lo, braking_lower_bound(q[j], qd[j], lim.q_min[j], lim.qd_max[j], down, dt));
+      }
       problem_.A(i, i) = 1.0;
       problem_.b[i] = lo;
       problem_.A(14 + i, i) = -1.0;
@@ -48,6 +67,15 @@ void QpController::build(const ControlInput& in) {
       problem_.b[kBoxRows + i] = -lim.tau_max[j] - d.h[j];
       problem_.A.block<1, 7>(kBoxRows + 14 + i, 7 * a) = -d.M.row(j);
       problem_.b[kBoxRows + 14 + i] = d.h[j] - lim.tau_max[j];
+      if (cfg_.limit_rows == JointLimitRows::kBraking && in.has_tau_prev) {
+        // The driver's rate limit, so the command is the torque the arm gets (a clamped one
+        // would not brake as the braking bounds count on). From beyond a torque limit: back.
+        const double step = cfg_.torque_rate_max * dt, prev = in.tau_prev[i];
+        double t_lo = std::max(-lim.tau_max[j], prev - step), t_hi = std::min(lim.tau_max[j], prev + step);
+        if (t_lo > t_hi) t_lo = t_hi = std::clamp(prev, -lim.tau_max[j], lim.tau_max[j]);
+        problem_.b[kBoxRows + i] = t_lo - d.h[j];
+        problem_.b[kBoxRows + 14 + i] = d.h[j] - t_hi;
+      }
     }
   }
   if (in.ref.grasped) {
@@ -76,6 +104,27 @@ void QpController::distance_row(const ControlInput& in, const Eigen::Vector3d& n
   problem_.A.block<1, 7>(row, 0) = -0.5 * h * h * n.transpose() * dyn_[0].J.topRows<3>();
   problem_.A.block<1, 7>(row, 7) = 0.5 * h * h * n.transpose() * dyn_[1].J.topRows<3>();
   problem_.b[row] = n.dot(s0) - grasp_width_ - cfg_.distance_tol;
+}
+
+void QpController::build_softened() {
+  // x = [qdd; s]: each joint's box row pair relaxed by its own s (s >= 0 at the optimum, since a
+  // negative s only tightens), s^2 weighted far above the tasks; the torque rows stay hard. Always
+  // feasible (qdd = M^-1 (tau - h) for any tau in the box, s large), so the arms brake as hard as
+  // their torque allows instead of losing their limits.
+  const int n = 14 + 14, m = kFixedRows;
+  if (softened_.A.rows() != m || softened_.A.cols() != n) softened_.resize(n, m);
+  softened_.H.setZero();
+  softened_.g.setZero();
+  softened_.A.setZero();
+  softened_.H.topLeftCorner(14, 14) = problem_.H;
+  softened_.H.bottomRightCorner(14, 14).diagonal().setConstant(2.0 * kSlackWeight);
+  softened_.g.head(14) = problem_.g;
+  softened_.A.topLeftCorner(m, 14) = problem_.A.topRows(m);
+  for (int i = 0; i < 14; ++i) {
+    softened_.A(i, 14 + i) = 1.0;       // qdd_i + s_i >= lo_i
+    softened_.A(14 + i, 14 + i) = 1.0;  // -qdd_i + s_i >= -hi_i
+  }
+  softened_.b = problem_.b.head(m);
 }
 
 bool QpController::distance_ok(const ControlInput& in, const Eigen::VectorXd& qdd) const {
@@ -110,15 +159,25 @@ void QpController::compute(const ControlInput& in, ControlOutput* out) {
     if (!distance_ok(in, result_.x)) status = kQpDistanceExceeded;
   }
   if (st != QpStatus::kSolved) {
-    // Fallback ladder: without the distance cuts, then with torque limits only, then free.
+    // Fallback ladder: without the distance cuts; then with torque limits only (kBraking: the
+    // joint rows softened under them); then free.
     const int keep[3] = {kFixedRows, kTorqueRows, 0};
+    const bool soften = cfg_.limit_rows == JointLimitRows::kBraking;
     for (int level = 0; level < 3 && st != QpStatus::kSolved; ++level) {
-      int m = keep[level];
-      reduced_.H = problem_.H;
-      reduced_.g = problem_.g;
-      reduced_.A = problem_.A.middleRows(kFixedRows - m, m);
-      reduced_.b = problem_.b.segment(kFixedRows - m, m);
-      st = solver_->solve(reduced_, &result_);
+      if (level == 1 && soften) {
+        build_softened();
+        st = solver_->solve(softened_, &softened_result_);
+        result_.x = softened_result_.x.head(14);
+        result_.lambda = softened_result_.lambda;
+        result_.iterations = softened_result_.iterations;
+      } else {
+        int m = keep[level];
+        reduced_.H = problem_.H;
+        reduced_.g = problem_.g;
+        reduced_.A = problem_.A.middleRows(kFixedRows - m, m);
+        reduced_.b = problem_.b.segment(kFixedRows - m, m);
+        st = solver_->solve(reduced_, &result_);
+      }
       iterations += result_.iterations;
       fallback_level_ = level + 1;
     }

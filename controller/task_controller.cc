@@ -31,11 +31,13 @@ void TaskController::start(const Plan& plan, const ArmStateView& first) {
   resume_tick_ = -1;
   resume_plan_ = plan_tick_ = 0;
   in_.ref = PlanSample();
+  in_.has_tau_prev = false;
 }
 
 void TaskController::resume_after_outage(int64_t state_tick) {
   resume_plan_ = plan_tick_;
   resume_tick_ = state_tick;
+  in_.has_tau_prev = false;  // the driver's hold applied its own torques meanwhile
 }
 
 void TaskController::step(const ArmStateView& s, const std::array<Vector6d, 2>& K, ControlOutput* out) {
@@ -62,6 +64,8 @@ void TaskController::step(const ArmStateView& s, const std::array<Vector6d, 2>& 
   }
   if (hook_) hook_(in_);
   law_->compute(in_, out);
+  in_.tau_prev = out->tau;
+  in_.has_tau_prev = true;
   if (!in_.ref.done) metrics_.add(in_.ref, s.object, internal_force(s.tool, s.wrench), *out);
   if (in_.ref.done && !metrics_.finished()) metrics_.finish(s.object, plan_.phases.back().end);
 }

@@ -26,6 +26,7 @@ endforeach()
 davil_gtest(test_task_fidelity 300 davil_env)
 davil_gtest(test_control_laws 300 davil_env)
 davil_gtest(test_controller_core 120 davil_env)
+davil_gtest(test_braking_bound 60 davil_controller)
 davil_gtest(test_command_guard 60 davil_sim)
 davil_gtest(test_sim_core 60 davil_sim)
 davil_gtest(test_rt_clock 60 davil_runtime)
@@ -223,6 +224,8 @@ set_tests_properties(replay_check_lockstep_log PROPERTIES PASS_REGULAR_EXPRESSIO
 # pick_place.sh --condition real, lockstep with a real policy, equals the in-process episode (port 7866).
 add_test(NAME pick_place_real_condition_equals_in_process COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pick_place_real.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(pick_place_real_condition_equals_in_process PROPERTIES PASS_REGULAR_EXPRESSION "pick_place real ok" TIMEOUT 180)
+add_test(NAME pick_place_braking_rows_equal_in_process COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pick_place_braking.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(pick_place_braking_rows_equal_in_process PROPERTIES PASS_REGULAR_EXPRESSION "pick_place braking ok" TIMEOUT 180)
 # Two groups on one URL (the launcher's check bypassed): run ids keep them apart (port 7833).
 add_test(NAME two_groups_on_one_url COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/two_groups_one_url.sh)
 set_tests_properties(two_groups_on_one_url PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"

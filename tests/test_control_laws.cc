@@ -13,6 +13,7 @@
 #include "controller/osc_ic_controller.h"
 #include "controller/qp_controller.h"
 #include "env/episode_runner.h"
+#include "env/limit_probe.h"
 #include "env/workspace.h"
 #include "tests/random_control_input.h"
 #include "trajectory/motion.h"
@@ -209,59 +210,56 @@ TEST(ControlLaws, EverySolvedQpOfAStiffFiveKgEpisodeMeetsItsLimits) {
   // below are where the rows bite.
 }
 
-// DISABLED: it fails today, and that is a finding (docs/controller.md, "Known defect"). Run it:
-//   build/tests/test_control_laws --gtest_also_run_disabled_tests --gtest_filter='*Hurried*'
-// Measured: 6467 ticks, 790 solved QPs, 372 with an active row; q 0.31 rad past a limit, |qd|
-// 21x its limit. With the plan at 1/1 speed the same K keeps every limit (0.26 rad and 19 % of
-// margin) but no row is active; at 2x or 3x, K 25600 also overruns; at 3x, K 12800 reaches 1.7x
-// the velocity limit. The QP goes infeasible, its fallback ladder drops the joint rows, and
-// nothing else holds the limits.
-TEST(ControlLaws, DISABLED_InClosedLoopAHurriedStiffFiveKgCarryStaysWithinTheLimitsTheQpHolds) {
-  // Built to reach the limits: the stiffest K of the policy's bins, 5 kg, the plan's stages in
-  // two thirds of their time. The simulated q and qd and the commanded torque must stay within
-  // the robot's limits on every tick, and the QP's rows be active (a multiplier > 0) on many
-  // ticks - so a row family taken out would let the closed loop cross a limit.
+// Built to reach the limits: the stiffest K of the policy's bins (100000 N/m, 10000 Nm/rad), 5 kg,
+// every stage of the plan in two thirds of its time (tools/hurried_limits runs more goals).
+LimitReport run_hurried(const std::string& object, int seed, JointLimitRows rows) {
   EpisodeRunner runner;
   EpisodeConfig c;
-  c.task = make_task("stool", 5.0, 4);
-  const double f = 1.5;
-  c.timing.move /= f, c.timing.approach /= f, c.timing.close /= f;
-  c.timing.pick /= f, c.timing.place /= f, c.timing.settle /= f;
-  int active_ticks = 0, solved = 0;
-  double worst_q = -1e9, worst_qd = -1e9, worst_tau = -1e9;
-  c.on_controller = [&](TaskController& ctl) {
-    auto& qp = static_cast<QpController&>(ctl.law());
-    if (qp.last_fallback_level() != 0) return;
-    ++solved;
-    if (qp.last_lambda().size() > 0 && qp.last_lambda().maxCoeff() > 1e-9) ++active_ticks;
-  };
-  c.on_command = [&](int64_t, const PlanSample&, ControlOutput& cmd) {
-    for (int a = 0; a < 2; ++a) {
-      const ArmLimits& l = runner.model().arm(a).limits();
-      for (int j = 0; j < 7; ++j) worst_tau = std::max(worst_tau, std::abs(cmd.tau[7 * a + j]) / l.tau_max[j] - 1);
-    }
-  };
-  c.on_tick = [&](int64_t, const PlanSample&, const Scene& s) {
-    const Vector14 q = s.joint_positions(), qd = s.joint_velocities();
-    for (int a = 0; a < 2; ++a) {
-      const ArmLimits& l = runner.model().arm(a).limits();
-      for (int j = 0; j < 7; ++j) {
-        worst_q = std::max({worst_q, q[7 * a + j] - l.q_max[j], l.q_min[j] - q[7 * a + j]});
-        worst_qd = std::max(worst_qd, std::abs(qd[7 * a + j]) / l.qd_max[j] - 1);
-      }
-    }
-  };
+  c.task = make_task(object, 5.0, seed);
+  c.controller.qp.limit_rows = rows;
+  hurry(&c.timing, 1.5);
+  LimitProbe probe(runner.model(), &c);
   Vector6d K;
-  const double kk = 100000;
-  K << kk, kk, kk, kk / 10, kk / 10, kk / 10;
+  K << 100000, 100000, 100000, 10000, 10000, 10000;
   FixedStiffness stiff(K);
-  EpisodeResult r = runner.run(c, stiff);
-  std::printf("%lld ticks, %d solved, %d with an active row; worst: q %.2e rad past a limit, qd %.2e, tau %.2e (scaled)\n",
-              (long long)r.ticks, solved, active_ticks, worst_q, worst_qd, worst_tau);
-  EXPECT_GT(active_ticks, 100);
-  EXPECT_LT(worst_q, 1e-3);
-  EXPECT_LT(worst_qd, 1e-3);
-  EXPECT_LE(worst_tau, 1e-9);
+  const LimitReport& out = probe.finish(runner.run(c, stiff));
+  std::printf("%s seed %d, %s rows: %lld ticks, %d full QPs, box rows active on %d, torque rows on %d; worst: q %.2e rad "
+              "past a limit, qd %.2e, tau %.2e of theirs%s\n",
+              object.c_str(), seed, rows == JointLimitRows::kBraking ? "braking" : "paper", (long long)out.ticks,
+              out.full_qp, out.box_active, out.torque_active, out.worst_q, out.worst_qd, out.worst_tau,
+              out.dropped ? "; dropped" : "");
+  return out;
+}
+
+// The braking bounds hold every limit in closed loop where the paper's rows do not
+// (docs/controller.md, "A plan faster than the arms can follow"). The stockpot's goal drives a
+// joint onto its position limit at its velocity limit; the monitor's holds the torque limit.
+TEST(ControlLaws, InClosedLoopAHurriedStiffFiveKgCarryStaysWithinTheLimitsTheQpHolds) {
+  const LimitReport pot = run_hurried("stockpot", 1, JointLimitRows::kBraking);
+  EXPECT_GE(pot.full_qp, pot.ticks);  // every tick solved the full QP: no rung dropped a row
+  EXPECT_LT(pot.worst_q, 1e-6);
+  EXPECT_GT(pot.worst_q, -1e-3);  // it did reach the position limit
+  EXPECT_LT(pot.worst_qd, 1e-6);
+  EXPECT_LE(pot.worst_tau, 1e-9);
+  EXPECT_GT(pot.box_active, 1000);
+  EXPECT_FALSE(pot.dropped);
+  const LimitReport mon = run_hurried("monitor", 4, JointLimitRows::kBraking);
+  EXPECT_LT(mon.worst_q, 1e-6);
+  EXPECT_LT(mon.worst_qd, 1e-6);
+  EXPECT_LE(mon.worst_tau, 1e-9);
+  EXPECT_GT(mon.worst_tau, -1e-6);  // it did reach the torque limit
+  EXPECT_GT(mon.torque_active, 100);
+  EXPECT_GT(mon.box_active, 1000);
+}
+
+// The same episodes with the paper's rows (the braking bounds taken out): the limits go.
+TEST(ControlLaws, InClosedLoopThePaperRowsLoseTheLimitsOnAHurriedStiffCarry) {
+  const LimitReport pot = run_hurried("stockpot", 1, JointLimitRows::kPaper);
+  EXPECT_GT(pot.worst_q, 0.1);  // measured 0.47 rad past a limit, 30x a velocity limit
+  EXPECT_GT(pot.worst_qd, 1.0);
+  EXPECT_LT(pot.full_qp, pot.ticks / 2);
+  const LimitReport mon = run_hurried("monitor", 4, JointLimitRows::kPaper);
+  EXPECT_GT(mon.worst_qd, 0.01);  // measured 5 % over a velocity limit
 }
 
 TEST(ControlLaws, RandomQpSolutionsMeetTheirLimitsAndTheLimitsBite) {
@@ -349,6 +347,30 @@ TEST(ControlLaws, EachRungOfTheFallbackLadder) {
   model.compute(in.q, in.qd, in.finger_width, &dyn);
   EXPECT_LT((out.tau.head<7>() - dyn[0].h).norm(), 1e-9);
   EXPECT_EQ(out.qp_status, kQpInfeasible);
+}
+
+// With the braking rows, a joint that can no longer stop in time makes its box empty (lo > hi):
+// the full QP and the rung without cuts fail, and the softened rung - joint rows with slack under
+// hard torque rows - brakes that joint as hard as its torque allows (the paper ladder's second
+// rung keeps the torque rows only, so nothing would hold the joint).
+TEST(ControlLaws, TheBrakingLadderSoftensTheJointRowsAndBrakesAtTheTorqueLimit) {
+  DualArmModel model;
+  std::mt19937 rng(3);
+  ControlInput in = random_control_input(model, rng, 0.3);
+  in.ref.grasped = false;
+  const ArmLimits& lim = model.arm(0).limits();
+  in.q[3] = lim.q_max[3] - 0.01;  // joint 4, 1 cm short of its limit at 90 % of its speed
+  in.qd[3] = 0.9 * lim.qd_max[3];
+  QpControllerConfig cfg;
+  cfg.limit_rows = JointLimitRows::kBraking;
+  QpController ctl(model, std::make_unique<DualActiveSetSolver>(), cfg);
+  ctl.set_posture(in.q);
+  ControlOutput out;
+  ctl.compute(in, &out);
+  EXPECT_EQ(ctl.last_fallback_level(), 2);
+  EXPECT_EQ(out.qp_status, kQpInfeasible);
+  EXPECT_NEAR(out.tau[3], -lim.tau_max[3], 1e-6);  // full braking torque on the joint
+  for (int i = 0; i < 14; ++i) EXPECT_LE(std::abs(out.tau[i]), model.arm(i / 7).limits().tau_max[i % 7] * (1 + 1e-9));
 }
 
 TEST(ControlLaws, CuttingPlanesAreKeptCheckedAndTheLastFeasibleCutSurvivesAFailure) {

@@ -1,3 +1,5 @@
+add_executable(hurried_limits hurried_limits.cc)
+target_link_libraries(hurried_limits PRIVATE davil_env davil_runtime)
 add_executable(run_episodes run_episodes.cc)
 find_package(Threads REQUIRED)
 target_link_libraries(run_episodes PRIVATE davil_env davil_runtime Threads::Threads)
