@@ -5,6 +5,7 @@
 //        -qd_max <= qd + qdd dt <= qd_max
 //        qdd within each joint's braking bounds                 (limit_rows = kBraking only)
 //        tau_min <= M qdd + h_bias <= tau_max
+//        |M qdd + h_bias - tau_prev| <= rate_max dt               (kBraking only)
 //        |p_L(t+h) - p_R(t+h)| <= W_G + tol               (while the object is held)
 // and commands tau = M qdd* + h_bias. The distance constraint enters as cutting planes along the
 // predicted hand separation: a first cut at qdd = 0, then up to kMaxCuts - 1 more along each
@@ -20,8 +21,8 @@
 // driver lets the torque change by 1 Nm a tick, so a joint's acceleration decays at a finite
 // jerk, and its torque brakes it at a finite deceleration. A plan faster than the arms can follow
 // then drives them past their limits. The braking bounds keep each joint inside the set it can
-// still stop from: its velocity under min(qd_max, the speed it can brake from before q_max),
-// and its acceleration low enough to die out, at that jerk, before the velocity reaches it.
+// still stop from (controller/braking_bound.h), and the torque rows hold the driver's rate limit
+// so that the command is the torque the arm gets.
 #pragma once
 #include <memory>
 #include <string>
@@ -37,8 +38,9 @@ namespace davil {
 constexpr int kQpSolved = 0, kQpInfeasible = 1, kQpDistanceExceeded = 2;
 
 // Which joint limit rows the QP holds: the paper's (one step or horizon ahead), or those plus the
-// braking bounds (above). kPaper is the default while the policies in policies/ are trained
-// with it; the two give identical torques on every tick where no braking bound binds.
+// braking bounds and the rate rows (above). kPaper is the default while the policies are trained
+// with it; the two give identical torques on every tick where neither a braking bound nor a rate
+// row binds.
 enum class JointLimitRows { kPaper, kBraking };
 // "paper" | "braking"; throws std::invalid_argument naming the choices.
 JointLimitRows parse_limit_rows(const std::string& name);
