@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   flags.add("mass", "5", "kg");
   flags.add("seeds", "4", "goals 1..N per object");
   flags.add("hurry", "1.5", "every stage of the plan in 1/this of its time");
+  flags.add("condition", "ideal", "ideal | real (friction, state noise, one tick of delay)");
   flags.add("k", "100000,100000,100000,10000,10000,10000", "fixed stiffness kx,ky,kz,kphi,ktheta,kpsi");
   int code = 0;
   if (!flags.parse(argc, argv, &code)) return code;
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
     const double mass = flags.num("mass", 0.01, 20), f = flags.num("hurry", 0.1, 10);
     const int seeds = int(flags.integer("seeds", 1, 1000));
     FixedStiffness K(parse_stiffness(flags.str("k")));
+    const ArmCondition condition = ArmCondition::by_name(flags.str("condition"));
     EpisodeRunner runner;
     int kept[2] = {0, 0}, n = 0;
     std::printf("%-9s %4s | %-7s %10s %9s %9s %6s | %-7s %10s %9s %9s %6s\n", "object", "seed", "rows", "q past", "qd over",
@@ -35,6 +37,7 @@ int main(int argc, char** argv) {
         for (int r = 0; r < 2; ++r) {
           EpisodeConfig c;
           c.task = make_task(o, mass, s);
+          c.condition = condition;
           c.controller.qp.limit_rows = r == 0 ? JointLimitRows::kPaper : JointLimitRows::kBraking;
           hurry(&c.timing, f);
           LimitProbe probe(runner.model(), &c);
