@@ -95,6 +95,8 @@ class ControllerNode : public LcmNode {
                    "(of which the control law: p50 %.0f us, p99 %.0f us; the rest is the TORQUE_CMD publish)\n",
                    (unsigned long long)run_compute_.count(), run_compute_.percentile(0.5), run_compute_.percentile(0.99),
                    run_compute_.percentile(0.999), run_compute_.max(), run_law_.percentile(0.5), run_law_.percentile(0.99));
+    if (resent_ > 0)
+      std::fprintf(stderr, "controller: %lld TORQUE_CMD sent again for a state sent again (a lockstep republish after a lost answer, or a copy)\n", (long long)resent_);
     // A decision handled before its own state (both buses ready at once) has no arrival to
     // measure from, so the latency covers the decisions that came after their state.
     if (run_decision_.count() > 0)
@@ -190,6 +192,7 @@ class ControllerNode : public LcmNode {
       health_.error(b);
       std::fprintf(stderr, "controller: %s\n", b.c_str());
     }
+    if (v == StateVerdict::kRepublished) resend_answer(*s);
     if (v != StateVerdict::kNext) return;  // counted by the stream, reported on HEALTH
     if (s->tick >= 0) arrival_[size_t(s->tick) % arrival_.size()] = {s->episode, s->tick, last_state_us_};
     try_answer(*s, key);
@@ -223,6 +226,19 @@ class ControllerNode : public LcmNode {
     answer(s);
   }
 
+  // The state we answered, sent again: a lockstep sim republishes it (every 50 ms) while our
+  // answer has not arrived, which happens when the datagram is lost in a full receive buffer
+  // under load. The same bytes go out again (the sim's guard takes a copy as the same command);
+  // at most every kResendGapUs, so a flood of copies of the state is not amplified.
+  void resend_answer(const arm_state_t& s) {
+    if (seq_ == 0 || cmd_.episode != s.episode || cmd_.state_tick != s.tick) return;
+    const int64_t now = monotonic_us();
+    if (now - last_send_us_ < kResendGapUs) return;
+    fast_->publish(channel::kTorqueCmd, &cmd_);
+    last_send_us_ = now;
+    ++resent_;
+  }
+
   void answer(const arm_state_t& s) {
     auto t_in = std::chrono::steady_clock::now();
     ControlOutput out;
@@ -241,6 +257,7 @@ class ControllerNode : public LcmNode {
       cmd_.finger_force[a] = out.finger_force[a];
     }
     fast_->publish(channel::kTorqueCmd, &cmd_);
+    last_send_us_ = monotonic_us();
     double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t_in).count();
     compute_.add(us);
     run_compute_.add(us);
@@ -301,6 +318,8 @@ class ControllerNode : public LcmNode {
   StateKey pending_key_;
   bool second_publisher_reported_ = false;
   int64_t reported_dropped_ = 0;
+  static constexpr int64_t kResendGapUs = 10000;
+  int64_t last_send_us_ = 0, resent_ = 0;  // resend_answer()
   static constexpr const char* kSecondPublisher = "a second ARM_STATE publisher on this run";
   int64_t seq_ = 0, last_state_us_ = 0, rejected_stiffness_ = 0, stale_stiffness_ = 0;
   SampleStats compute_{2000};

@@ -64,6 +64,9 @@ class PolicyNode : public LcmNode {
       health_.msg().replayed_messages = stale_ + stream_.replayed() + stream_.stale() + stream_.implausible();
       health_.tick(seq_);
     }
+    if (resent_ > 0)
+      std::fprintf(stderr, "policy_server: %lld STIFFNESS sent again for a state sent again (a lockstep republish after a lost decision, or a copy)\n",
+                   (long long)resent_);
     return 0;
   }
 
@@ -105,7 +108,9 @@ class PolicyNode : public LcmNode {
     // The same judgement of the stream as the controller's (StateStream): replays, copies and
     // corrupted states are dropped, so they cannot restart the episode's decisions.
     const StateKey key{s->episode, s->tick, s->utime, state_hash(*s), monotonic_us()};
-    if (stream_.classify(key) != StateVerdict::kNext) return;
+    const StateVerdict v = stream_.classify(key);
+    if (v == StateVerdict::kRepublished) resend_decision(*s);
+    if (v != StateVerdict::kNext) return;
     stream_.accept(key);
     if (s->episode != episode_) {
       episode_ = s->episode;
@@ -132,6 +137,19 @@ class PolicyNode : public LcmNode {
     decide(*s);
   }
 
+  // The state we decided from, sent again: a lockstep sim republishes it while the controller,
+  // waiting for our STIFFNESS (--await-stiffness), has not answered it, which happens when our
+  // datagram is lost in a full receive buffer under load. The same bytes go out again (a copy is
+  // not newer to the controller); at most every kResendGapUs, so a flood of copies is not amplified.
+  void resend_decision(const arm_state_t& s) {
+    if (seq_ == 0 || msg_.episode != s.episode || msg_.state_tick != s.tick) return;
+    const int64_t now = monotonic_us();
+    if (now - last_send_us_ < kResendGapUs) return;
+    lcm_.publish(channel::kStiffness, &msg_);
+    last_send_us_ = now;
+    ++resent_;
+  }
+
   void decide(const arm_state_t& s) {
     last_tick_ = s.tick;
     StiffnessPair k;
@@ -151,6 +169,7 @@ class PolicyNode : public LcmNode {
     for (int a = 0; a < 2; ++a)
       for (int i = 0; i < 6; ++i) msg_.k[a][i] = k[a][i];
     lcm_.publish(channel::kStiffness, &msg_);
+    last_send_us_ = monotonic_us();
   }
 
   RunFilter run_;  // our group: messages of any other run are ignored
@@ -170,6 +189,8 @@ class PolicyNode : public LcmNode {
   int64_t stale_ = 0;
   StateStream stream_;
   stiffness_t msg_{};
+  static constexpr int64_t kResendGapUs = 10000;
+  int64_t last_send_us_ = 0, resent_ = 0;  // resend_decision()
 };
 
 }  // namespace

@@ -5,6 +5,7 @@ include(GoogleTest)
 # tests of a minute or more each (tools/test.sh -LE slow skips them). GoogleTest binaries not
 # listed here are unit.
 set(davil_slow_gtests test_task_fidelity test_episodes test_learning)
+set(davil_integration_gtests test_lost_answer)
 
 # One GoogleTest binary from NAME.cc, linked to the given libraries, each test case a CTest test
 # with this timeout (seconds) and its binary's labels.
@@ -14,6 +15,8 @@ function(davil_gtest name timeout)
   set(labels unit)
   if(name IN_LIST davil_slow_gtests)
     set(labels slow)
+  elseif(name IN_LIST davil_integration_gtests)
+    set(labels integration)
   endif()
   gtest_discover_tests(${name} PROPERTIES TIMEOUT ${timeout} LABELS "${labels}")
 endfunction()
@@ -36,6 +39,8 @@ davil_gtest(test_safe_decode 60 davil_node)
 davil_gtest(test_handler_guard 60 davil_node)
 davil_gtest(test_state_stream 60 davil_controller davil_node)
 davil_gtest(test_bus_url 60 davil_node)
+# The controller and policy_server answer a lockstep republish of a state they answered (ports 7874, 7875).
+davil_gtest(test_lost_answer 60 davil_controller_node davil_policy_node)
 
 # Multi-process tests: each starts the real process binaries on its own LCM port (ttl=0).
 add_executable(test_sim_server_lcm test_sim_server_lcm.cc)
