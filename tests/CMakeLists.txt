@@ -173,6 +173,8 @@ gtest_discover_tests(test_evaluation PROPERTIES TIMEOUT 60 LABELS unit)
 
 davil_gtest(test_learning 300 davil_env)
 davil_gtest(test_stiffness_choice 60 davil_env)
+davil_gtest(test_scored_stiffness 120 davil_env)
+target_compile_definitions(test_scored_stiffness PRIVATE DAVIL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_compile_definitions(test_stiffness_choice PRIVATE DAVIL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_compile_definitions(test_learning PRIVATE DAVIL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
