@@ -1,5 +1,6 @@
 #include "policy/policy.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -40,12 +41,23 @@ Policy::Policy(rl::PolicyFile file) : file_(std::move(file)) {
   const TrainConfig cfg = TrainConfig::parse(file_.config_text, "the config in the policy file");
   file_.norm.clip = cfg.obs_clip;
   prior_center_ = cfg.init_bin_center;
+  step_bins_ = cfg.stiffness_step_bins;
 }
 
 PolicyDecision Policy::decide(const ArmStateView& s, const Plan& plan, const Vector6d& k_prev, int64_t decision,
                               std::mt19937_64& rng, bool greedy, Eigen::VectorXd* raw_obs) const {
   build_observation(s, plan, 0.001, k_prev, decision, raw_obs);
-  return act(*raw_obs, rng, greedy);
+  PolicyDecision d = act(*raw_obs, rng, greedy);
+  if (step_bins_ > 0)
+    for (int a = 0; a < 6; ++a) {
+      const std::vector<double>& v = file_.bin_values[a];
+      // k_prev is a bin of this file (its initial K or an earlier decision): the nearest one in ln K.
+      int from = 0;
+      for (int i = 1; i < int(v.size()); ++i)
+        if (std::abs(std::log(v[i] / k_prev[a])) < std::abs(std::log(v[from] / k_prev[a]))) from = i;
+      d.k[a] = v[size_t(std::clamp(d.bins[a], from - step_bins_, from + step_bins_))];
+    }
+  return d;
 }
 
 PolicyDecision Policy::act(const Eigen::VectorXd& raw_obs, std::mt19937_64& rng, bool greedy) const {

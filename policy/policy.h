@@ -27,11 +27,14 @@ class Policy {
   static void check_matches_build(const rl::PolicyFile& f, const std::string& origin);
   explicit Policy(rl::PolicyFile file);
   PolicyDecision act(const Eigen::VectorXd& raw_obs, std::mt19937_64& rng, bool greedy) const;
-  // The whole decision for state s: observation (into raw_obs) then act(). In one process and
-  // in the policy_server alike.
+  // The whole decision for state s: observation (into raw_obs) then act(), then the K in force
+  // moved at most step_bins() bins per axis from k_prev toward the drawn bins (d.bins stays the
+  // drawn action, d.k is the K in force). In one process and in the policy_server alike.
   PolicyDecision decide(const ArmStateView& s, const Plan& plan, const Vector6d& k_prev, int64_t decision,
                         std::mt19937_64& rng, bool greedy, Eigen::VectorXd* raw_obs) const;
   int period_ticks() const { return period_; }
+  int step_bins() const { return step_bins_; }  // 0: no limit
+  void set_step_bins(int bins) { step_bins_ = bins; }  // what-if audits (tools/reward_audit); training uses its config's
   const rl::PolicyFile& file() const { return file_; }
   rl::PolicyFile& file() { return file_; }
   Vector6d initial_k() const;  // the first decision's previous K: the prior bins of this file's set
@@ -40,6 +43,7 @@ class Policy {
   rl::PolicyFile file_;
   int period_ = 50;
   double prior_center_ = 1600;  // the config's init_bin_center
+  int step_bins_ = 0;           // the config's stiffness_step_bins
 };
 
 }  // namespace davil

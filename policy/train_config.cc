@@ -127,6 +127,13 @@ const std::map<std::string, Field>& fields() {
                                      c.stiffness_bins = v;
                                    }},
                                   [](const TrainConfig& c) { return c.stiffness_bins == "first"; })},
+      {"stiffness_step_bins", optional({[](const TrainConfig& c) { return std::to_string(c.stiffness_step_bins); },
+                                        [](TrainConfig& c, const std::string& s) {
+                                          const double v = to_num(s);
+                                          if (v < 0 || v > 20 || v != std::floor(v)) throw std::invalid_argument("must be an integer in [0, 20]");
+                                          c.stiffness_step_bins = int(v);
+                                        }},
+                                       [](const TrainConfig& c) { return c.stiffness_step_bins == 0; })},
       {"learning_rate", sub(&TrainConfig::ppo, &P::learning_rate, 1e-7, 1)},
       {"epochs", sub_int(&TrainConfig::ppo, &P::epochs, 1, 100)},
       {"minibatch", sub_int(&TrainConfig::ppo, &P::minibatch, 2, 100000)},

@@ -43,6 +43,11 @@ struct TrainConfig {
   // The stiffness bins the policy acts in (controller/stiffness_bins.h): "first" (100 ... 25600
   // N/m; the committed policies' configs, which do not name it) or "extended" (to 100000 N/m).
   std::string stiffness_bins = "first";
+  // How far the K in force may move per decision, in bins per axis (0: anywhere, the first
+  // policies'). A drawn bin further away moves K that many bins toward it. Jumps of two bins or
+  // more at stiff K make the QP infeasible and drop the object, so a policy exploring near the
+  // stiff end drops nearly everything without the limit (docs/learning.md, "Stiffness steps").
+  int stiffness_step_bins = 0;
   rl::PpoConfig ppo;
   RewardConfig reward;
 

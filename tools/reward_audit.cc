@@ -12,6 +12,7 @@
 #include "env/ordered_pool.h"
 #include "env/policy_stiffness.h"
 #include "env/scored_stiffness.h"
+#include "env/trainer.h"
 #include "env/workspace.h"
 #include "node/flags.h"
 #include "policy/train_config.h"
@@ -47,6 +48,8 @@ std::vector<std::string> split(const std::string& text, char sep) {
 int main(int argc, char** argv) {
   Flags flags("reward_audit", "Scores a trained policy and constant K values with the policy's own training reward on the same goals.");
   flags.add("policy", "", "the trained policy file (its config gives the reward, the rate and the law's K bins)");
+  flags.add("prior", "", "instead of --policy: the untrained first policy of this training config (seed 1), as a run starts");
+  flags.add("step-bins", "", "what if: the policy's stiffness_step_bins replaced by this (0: no limit)");
   flags.add("object", "chair", "object");
   flags.add("condition", "ideal", "ideal | real");
   flags.add("law", "qp", "control law the policy was trained with: qp | ic");
@@ -58,9 +61,12 @@ int main(int argc, char** argv) {
   int code = 0;
   if (!flags.parse(argc, argv, &code)) return code;
   try {
-    if (flags.str("policy").empty()) throw std::invalid_argument("--policy FILE is required: its config is the reward to score with");
-    const Policy policy = Policy::load(flags.str("policy"));
-    const TrainConfig cfg = TrainConfig::parse(policy.file().config_text, flags.str("policy") + " (its config)");
+    if (flags.str("policy").empty() == flags.str("prior").empty())
+      throw std::invalid_argument("give --policy FILE or --prior CONFIG: its config is the reward to score with");
+    const std::string what = flags.str("policy").empty() ? flags.str("prior") + " (untrained, seed 1)" : flags.str("policy");
+    Policy policy = flags.str("policy").empty() ? Policy(new_policy_file(TrainConfig::load(flags.str("prior")), 1)) : Policy::load(flags.str("policy"));
+    if (!flags.str("step-bins").empty()) policy.set_step_bins(int(flags.integer("step-bins", 0, 20)));
+    const TrainConfig cfg = TrainConfig::parse(policy.file().config_text, what + " (its config)");
     const ArmCondition condition = ArmCondition::by_name(flags.str("condition"));
     const std::string object = flags.str("object"), law = flags.str("law");
     const auto boxes = load_workspace(default_workspace_path());
@@ -114,7 +120,8 @@ int main(int argc, char** argv) {
         [&](size_t j, const Score& s) { scores[j] = s; });
     const size_t per = masses.size() * size_t(goals);
     std::printf("%s, %s, %s condition, %zu goals (%zu masses x %lld from seed %lld); reward of %s\n", object.c_str(), law.c_str(),
-                condition.name.c_str(), per, masses.size(), (long long)goals, (long long)seed0, flags.str("policy").c_str());
+                condition.name.c_str(), per, masses.size(), (long long)goals, (long long)seed0, what.c_str());
+    std::printf("step limit: %d bins per decision (0: none)\n", policy.step_bins());
     std::printf("%-44s %8s %7s %7s %8s %7s %7s %6s %6s %6s | %9s %5s %7s %s\n", "source", "return", "object", "ee", "progress",
                 "infeas", "intern", "ema", "goal", "drop", "tracking", "drops", "infeas%", "return > greedy policy's on");
     for (size_t s = 0; s < sources.size(); ++s) {
