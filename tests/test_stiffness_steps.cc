@@ -69,8 +69,12 @@ TEST(StiffnessSteps, TheKInForceMovesAtMostTheLimitTowardTheDrawnBin) {
 }
 
 TEST(StiffnessSteps, AConfigWithoutTheKeyIsUnchanged) {
-  const TrainConfig base = TrainConfig::load(default_train_config_path());
+  // v3's config, written before the key existed (policies/ppo.conf now sets it to 1).
+  std::string v3 = default_train_config_path();
+  v3.replace(v3.rfind("ppo.conf"), 8, "ppo_v3.conf");
+  const TrainConfig base = TrainConfig::load(v3);
   EXPECT_EQ(base.stiffness_step_bins, 0);
+  EXPECT_EQ(TrainConfig::load(default_train_config_path()).stiffness_step_bins, 1);
   EXPECT_EQ(base.canonical().find("stiffness_step_bins"), std::string::npos);
   TrainConfig c = base;
   c.stiffness_step_bins = 1;
