@@ -99,11 +99,13 @@ TEST(LostAnswer, TheControllerSendsItsCommandAgainForARepublishedHeadOnly) {
   ASSERT_GT(first.decode(out.got[0].data(), 0, int(out.got[0].size())), 0);
   EXPECT_EQ(first.state_tick, 5);
 
-  // A burst of 200 copies (a flood): at most one resend per 10 ms, so a few at most.
+  // A burst of 200 copies (a flood): at most one resend per 10 ms of the burst.
+  const int64_t b0 = monotonic_us();
   for (int i = 0; i < 200; ++i) deliver(*node, s5);
+  const size_t allowed = 2 + size_t((monotonic_us() - b0) / 10000);
   out.pump(30);
   const size_t after_burst = out.got.size();
-  EXPECT_LE(after_burst, 3u) << "a burst of copies of the state was answered copy for copy";
+  EXPECT_LE(after_burst, allowed) << "a burst of copies of the state was answered copy for copy";
 
   sleep_ms(15);
   deliver(*node, s5);  // the sim's republish: the same bytes go out again
@@ -144,10 +146,12 @@ TEST(LostAnswer, ThePolicyServerSendsItsDecisionAgainForARepublishedDecisionStat
   deliver(*node, s20);
   out.wait_for(1, 1000);
   ASSERT_EQ(out.got.size(), 1u) << "no decision at a decision tick";
+  const int64_t b0 = monotonic_us();
   for (int i = 0; i < 200; ++i) deliver(*node, s20);
+  const size_t allowed = 2 + size_t((monotonic_us() - b0) / 10000);
   out.pump(30);
   const size_t after_burst = out.got.size();
-  EXPECT_LE(after_burst, 3u) << "a burst of copies of the state was answered copy for copy";
+  EXPECT_LE(after_burst, allowed) << "a burst of copies of the state was answered copy for copy";
   sleep_ms(15);
   deliver(*node, s20);
   out.wait_for(after_burst + 1, 1000);
