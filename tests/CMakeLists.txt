@@ -282,6 +282,10 @@ add_test(NAME decimated_bus_refuses_a_40hz_policy COMMAND ${CMAKE_CURRENT_SOURCE
 set_tests_properties(decimated_bus_refuses_a_40hz_policy PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
   PASS_REGULAR_EXPRESSION "decimated bus contract ok" TIMEOUT 180 RUN_SERIAL TRUE)
 
+# The reward audit's report on a fabricated CSV: exact cells.
+add_test(NAME reward_audit_report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_reward_audit_report.sh)
+set_tests_properties(reward_audit_report PROPERTIES PASS_REGULAR_EXPRESSION "reward audit report ok" TIMEOUT 30)
+
 # Group files: each kind of bad file is refused naming its line.
 add_test(NAME group_file_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_group_file.sh)
 set_tests_properties(group_file_errors PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
@@ -289,7 +293,7 @@ set_tests_properties(group_file_errors PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=$
 
 # Labels of the tests above that are not GoogleTest cases: unit if listed here, slow if listed
 # below, else integration. Real-time and two-core tests run alone (RUN_SERIAL).
-set(davil_unit_tests models_match_generator pick_place_rejects_ttl group_file_errors episode_rejects_unknown_object scripts_help
+set(davil_unit_tests models_match_generator pick_place_rejects_ttl group_file_errors reward_audit_report episode_rejects_unknown_object scripts_help
     eval_report_statistics readme_results_match_csv compliant_summary_matches_csv policy_diff)
 set(davil_slow_tests evaluate_quick evaluate_shards_merge_resume fuzz_targets_6s_each fault_matrix_three_cells
     replay_flood_leaves_a_lockstep_episode_bit_identical log_under_load_reaches_the_episode_end

@@ -5,6 +5,7 @@
 // higher return than the policy, PPO stopped short of it (the prior, the exploration); if lower,
 // the reward itself prefers what the policy learned, whatever the tracking says.
 #include <cstdio>
+#include <fstream>
 #include <memory>
 #include <sstream>
 
@@ -58,6 +59,7 @@ int main(int argc, char** argv) {
   flags.add("episodes", "13", "goals per mass (goal i from seed + i)");
   flags.add("seed", "5001", "first seed (5001: the held-out goals)");
   flags.add("jobs", "1", "episodes run at the same time (threads)");
+  flags.add("csv", "", "also append one row per source to this CSV (header written when new)");
   int code = 0;
   if (!flags.parse(argc, argv, &code)) return code;
   try {
@@ -76,7 +78,11 @@ int main(int argc, char** argv) {
     if (masses.empty()) throw std::invalid_argument("--mass: no mass given");
     for (double m : masses) Scene({default_models_dir(), object, m});  // bad object or mass: fail before any thread
     std::vector<Source> sources = {{"policy greedy", true, true, {}}, {"policy sampled", true, false, {}}};
-    for (const std::string& k : split(flags.str("k"), ';')) sources.push_back({"K " + k, false, true, parse_stiffness(k)});
+    for (const std::string& k : split(flags.str("k"), ';')) {
+      std::string name = "K " + k;
+      std::replace(name.begin(), name.end(), ',', '/');  // a CSV cell
+      sources.push_back({name, false, true, parse_stiffness(k)});
+    }
     const int64_t goals = flags.integer("episodes", 1, 100000), seed0 = flags.integer("seed");
     struct Job {
       size_t source;
@@ -124,6 +130,15 @@ int main(int argc, char** argv) {
     std::printf("step limit: %d bins per decision (0: none)\n", policy.step_bins());
     std::printf("%-44s %8s %7s %7s %8s %7s %7s %6s %6s %6s | %9s %5s %7s %s\n", "source", "return", "object", "ee", "progress",
                 "infeas", "intern", "ema", "goal", "drop", "tracking", "drops", "infeas%", "return > greedy policy's on");
+    std::FILE* csv = nullptr;
+    if (!flags.str("csv").empty()) {
+      const bool fresh = !std::ifstream(flags.str("csv")).good();
+      csv = std::fopen(flags.str("csv").c_str(), "a");
+      if (!csv) throw std::runtime_error("cannot open --csv '" + flags.str("csv") + "' for appending");
+      if (fresh)
+        std::fprintf(csv, "object,condition,law,policy,step_bins,source,goals,return,r_object,r_ee,r_progress,r_infeasible,r_internal,"
+                          "r_ema,r_goal,r_drop,tracking_error,drops,infeasible_fraction,return_above_greedy\n");
+    }
     for (size_t s = 0; s < sources.size(); ++s) {
       RewardTerms t;
       double ret = 0, tracking = 0, infeas = 0;
@@ -141,7 +156,13 @@ int main(int argc, char** argv) {
       std::printf("%-44s %8.2f %7.2f %7.2f %8.2f %7.2f %7.2f %6.2f %6.2f %6.2f | %9.5f %5d %6.2f%% %d of %zu\n", sources[s].name.c_str(),
                   ret / n, t.object / n, t.ee / n, t.progress / n, t.infeasible / n, t.internal / n, t.ema / n, t.goal / n, t.drop / n,
                   tracking / n, drops, 100 * infeas / n, above, per);
+      if (csv)
+        std::fprintf(csv, "%s,%s,%s,%s,%d,%s,%zu,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.6f,%d,%.6f,%d\n", object.c_str(),
+                     condition.name.c_str(), law.c_str(), what.c_str(), policy.step_bins(), sources[s].name.c_str(), per, ret / n, t.object / n,
+                     t.ee / n, t.progress / n, t.infeasible / n, t.internal / n, t.ema / n, t.goal / n, t.drop / n, tracking / n, drops,
+                     infeas / n, above);
     }
+    if (csv) std::fclose(csv);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "reward_audit: %s\n", e.what());
