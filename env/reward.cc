@@ -1,5 +1,6 @@
 #include "env/reward.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace davil {
@@ -44,8 +45,13 @@ RewardTerms RewardTracker::stretch_terms(const EpisodeMetrics& m, double goal_di
     const double share = double(n) / double(period_);
     const double e_obj = (m.object_error_sum() - obj_sum_) / double(n);
     const double e_ee = (m.ee_error_sum(0) + m.ee_error_sum(1) - ee_sum_) / double(2 * n);
-    t.object = share * cfg_.w_object * std::exp(-e_obj / cfg_.object_scale);
-    t.ee = share * cfg_.w_ee * std::exp(-e_ee / cfg_.ee_scale);
+    if (cfg_.tracking_log_scale > 0) {
+      t.object = share * cfg_.w_object * std::log(cfg_.tracking_log_scale / std::max(e_obj, 1e-4));
+      t.ee = share * cfg_.w_ee * std::log(cfg_.tracking_log_scale / std::max(e_ee, 1e-4));
+    } else {
+      t.object = share * cfg_.w_object * std::exp(-e_obj / cfg_.object_scale);
+      t.ee = share * cfg_.w_ee * std::exp(-e_ee / cfg_.ee_scale);
+    }
     t.infeasible = cfg_.w_infeasible * double(m.infeasible_ticks() - infeasible_) / double(period_);
     t.internal = share * cfg_.w_internal * (m.internal_force_sum() - internal_sum_) / double(n) / cfg_.internal_scale;
     if (std::isfinite(goal_distance)) t.progress = cfg_.w_progress * (goal_distance_ - goal_distance) / 0.1;

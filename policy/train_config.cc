@@ -149,6 +149,8 @@ const std::map<std::string, Field>& fields() {
                              [](const TrainConfig& c) { return c.ppo.target_kl == 0; })},
       {"w_object", sub(&TrainConfig::reward, &R::w_object, 0, 1e3)},
       {"object_scale", sub(&TrainConfig::reward, &R::object_scale, 1e-6, 10)},
+      {"tracking_log_scale", optional(sub(&TrainConfig::reward, &R::tracking_log_scale, 0, 10),
+                                      [](const TrainConfig& c) { return c.reward.tracking_log_scale == 0; })},
       {"w_ee", sub(&TrainConfig::reward, &R::w_ee, 0, 1e3)},
       {"ee_scale", sub(&TrainConfig::reward, &R::ee_scale, 1e-6, 10)},
       {"w_progress", sub(&TrainConfig::reward, &R::w_progress, 0, 1e3)},

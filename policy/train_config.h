@@ -15,6 +15,9 @@ struct RewardConfig {
   // Dense terms of one stretch between decisions, scaled by its share of a full stretch:
   double w_object = 1.0, object_scale = 0.01;  // w exp(-e/scale), e = mean object position error, m
   double w_ee = 0.5, ee_scale = 0.01;          // the same for the mean tool position error
+  // > 0: the two tracking terms are w ln(tracking_log_scale / max(e, 1e-4)) instead, which pays
+  // a relative improvement alike at 1 and at 8 mm (exp(-e/0.01) barely tells 7.0 from 7.6 mm).
+  double tracking_log_scale = 0;
   double w_progress = 0.2;                     // per 0.1 m the object came closer to the goal
   double w_infeasible = 1.0;                   // times the fraction of QP-infeasible ticks
   double w_internal = 0.0;                     // times mean |internal force| / internal_scale

@@ -114,6 +114,32 @@ TEST(Reward, TermsAsConfigured) {
   EXPECT_EQ(t.goal, 0);
 }
 
+TEST(Reward, TheLogTrackingTermsPayRelativeImprovements) {
+  RewardConfig cfg;
+  cfg.tracking_log_scale = 0.05;
+  RewardTracker r(cfg, 50);
+  r.reset(Pose());
+  EpisodeMetrics m;
+  r.stretch(m, Pose());
+  add_ticks(&m, 50, 0.008, 0);
+  const double at8 = r.stretch(m, Pose()).object;
+  EXPECT_NEAR(at8, cfg.w_object * std::log(0.05 / 0.008), 1e-12);
+  add_ticks(&m, 50, 0.004, 0);
+  const double at4 = r.stretch(m, Pose()).object;
+  add_ticks(&m, 50, 0.001, 0);
+  const double at1 = r.stretch(m, Pose()).object;
+  add_ticks(&m, 50, 0.0005, 0);
+  const double at05 = r.stretch(m, Pose()).object;
+  EXPECT_NEAR(at4 - at8, at05 - at1, 1e-12);  // halving the error pays alike at 8 and at 1 mm
+  EXPECT_NEAR(at4 - at8, cfg.w_object * std::log(2.0), 1e-12);
+  add_ticks(&m, 50, 0.0, 0);
+  EXPECT_NEAR(r.stretch(m, Pose()).object, cfg.w_object * std::log(0.05 / 1e-4), 1e-12);  // bounded at 0.1 mm
+  RewardConfig plain;  // absent from a config: the exp form, and the canonical text unchanged
+  EXPECT_EQ(plain.tracking_log_scale, 0);
+  const TrainConfig v3 = TrainConfig::load(std::string(DAVIL_SOURCE_DIR) + "/policies/ppo_v3.conf");
+  EXPECT_EQ(v3.canonical().find("tracking_log_scale"), std::string::npos);
+}
+
 TEST(TrainConfigFile, KeysTheFirstPoliciesLackKeepTheirOldMeaning) {
   // ppo_v1.conf (the committed policies' config) names no target KL, schedule or bin set: it
   // reads as before, its canonical text (and so its hash) leaves them out, and a new policy
