@@ -1,11 +1,25 @@
 #include "policy/policy_core.h"
 
+#include <cmath>
+
 namespace davil {
 
 void PolicyCore::reset(uint64_t episode_seed) {
   rng_.seed(episode_seed ^ kSeedMix);
   k_prev_ = policy_.initial_k();
   decisions_ = 0;
+}
+
+void PolicyCore::rejoin(int64_t tick, const Vector6d& k_in_force) {
+  const int64_t p = policy_.period_ticks();
+  decisions_ = tick > 0 ? (tick + p - 1) / p : 0;  // decision ticks 0, p, 2p, ... before `tick`
+  for (int a = 0; a < 6; ++a) {
+    const std::vector<double>& v = policy_.file().bin_values[a];
+    size_t best = 0;
+    for (size_t i = 1; i < v.size(); ++i)
+      if (std::abs(std::log(v[i] / k_in_force[a])) < std::abs(std::log(v[best] / k_in_force[a]))) best = i;
+    k_prev_[a] = v[best];
+  }
 }
 
 PolicyDecision PolicyCore::decide(const ArmStateView& s, const Plan& plan, Eigen::VectorXd* raw_obs) {

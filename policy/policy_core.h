@@ -16,6 +16,10 @@ class PolicyCore {
   // A new episode: the draws seeded from its seed (one rule: seed ^ kSeedMix), the previous K
   // back to the policy's initial K, no decision yet.
   void reset(uint64_t episode_seed);
+  // Joining an episode part way (a restarted policy_server): the decisions made before `tick`
+  // counted as the in-process run counts them, and the K in force (the controller's, which held
+  // it while no policy decided) as the previous K, snapped to this policy's nearest bins.
+  void rejoin(int64_t tick, const Vector6d& k_in_force);
   // Whether `tick` is a decision tick (every period_ticks() of simulated time).
   bool due(int64_t tick) const { return tick % policy_.period_ticks() == 0; }
   // The decision for state s under plan; raw_obs receives the observation as built.

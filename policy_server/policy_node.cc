@@ -1,6 +1,7 @@
 #include "policy_server/policy_node.h"
 
 #include <davil/arm_state_t.hpp>
+#include <davil/controller_status_t.hpp>
 #include <davil/plan_t.hpp>
 #include <davil/stiffness_t.hpp>
 #include <davil/task_request_t.hpp>
@@ -19,6 +20,7 @@
 #include "node/bus.h"
 #include "node/health.h"
 #include "node/run_id.h"
+#include "node/sender_time.h"
 #include "node/stats.h"
 #include "policy_server/state_spacing.h"
 #include "trajectory/plan_msg.h"
@@ -46,6 +48,7 @@ class PolicyNode : public LcmNode {
     subs_.add(lcm_, channel::kTaskRequest, this, &PolicyNode::on_task);
     subs_.add(lcm_, channel::kArmState, this, &PolicyNode::on_state);
     subs_.add(lcm_, channel::kPlan, this, &PolicyNode::on_plan);
+    subs_.add(lcm_, channel::kControllerStatus10Hz, this, &PolicyNode::on_status);
     health_.watch(&subs_);
   }
 
@@ -103,6 +106,36 @@ class PolicyNode : public LcmNode {
     }
   }
 
+  // The controller's K in force, kept for joining an episode part way (rejoin below).
+  void on_status(const lcm::ReceiveBuffer*, const std::string&, const controller_status_t* m) {
+    if (!run_.accept(m->run_id, "policy_server") || !supersedes(m->utime, status_utime_)) return;
+    Vector6d k;
+    for (int i = 0; i < 6; ++i) k[i] = m->k[0][i];
+    if (stiffness_fault(k) || k.minCoeff() <= 0) return;  // never a K no source could ask for
+    status_utime_ = m->utime;
+    status_episode_ = m->episode;
+    status_k_ = k;
+  }
+
+  // The first state of an episode at a tick past 0: this server (re)started part way. Its
+  // decisions go on as the in-process run's would: counted from the episode's start, from the K
+  // the controller holds (the last one decided, by the server that died) when its status says it.
+  void rejoin(const arm_state_t& s) {
+    char b[200];
+    if (status_episode_ == s.episode) {
+      policy_->rejoin(s.tick, status_k_);
+      std::snprintf(b, sizeof b, "joined episode %lld at tick %lld: %lld decisions before, the controller's K (%g %g %g / %g %g %g N/m, Nm/rad) as the previous K",
+                    (long long)s.episode, (long long)s.tick, (long long)policy_->decisions(), status_k_[0], status_k_[1], status_k_[2],
+                    status_k_[3], status_k_[4], status_k_[5]);
+    } else {
+      policy_->rejoin(s.tick, policy_->k_prev());
+      std::snprintf(b, sizeof b, "joined episode %lld at tick %lld without a controller status of it: the policy's initial K as the previous K",
+                    (long long)s.episode, (long long)s.tick);
+    }
+    health_.warn(b);
+    std::fprintf(stderr, "policy_server: %s\n", b);
+  }
+
   void on_state(const lcm::ReceiveBuffer*, const std::string&, const arm_state_t* s) {
     if (!usable(*s) || !run_.accept(s->run_id, "policy_server")) return;
     // The same judgement of the stream as the controller's (StateStream): replays, copies and
@@ -118,6 +151,7 @@ class PolicyNode : public LcmNode {
       uint64_t seed = uint64_t(it != seeds_.end() ? it->second : s->episode);
       if (source_) source_->reset(seed);
       if (policy_) policy_->reset(seed);  // the in-process runner's rule (PolicyCore)
+      if (policy_ && s->tick > 0 && s->episode > 0) rejoin(*s);  // episode 0: start-up, no plan, no decisions
       last_tick_ = -1;
       pending_.reset();
     }
@@ -189,6 +223,8 @@ class PolicyNode : public LcmNode {
   int64_t stale_ = 0;
   StateStream stream_;
   stiffness_t msg_{};
+  int64_t status_utime_ = 0, status_episode_ = -1;
+  Vector6d status_k_ = Vector6d::Zero();
   static constexpr int64_t kResendGapUs = 10000;
   int64_t last_send_us_ = 0, resent_ = 0;  // resend_decision()
 };

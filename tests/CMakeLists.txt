@@ -5,7 +5,7 @@ include(GoogleTest)
 # tests of a minute or more each (tools/test.sh -LE slow skips them). GoogleTest binaries not
 # listed here are unit.
 set(davil_slow_gtests test_task_fidelity test_episodes test_learning)
-set(davil_integration_gtests test_lost_answer)
+set(davil_integration_gtests test_lost_answer test_policy_rejoin)
 
 # One GoogleTest binary from NAME.cc, linked to the given libraries, each test case a CTest test
 # with this timeout (seconds) and its binary's labels.
@@ -41,6 +41,8 @@ davil_gtest(test_state_stream 60 davil_controller davil_node)
 davil_gtest(test_bus_url 60 davil_node)
 # The controller and policy_server answer a lockstep republish of a state they answered (ports 7874, 7875).
 davil_gtest(test_lost_answer 60 davil_controller_node davil_policy_node)
+# A policy_server restarted mid-episode decides from the controller's K (port 7876).
+davil_gtest(test_policy_rejoin 60 davil_policy_node davil_env)
 
 # Multi-process tests: each starts the real process binaries on its own LCM port (ttl=0).
 add_executable(test_sim_server_lcm test_sim_server_lcm.cc)
