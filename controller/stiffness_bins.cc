@@ -1,5 +1,7 @@
 #include "controller/stiffness_bins.h"
 
+#include <cmath>
+
 #include <algorithm>
 #include <stdexcept>
 #include <string>
@@ -46,6 +48,13 @@ int StiffnessBins::prior_index(const std::vector<double>& axis_values, int axis,
   auto it = std::find(axis_values.begin(), axis_values.end(), k);
   if (it == axis_values.end()) throw std::out_of_range("stiffness bins of axis " + std::to_string(axis) + " lack the prior's " + std::to_string(int(k)));
   return int(it - axis_values.begin());
+}
+
+int StiffnessBins::nearest(const std::vector<double>& axis_values, double k) {
+  int best = 0;
+  for (int i = 1; i < int(axis_values.size()); ++i)
+    if (std::abs(std::log(axis_values[i] / k)) < std::abs(std::log(axis_values[best] / k))) best = i;
+  return best;
 }
 
 Vector6d StiffnessBins::at(const std::array<int, 6>& index) const {

@@ -32,6 +32,9 @@ struct StiffnessBins {
   // center_k N/m translational and center_k / 5 Nm/rad rotational. 1600 (the middle of the first
   // set) unless a training config names init_bin_center. Throws naming the axis if it is no bin.
   static int prior_index(const std::vector<double>& axis_values, int axis, double center_k = 1600);
+  // The index of the bin of axis_values nearest to k in ln K (a K a policy held, or the
+  // controller reports, snapped to a policy's bins).
+  static int nearest(const std::vector<double>& axis_values, double k);
   int count(int axis) const { return int(values[axis].size()); }
   // K for one bin index per axis; throws std::out_of_range naming the axis for a bad index.
   Vector6d at(const std::array<int, 6>& index) const;

@@ -51,10 +51,7 @@ PolicyDecision Policy::decide(const ArmStateView& s, const Plan& plan, const Vec
   if (step_bins_ > 0)
     for (int a = 0; a < 6; ++a) {
       const std::vector<double>& v = file_.bin_values[a];
-      // k_prev is a bin of this file (its initial K or an earlier decision): the nearest one in ln K.
-      int from = 0;
-      for (int i = 1; i < int(v.size()); ++i)
-        if (std::abs(std::log(v[i] / k_prev[a])) < std::abs(std::log(v[from] / k_prev[a]))) from = i;
+      const int from = StiffnessBins::nearest(v, k_prev[a]);  // k_prev is one of this file's bins
       d.k[a] = v[size_t(std::clamp(d.bins[a], from - step_bins_, from + step_bins_))];
     }
   return d;

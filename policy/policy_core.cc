@@ -1,6 +1,6 @@
 #include "policy/policy_core.h"
 
-#include <cmath>
+#include "controller/stiffness_bins.h"
 
 namespace davil {
 
@@ -15,10 +15,7 @@ void PolicyCore::rejoin(int64_t tick, const Vector6d& k_in_force) {
   decisions_ = tick > 0 ? (tick + p - 1) / p : 0;  // decision ticks 0, p, 2p, ... before `tick`
   for (int a = 0; a < 6; ++a) {
     const std::vector<double>& v = policy_.file().bin_values[a];
-    size_t best = 0;
-    for (size_t i = 1; i < v.size(); ++i)
-      if (std::abs(std::log(v[i] / k_in_force[a])) < std::abs(std::log(v[best] / k_in_force[a]))) best = i;
-    k_prev_[a] = v[best];
+    k_prev_[a] = v[size_t(StiffnessBins::nearest(v, k_in_force[a]))];
   }
 }
 
