@@ -15,6 +15,7 @@
 #include <thread>
 #include <vector>
 
+#include "arm_state_fixture.h"
 #include "controller/controller_node.h"
 #include "node/bus.h"
 #include "node/rt_clock.h"
@@ -25,33 +26,7 @@ namespace {
 
 constexpr int64_t kRun = 0x51D0A11CE;
 
-arm_state_t state(int64_t tick, int64_t utime, double q0 = 0.1) {
-  arm_state_t s{};
-  s.utime = utime;
-  s.run_id = kRun;
-  s.tick = tick;
-  s.episode = 1;
-  s.sim_time = tick * 1e-3;
-  s.num_joints = 14;
-  s.q.assign(14, 0.0);
-  s.qd.assign(14, 0.0);
-  s.tau.assign(14, 0.0);
-  const double home[7] = {0, -0.4, 0, -2.2, 0, 1.8, 0.8};
-  for (int i = 0; i < 14; ++i) s.q[i] = home[i % 7];
-  s.q[0] = q0;
-  for (int a = 0; a < 2; ++a) {
-    s.tool_pose[a][3] = 1;
-    s.finger_width[a] = 0.08;
-  }
-  s.object_pose[3] = 1;
-  return s;
-}
-
-std::vector<uint8_t> bytes_of(const arm_state_t& s) {
-  std::vector<uint8_t> b(size_t(s.getEncodedSize()));
-  s.encode(b.data(), 0, int(b.size()));
-  return b;
-}
+arm_state_t state(int64_t tick, int64_t utime, double q0 = 0.1) { return test::arm_state(kRun, 1, tick, utime, q0); }
 
 // Everything published on one channel, as raw bytes.
 struct Listener {
@@ -74,10 +49,7 @@ struct Listener {
   std::vector<std::vector<uint8_t>> got;
 };
 
-void deliver(LcmNode& node, const arm_state_t& s) {
-  const std::vector<uint8_t> b = bytes_of(s);
-  node.deliver(channel::kArmState, b.data(), int(b.size()));
-}
+void deliver(LcmNode& node, const arm_state_t& s) { test::deliver(node, channel::kArmState, s); }
 
 void sleep_ms(int ms) { std::this_thread::sleep_for(std::chrono::milliseconds(ms)); }
 

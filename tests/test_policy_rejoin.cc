@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "arm_state_fixture.h"
 #include "env/trainer.h"
 #include "env/workspace.h"
 #include "node/bus.h"
@@ -28,33 +29,9 @@ namespace {
 
 constexpr int64_t kRun = 0x7E501A;
 
-template <class M>
-void deliver(LcmNode& node, const char* channel, const M& m) {
-  std::vector<uint8_t> b(size_t(m.getEncodedSize()));
-  m.encode(b.data(), 0, int(b.size()));
-  node.deliver(channel, b.data(), int(b.size()));
-}
+using test::deliver;
 
-arm_state_t state(int64_t episode, int64_t tick) {
-  arm_state_t s{};
-  s.utime = wall_us();
-  s.run_id = kRun;
-  s.episode = episode;
-  s.tick = tick;
-  s.sim_time = tick * 1e-3;
-  s.num_joints = 14;
-  s.q.assign(14, 0.0);
-  s.qd.assign(14, 0.0);
-  s.tau.assign(14, 0.0);
-  const double home[7] = {0, -0.4, 0, -2.2, 0, 1.8, 0.8};
-  for (int i = 0; i < 14; ++i) s.q[i] = home[i % 7];
-  for (int a = 0; a < 2; ++a) {
-    s.tool_pose[a][3] = 1;
-    s.finger_width[a] = 0.08;
-  }
-  s.object_pose[3] = 1;
-  return s;
-}
+arm_state_t state(int64_t episode, int64_t tick) { return test::arm_state(kRun, episode, tick, wall_us()); }
 
 plan_t plan_msg(int64_t episode) {
   Task task = make_task("crate", 1.0, 4);
