@@ -69,4 +69,33 @@ assert "**0.0089 ± 0.0014**" in chair, chair  # the lowest mean of the row is O
 # The success / drop column: 9 of 10 placed and 1 dropped for the best fixed K.
 got, keys = data.shared("ideal", "chair", er.MASSES, er.IDEAL)
 assert er.rate(got["best-fixed"]) == "90 % / 1" and er.rate(got["ours"]) == "100 % / 0", (er.rate(got["best-fixed"]),)
+
+# Issue 16's aim on known episodes: each of its three parts can fail on its own.
+def frow(obj, seed, method, err, force, dropped=0, mass="1"):
+    r = row(obj, mass, seed, method, err, dropped)
+    r["max_internal_force"] = repr(force)
+    return r
+
+
+def aim(ours, best):
+    return er.aim_object([frow("crate", i, "ours", e, f, d) for i, (e, f, d) in enumerate(ours)],
+                         [frow("crate", i, "best-fixed", e, f, d) for i, (e, f, d) in enumerate(best)])
+
+
+base = [(0.010, 20.0, 0), (0.010, 30.0, 0), (0.010, 40.0, 0)]
+r, do, db, fo, fb, ok = aim([(0.0104, 10.0, 0)] * 3, base)
+assert abs(r - 1.04) < 1e-12 and (do, db) == (0, 0) and (fo, fb) == (10.0, 30.0) and ok, (r, do, db, fo, fb, ok)
+assert not aim([(0.0106, 10.0, 0)] * 3, base)[5]  # 1.06x the best fixed K's mean
+assert not aim([(0.0100, 10.0, 0), (0.0100, 10.0, 1), (0.0100, 10.0, 0)], base)[5]  # one more drop
+assert not aim([(0.0100, 30.0, 0)] * 3, base)[5]  # median force not lower (30 against 30)
+# The all-objects policy against the per-object one, on the 1 kg episodes both have only.
+rows = [frow("chair", s, "ours", 0.010, 1.0) for s in range(4)] + \
+       [frow("chair", s, "ours-all", 0.0112, 1.0) for s in range(3)] + \
+       [frow("chair", s, "ours-all", 0.5, 1.0, mass="5") for s in range(3)]
+ratio, n = er.aim_all_objects(er.Data(rows))
+assert n == 3 and abs(ratio - 1.12) < 1e-12, (ratio, n)  # the 5 kg episodes do not enter
+L = []
+met, n = er.aim_check(er.Data(rows + [frow("chair", s, "best-fixed", 0.010, 2.0) for s in range(4)]), L)
+assert (met, n) == (1, 2), (met, n, L)  # chair met (1.00x, less force); the all-objects policy at 1.12x is not
+assert L[-2] == "**Aim met on 1 of 2 checks.**", L
 print("eval_report statistics ok")

@@ -208,6 +208,60 @@ def ours_vs_best_fixed(data, L):
     L.append("")
 
 
+AIM_RATIO, AIM_ALL_RATIO = 1.05, 1.10  # issue 16's aim: Ours <= 1.05x the best fixed K; all-objects <= 1.10x
+
+
+def aim_object(ours, best):
+    """Issue 16's aim on one object and condition, over the same episodes: (mean ratio Ours / best,
+    drops Ours, drops best, median peak internal force Ours, best, met). Met: the ratio is at most
+    AIM_RATIO, Ours drops no more often, and its median peak internal force is lower."""
+    r = mean(col(ours, "tracking_error")) / mean(col(best, "tracking_error"))
+    do, db = sum(boolean(x["dropped"]) for x in ours), sum(boolean(x["dropped"]) for x in best)
+    fo, fb = median(col(ours, "max_internal_force")), median(col(best, "max_internal_force"))
+    return r, do, db, fo, fb, r <= AIM_RATIO and do <= db and fo < fb
+
+
+def aim_all_objects(data):
+    """The all-objects policy against the per-object ones on the same 1 kg episodes (ideal):
+    (ratio of the means, episodes), or None when they share none."""
+    a, o = [], []
+    for obj in OBJECTS:
+        got, keys = data.shared("ideal", obj, ["1"], ["ours", "ours-all"])
+        a += got["ours-all"]
+        o += got["ours"]
+    if not a:
+        return None
+    return mean(col(a, "tracking_error")) / mean(col(o, "tracking_error")), len(a)
+
+
+def aim_check(data, L):
+    """Issue 16's aim, checked object by object in both conditions; the verdict counts the checks met."""
+    L += ["## The aim, checked", "",
+          "Per object and condition, over the shared episodes: Ours' mean tracking error at most %.2f× the best "
+          "fixed K's, no more drops, and a lower median peak internal force; the all-objects Ours within %.2f× of "
+          "the per-object policies on the same 1 kg episodes (ideal)." % (AIM_RATIO, AIM_ALL_RATIO), "",
+          "| condition | object | episodes | Ours / best (mean) | drops Ours / best | median force Ours / best (N) | met |",
+          "|---|---|---|---|---|---|---|"]
+    met, n = 0, 0
+    for cond, methods in (("ideal", IDEAL), ("real", REAL)):
+        for obj in OBJECTS:
+            got, keys = data.shared(cond, obj, MASSES, ["ours", "best-fixed"])
+            if not keys:
+                continue
+            r, do, db, fo, fb, ok = aim_object(got["ours"], got["best-fixed"])
+            met, n = met + ok, n + 1
+            L.append("| %s | %s | %d | %.2f | %d / %d | %.1f / %.1f | %s |" % (cond, obj, len(keys), r, do, db, fo, fb,
+                                                                              "yes" if ok else "no"))
+    al = aim_all_objects(data)
+    if al is not None:
+        ok = al[0] <= AIM_ALL_RATIO
+        met, n = met + ok, n + 1
+        L.append("| ideal | all-objects policy | %d | %.2f (against per-object Ours) | | | %s |" % (
+            al[1], al[0], "yes" if ok else "no"))
+    L += ["", "**Aim met on %d of %d checks%s.**" % (met, n, "" if met < n or n == 0 else ": all"), ""]
+    return met, n
+
+
 N_PROTOCOL = 21000  # the protocol's size (env/evaluation.h): a smaller CSV is a partial run
 BEGIN, END = "<!-- results:begin", "<!-- results:end -->"
 
@@ -283,6 +337,7 @@ def readme_section(data, rows, csv_name):
     else:
         L += ["**Full run**: `%s` holds all %d episodes (%d ideal, %d real). Each cell averages the episodes all "
               "methods of its table share." % (csv_name, n, n_ideal, n - n_ideal), ""]
+    aim_check(data, L)
     L += ["Our Table I beside the paper's. Tracking error over all T, metres, mean ± standard deviation "
           "(**bold**: lowest in the row); the paper's numbers are means:", ""]
     pooled = table(data, "ideal", IDEAL, OBJECTS, "tracking_error", L, with_paper=True, all_row=True)
@@ -352,6 +407,7 @@ def main():
          "standard deviation over the episodes every method of its table shares (same object, mass and goal); "
          "`goals × masses` is how many. **Bold**: the lowest mean in the row." % (os.path.basename(path), len(rows),
                                                                                    n_ideal, n_real), ""]
+    aim_check(data, L)
     ours_vs_best_fixed(data, L)
     L += ["## Table I: object tracking error over all T (m), ideal condition", ""]
     pooled = table(data, "ideal", IDEAL, OBJECTS, "tracking_error", L, with_paper=True, all_row=True)
