@@ -219,6 +219,9 @@ set_tests_properties(policy_diff PROPERTIES PASS_REGULAR_EXPRESSION "policy_diff
 # results/compliant/summary.md is what the committed episode CSVs say (tools/analysis/compliant_report.py).
 add_test(NAME compliant_summary_matches_csv COMMAND sh -c "/usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/analysis/compliant_report.py ${CMAKE_SOURCE_DIR}/results/compliant/episodes.csv ${CMAKE_SOURCE_DIR}/results/eval/episodes.csv | diff - ${CMAKE_SOURCE_DIR}/results/compliant/summary.md && echo compliant summary in sync")
 set_tests_properties(compliant_summary_matches_csv PROPERTIES PASS_REGULAR_EXPRESSION "compliant summary in sync" TIMEOUT 60)
+# Each committed held-out summary is what its CSV says (tools/analysis/heldout_report.py).
+add_test(NAME heldout_summaries_match_csv COMMAND sh -c "set -e; t=$(mktemp -d); for d in heldout heldout_v3 heldout_v4; do /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/analysis/heldout_report.py ${CMAKE_SOURCE_DIR}/results/$d/heldout.csv --out $t >/dev/null; diff $t/summary.md ${CMAKE_SOURCE_DIR}/results/$d/summary.md; done; rm -r $t; echo heldout summaries in sync")
+set_tests_properties(heldout_summaries_match_csv PROPERTIES PASS_REGULAR_EXPRESSION "heldout summaries in sync" TIMEOUT 60)
 # eval_report.py's statistics (paired comparison, shared episodes, object wins) on known data.
 add_test(NAME eval_report_statistics COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_eval_report.py)
 set_tests_properties(eval_report_statistics PROPERTIES PASS_REGULAR_EXPRESSION "eval_report statistics ok" TIMEOUT 60)
@@ -296,7 +299,7 @@ set_tests_properties(group_file_errors PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=$
 # Labels of the tests above that are not GoogleTest cases: unit if listed here, slow if listed
 # below, else integration. Real-time and two-core tests run alone (RUN_SERIAL).
 set(davil_unit_tests models_match_generator pick_place_rejects_ttl group_file_errors reward_audit_report episode_rejects_unknown_object scripts_help
-    eval_report_statistics readme_results_match_csv compliant_summary_matches_csv policy_diff)
+    eval_report_statistics readme_results_match_csv compliant_summary_matches_csv heldout_summaries_match_csv policy_diff)
 set(davil_slow_tests evaluate_quick evaluate_shards_merge_resume fuzz_targets_6s_each fault_matrix_three_cells
     replay_flood_leaves_a_lockstep_episode_bit_identical log_under_load_reaches_the_episode_end
     train_all_parallel_equals_serial run_episodes_jobs_deterministic)

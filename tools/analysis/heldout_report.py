@@ -2,7 +2,8 @@
 """Summary of the held-out comparison (tools/heldout.sh): per condition and object, each
 method's mean tracking error (all T, the paper's metric) and carry error, placed and dropped
 counts, and the mean K of the policy, on the same goals; whether Ours beats OIC and the best
-fixed K (mean over the same episodes, and the share of goals where it is lower). Writes
+fixed K (mean over the same episodes, and the share of goals where it is lower), and issue 16's
+aim per object (eval_report.aim_object). Writes
 summary.md next to the CSV."""
 import argparse
 import collections
@@ -11,6 +12,7 @@ import os
 import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from davil_common import OBJECTS, boolean  # noqa: E402
+from eval_report import AIM_RATIO, aim_object  # noqa: E402
 
 METHODS = ["ours", "oic", "best-fixed"]
 
@@ -32,8 +34,9 @@ def main():
     for cond in ["ideal", "real"]:
         lines += ["## %s condition" % cond, "",
                   "| object | goals | Ours (m) | OIC (m) | best fixed K (m) | Ours carry | Ours placed/dropped | "
-                  "OIC placed/dropped | best placed/dropped | < OIC | < best | Ours mean K (kx ky kz / kφ kθ kψ) |",
-                  "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+                  "OIC placed/dropped | best placed/dropped | < OIC | < best | Ours mean K (kx ky kz / kφ kθ kψ) | "
+                  "aim (≤ %.2f× best, drops ≤, median force <) |" % AIM_RATIO,
+                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for obj in OBJECTS:
             m = by.get((cond, obj), {})
             if "ours" not in m:
@@ -58,9 +61,13 @@ def main():
                 return "%d %%" % round(100.0 * w / len(keys))
             kt = " ".join("%.0f" % mean("ours", c) for c in ["k_x", "k_y", "k_z"])
             kr = " ".join("%.0f" % mean("ours", c) for c in ["k_phi", "k_theta", "k_psi"])
-            lines.append("| %s | %d | %s | %s | %s | %.4f | %s | %s | %s | %s | %s | %s / %s |" % (
+            aim = "-"
+            if "best-fixed" in m:
+                r, do, db, fo, fb, ok = aim_object([m["ours"][k] for k in keys], [m["best-fixed"][k] for k in keys])
+                aim = "%s: %.2f×, %d/%d drops, %.1f/%.1f N" % ("met" if ok else "not met", r, do, db, fo, fb)
+            lines.append("| %s | %d | %s | %s | %s | %.4f | %s | %s | %s | %s | %s | %s / %s | %s |" % (
                 obj, len(keys), fmt("ours"), fmt("oic"), fmt("best-fixed"), mean("ours", "carry_error"), pd("ours"),
-                pd("oic"), pd("best-fixed"), share("oic"), share("best-fixed"), kt, kr))
+                pd("oic"), pd("best-fixed"), share("oic"), share("best-fixed"), kt, kr, aim))
         lines.append("")
     path = os.path.join(out, "summary.md")
     open(path, "w").write("\n".join(lines) + "\n")
