@@ -131,7 +131,7 @@ Trainer::Trainer(const TrainOptions& options, const TrainPaths& paths, const std
   if (opt_.no_ema) cfg_.reward.w_ema = 0;
   if (resume.empty()) {
     file_ = new_policy_file(cfg_, mix(opt_.seed, 0xabcdef, 0));
-    std::ofstream(paths_.log, std::ios::trunc) << kLogHeader << "\n";
+    fresh_ = true;
   } else {
     file_ = rl::load_policy_file(resume);
     Policy::check_matches_build(file_, resume);
@@ -222,10 +222,9 @@ std::vector<std::string> Trainer::objects() const {
   return opt_.object == "all" ? all_objects() : std::vector<std::string>{opt_.object};
 }
 
-double Trainer::validate(bool oic) {
+double Trainer::validation_tracking(const StiffnessChoice& choice) {
   const int n = opt_.eval_episodes;
   std::vector<double> err(size_t(n), 0);
-  const Policy policy(file_);
   const std::vector<std::string> objs = objects();
   parallel_episodes(n, [&](Slot& s, int i) {
     const std::string& object = objs[size_t(i) % objs.size()];
@@ -235,7 +234,7 @@ double Trainer::validate(bool oic) {
     c.condition = ArmCondition::by_name(opt_.condition);
     c.controller.law = opt_.law;
     StiffnessSources sources;  // its own: one per thread
-    StiffnessSource& src = sources.get(oic ? StiffnessChoice::uniform() : StiffnessChoice::learned(policy));
+    StiffnessSource& src = sources.get(choice);
     err[size_t(i)] = s.runner.run(c, src).metrics.tracking_error();
   });
   double sum = 0;
@@ -246,7 +245,9 @@ double Trainer::validate(bool oic) {
 UpdateRow Trainer::run(const std::function<void(const UpdateRow&)>& progress) {
   const double t_start = now_s();
   prev_wall_ = wall_before_;
-  if (opt_.eval_every > 0 && std::isnan(oic_tracking_)) oic_tracking_ = validate(true);
+  if (fresh_) std::ofstream(paths_.log, std::ios::trunc) << kLogHeader << "\n";
+  fresh_ = false;
+  if (opt_.eval_every > 0 && std::isnan(oic_tracking_)) oic_tracking_ = validation_tracking(StiffnessChoice::uniform());
   UpdateRow row;
   while (env_steps_ < opt_.steps) {
     const int E = cfg_.episodes_per_update;
@@ -303,7 +304,8 @@ UpdateRow Trainer::run(const std::function<void(const UpdateRow&)>& progress) {
     row.steps_per_s = double(batch.size()) / std::max(1e-9, row.wall_s - prev_wall_);
     prev_wall_ = row.wall_s;
     if (opt_.eval_every > 0 && (update_ % opt_.eval_every == 0 || env_steps_ >= opt_.steps)) {
-      row.eval_tracking = validate(false);
+      const Policy greedy(file_);
+      row.eval_tracking = validation_tracking(StiffnessChoice::learned(greedy));
       row.oic_tracking = oic_tracking_;
       row.wall_s = wall_before_ + (now_s() - t_start);
       prev_wall_ = row.wall_s;

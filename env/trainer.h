@@ -18,6 +18,7 @@
 #include "env/episode_runner.h"
 #include "policy/policy.h"
 #include "env/plateau.h"
+#include "env/stiffness_choice.h"
 #include "policy/train_config.h"
 
 namespace davil {
@@ -62,6 +63,9 @@ class Trainer {
   // Runs until options.steps decisions; calls progress after each update. Returns the last row.
   UpdateRow run(const std::function<void(const UpdateRow&)>& progress);
   const TrainConfig& config() const { return cfg_; }
+  // Mean tracking error of a stiffness source on the run's validation goals (what the log's
+  // eval_tracking scores for the greedy policy, and oic_tracking for OIC). Writes nothing.
+  double validation_tracking(const StiffnessChoice& choice);
   int64_t update() const { return update_; }
 
  private:
@@ -69,7 +73,6 @@ class Trainer {
   void write_checkpoint(const UpdateRow& row);
   void write_policy();
   void write_manifest(const UpdateRow& last);
-  double validate(bool oic);
   void parallel_episodes(int n, const std::function<void(Slot&, int)>& episode);
   std::vector<std::string> objects() const;  // the run's objects
   Task draw_task(int64_t update, int episode, Slot& slot) const;
@@ -83,6 +86,7 @@ class Trainer {
   std::string stopped_by_;          // why the run ended before --steps, if it did
   double wall_before_ = 0, prev_wall_ = 0, oic_tracking_ = NAN;
   std::vector<std::unique_ptr<Slot>> slots_;
+  bool fresh_ = false;  // a new run: run() starts its log
 };
 
 // Validation goals (seeds) and held-out evaluation goals never collide with training draws:

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "controller/stiffness_bins.h"
+#include "controller/stiffness_source.h"
 #include "policy/observation.h"
 #include "env/policy_stiffness.h"
 #include "env/reward.h"
@@ -373,6 +374,35 @@ TEST(Trainer, SameRunForAnyThreadCountAndAfterResuming) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("seed"), std::string::npos) << e.what();
   }
+}
+
+// --validate-k's score is the log's: the same goals, the same runner. A Trainer that only
+// validates writes no file.
+TEST(Trainer, ValidationTrackingIsWhatTheLogScores) {
+  const std::string dir = testing::TempDir();
+  TrainConfig small = TrainConfig::load(default_train_config_path());
+  small.episodes_per_update = 2;
+  std::ofstream(dir + "small_v.conf") << small.canonical();
+  TrainOptions o;
+  o.object = "crate";
+  o.steps = 1;
+  o.seed = 7;
+  o.eval_every = 1;
+  o.eval_episodes = 2;
+  o.config_path = dir + "small_v.conf";
+  TrainPaths run = TrainPaths::for_output(dir + "run_v.bin");
+  UpdateRow r = Trainer(o, run, "").run(nullptr);
+  ASSERT_EQ(r.update, 1);
+  TrainPaths none = TrainPaths::for_output(dir + "never_v.bin");
+  Trainer scorer(o, none, "");
+  const Policy trained = Policy::load(run.policy);
+  EXPECT_EQ(scorer.validation_tracking(StiffnessChoice::learned(trained)), r.eval_tracking);
+  EXPECT_EQ(scorer.validation_tracking(StiffnessChoice::uniform()), r.oic_tracking);
+  const double soft = scorer.validation_tracking(StiffnessChoice::fixed(parse_stiffness("400,400,400,80,80,80")));
+  const double stiff = scorer.validation_tracking(StiffnessChoice::fixed(parse_stiffness("12800,12800,12800,1280,1280,1280")));
+  EXPECT_GT(soft, stiff);  // 400 N/m sags a crate the 12800 N/m grasp carries
+  for (const std::string& f : {none.log, none.checkpoint, none.policy, none.manifest})
+    EXPECT_FALSE(std::ifstream(f).good()) << f << " was written";
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "controller/stiffness_source.h"
 #include "env/trainer.h"
 #include "node/flags.h"
 
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
   flags.add("config", "", "training config (default policies/ppo.conf)");
   flags.add("jobs", "2", "episodes at a time");
   flags.add("eval-every", "10", "updates between validation scores (0: never)");
+  flags.add("validate-k", "", "instead of training: print the mean tracking error of this fixed K (kx,ky,kz,kphi,ktheta,kpsi) on the run's 8 validation goals, the goals the log's eval_tracking scores, and exit");
   flags.add("until-plateau", "0", "stop before --steps once validation tracking has not improved by this fraction over the last quarter of the run (0: off)");
   int code = 0;
   if (!flags.parse(argc, argv, &code)) return code;
@@ -47,6 +49,15 @@ int main(int argc, char** argv) {
     o.eval_every = int(flags.integer("eval-every"));
     o.until_plateau = flags.num("until-plateau", 0, 1);
     o.config_path = flags.str("config");
+    if (!flags.str("validate-k").empty()) {
+      // The same options as a training run, so the same goals; nothing is written.
+      Trainer trainer(o, TrainPaths{}, "");
+      const Vector6d k = parse_stiffness(flags.str("validate-k"));
+      std::printf("validation tracking: %.6f m (%s %s, K %s, %d goals)\n",
+                  trainer.validation_tracking(StiffnessChoice::fixed(k)), o.object.c_str(), o.condition.c_str(),
+                  flags.str("validate-k").c_str(), o.eval_episodes);
+      return 0;
+    }
     if (flags.str("out").empty()) throw std::invalid_argument("--out FILE is required");
     // The command that makes this policy from scratch: a resumed run is the same run, so the
     // recorded command leaves --resume out.
