@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The compliance-aware variant (docs/evaluation.md ("A compliance-aware variant")): Ours trained with the
-# internal-force reward term on (policies/ppo_compliant.conf, w_internal = 5), on the chair,
+# internal-force reward term on (policies/ppo_compliant_v2.conf: policies/ppo.conf with w_internal = 5), on the chair,
 # then run on the evaluation's 100 chair goals x 4 masses (seeds 20001-20100, ideal condition)
 # and compared, episode by episode, with Ours, best fixed K and IC from results/eval/episodes.csv.
-# Resumable: training continues from its checkpoint, the episodes from the CSV.
+# Resumable: training (by tools/train_all.sh, the same rule as every policy) continues from its
+# checkpoint, the episodes from the CSV.
 #   tools/compliant.sh [--jobs 2]
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
@@ -12,7 +13,7 @@ jobs=2
 while [ $# -gt 0 ]; do
   case "$1" in
     --jobs) jobs="$2"; shift 2 ;;
-    -h|--help) sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "compliant.sh: unknown flag '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -20,10 +21,7 @@ done
 cd "$here"
 policy=policies/ideal/ours-compliant_chair.bin
 if [ ! -f "$policy" ]; then
-  resume=()
-  [ -f "${policy%.bin}.ckpt" ] && resume=(--resume "${policy%.bin}.ckpt")
-  "$build/tools/train" --object chair --law qp --condition ideal --steps 50000 --seed 1 \
-    --config policies/ppo_compliant.conf --out "$policy" --jobs "$jobs" "${resume[@]}"
+  "$here/tools/train_all.sh" --only ideal/ours-compliant_chair --steps 400000 --until-plateau 0.02
 fi
 mkdir -p results/compliant
 # The rows belong to one policy file: resume only into a CSV that this very file wrote.
