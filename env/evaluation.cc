@@ -112,14 +112,16 @@ Protocol::Protocol(const ProtocolOptions& options) : options_(options) {
     } else {
       throw std::logic_error("evaluation: unknown method " + method);
     }
-    fp << cond << " " << obj << " " << method << " law " << m.law << " ";
+    std::ostringstream line;
+    line << cond << " " << obj << " " << method << " law " << m.law << " ";
     if (m.source == EvalMethod::Source::policy)
-      fp << "policy " << m.policy << " " << file_checksum(root + "/" + m.policy);
+      line << "policy " << m.policy << " " << file_checksum(root + "/" + m.policy);
     else if (m.source == EvalMethod::Source::uniform)
-      fp << "uniform";
+      line << "uniform";
     else
-      fp << "k " << m.k.transpose();
-    fp << "\n";
+      line << "k " << m.k.transpose();
+    m.fingerprint = line.str();
+    fp << m.fingerprint << "\n";
     methods_[method_key(method, cond, obj)] = m;
   };
   for (const auto& o : objects) {

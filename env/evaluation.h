@@ -23,6 +23,9 @@ struct EvalMethod {
   Source source = Source::fixed;
   Vector6d k = Vector6d::Zero();  // fixed
   std::string policy;          // policy file, relative to the protocol's root
+  // Its line of the protocol's fingerprint: condition, object, method, law, and the K, "uniform"
+  // or the policy file with its checksum. Equal lines: the method's episodes give equal rows.
+  std::string fingerprint;
 };
 
 struct EvalEpisode {

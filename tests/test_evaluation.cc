@@ -7,8 +7,11 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <sstream>
 
+#include "env/carry_over.h"
 #include "env/evaluation.h"
+#include "env/evaluation_runner.h"
 
 namespace davil {
 namespace {
@@ -113,6 +116,82 @@ TEST(Protocol, TheFingerprintChangesWithAPolicyFileAndAMissingFileIsNamed) {
   bad.masses = {3.0};
   EXPECT_THROW(Protocol{bad}, std::invalid_argument);
   fs::remove_all(root);
+}
+
+// --reuse: the rows of the methods whose inputs did not change carry over, the others do not;
+// a carried row that no longer comes out the same is caught by running it again.
+TEST(CarryOver, KeepsTheUnchangedMethodsAndRerunsTheChangedOnes) {
+  const fs::path root = fs::temp_directory_path() / "davil_carry_root";
+  fs::remove_all(root);
+  fs::create_directories(root / "results");
+  fs::copy(fs::path(DAVIL_SOURCE_DIR) / "policies", root / "policies", fs::copy_options::recursive);
+  fs::copy(fs::path(DAVIL_SOURCE_DIR) / "results" / "landscape", root / "results" / "landscape", fs::copy_options::recursive);
+  ProtocolOptions o = full();
+  o.root = root.string();
+  o.goals = 2, o.real_goals = 1;
+  o.objects = {"crate", "chair"};
+  o.masses = {0.5};
+  const Protocol before(o);
+  std::vector<EpisodeRow> old_rows;
+  for (const auto& e : before.episodes()) {
+    EpisodeRow r;
+    r.method = e.method, r.object = e.object, r.mass = e.mass, r.condition = e.condition, r.seed = e.seed;
+    r.tracking_error = 0.001 * double(e.index + 1);
+    old_rows.push_back(r);
+  }
+  EpisodeRow stranger = old_rows[0];
+  stranger.seed = 7;  // not a goal of the new protocol: left out
+  old_rows.push_back(stranger);
+  // A retrained crate policy and a new best fixed K for the chair (ideal).
+  { std::ofstream(root / "policies" / "ideal" / "ours_crate.bin", std::ios::app) << "x"; }
+  {
+    std::ifstream in(root / "results" / "landscape" / "best_fixed_k.csv");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()), out, line;
+    std::istringstream ls(text);
+    while (std::getline(ls, line)) out += (line.rfind("ideal,chair,", 0) == 0 ? "ideal,chair,1600,1600,1600,160,160,160,0.01,0,0" : line) + "\n";
+    std::ofstream(root / "results" / "landscape" / "best_fixed_k.csv") << out;
+  }
+  const Protocol now(o);
+  const CarryOver c = carry_over(now, before.fingerprint(), old_rows);
+  size_t expect = 0;
+  for (const auto& e : now.episodes()) {
+    const bool changed = (e.condition == "ideal" && e.object == "crate" && e.method == "ours") ||
+                         (e.condition == "ideal" && e.object == "chair" && e.method == "best-fixed");
+    expect += !changed;
+    EXPECT_EQ(c.rerun.count(now.method(e).fingerprint), size_t(changed)) << e.key();
+  }
+  ASSERT_EQ(c.rows.size(), expect);
+  EXPECT_EQ(c.rows.size(), now.episodes().size() - 4);  // 2 goals x the two changed methods
+  long last = -1;
+  for (const auto& r : c.rows) {
+    const long i = now.index_of(r);
+    ASSERT_GT(i, last);  // protocol order
+    last = i;
+    EXPECT_EQ(r.tracking_error, 0.001 * double(i + 1));  // the old row itself
+    EXPECT_FALSE(r.object == "crate" && r.method == "ours" && r.condition == "ideal");
+  }
+  // Nothing carries from a run of other inputs altogether.
+  EXPECT_TRUE(carry_over(now, "protocol 1\n", old_rows).rows.empty());
+  fs::remove_all(root);
+}
+
+TEST(CarryOver, ACarriedRowThatNoLongerComesOutTheSameIsCaught) {
+  ProtocolOptions o = full();
+  o.goals = 1, o.real_goals = 0;
+  o.objects = {"crate"};
+  o.masses = {0.5};
+  const Protocol p(o);
+  const EvaluationRunner runner(p);
+  EvalEpisode ic;
+  for (const auto& e : p.episodes())
+    if (e.method == "ic") ic = e;
+  ASSERT_EQ(ic.method, "ic");
+  EpisodeRow row = runner.run(ic);
+  row.wall_s += 5;  // wall time is not a result
+  EXPECT_EQ(check_carried(p, runner, {row}, 4, 1), "");
+  row.tracking_error += 1e-7;
+  const std::string why = check_carried(p, runner, {row}, 4, 1);
+  EXPECT_NE(why.find(row.key()), std::string::npos) << why;
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 // killed run, or one continued on another machine from the committed CSV, loses no finished
 // episode. --merge joins shard files (or any files of this protocol) into DIR/episodes.csv in
 // protocol order. --traces writes the per-tick traces the stiffness and torque figures use.
+// --reuse DIR starts a new run from the rows of an earlier one whose methods did not change
+// (env/carry_over.h).
 #include <unistd.h>
 
 #include <chrono>
@@ -12,6 +14,7 @@
 #include <set>
 #include <sstream>
 
+#include "env/carry_over.h"
 #include "env/evaluation_runner.h"
 #include "node/flags.h"
 
@@ -97,6 +100,8 @@ int main(int argc, char** argv) {
   flags.add("shard", "1/1", "run only shard I of N (every N-th episode from the I-th), into DIR/shard-I-of-N.csv");
   flags.add("merge", "", "comma list of episode CSVs of this protocol: join them into DIR/episodes.csv, run nothing");
   flags.add_bool("traces", "also write DIR/trace_chair.csv: per-tick K, torque and stage of Ours, chair, 5/2.5/0.5 kg");
+  flags.add("reuse", "", "an earlier run's directory: into a new run, carry its rows of every method whose inputs (law, K, policy file) are unchanged, after running a sample of them again");
+  flags.add("reuse-check", "24", "with --reuse: carried rows run again to check they come out the same (each carried method's first among them)");
   flags.add("root", DAVIL_SOURCE_DIR, "repository root (policies/, results/landscape/)");
   int code = 0;
   if (!flags.parse(argc, argv, &code)) return code;
@@ -138,6 +143,21 @@ int main(int argc, char** argv) {
     claim_directory(dir, protocol);
     const std::string csv = shard_n == 1 ? dir + "/episodes.csv"
                                          : dir + "/shard-" + std::to_string(shard_i + 1) + "-of-" + std::to_string(shard_n) + ".csv";
+    if (!flags.str("reuse").empty()) {
+      // Only into a new run: a resumed one already holds its own rows.
+      const std::string from = flags.str("reuse");
+      if (shard_n != 1) throw std::runtime_error("--reuse: not with --shard (carry the rows over first, then shard the rest)");
+      if (fs::exists(csv)) throw std::runtime_error("--reuse: " + csv + " exists; carry rows only into a new run");
+      if (!fs::exists(from + "/protocol.txt") || !fs::exists(from + "/episodes.csv"))
+        throw std::runtime_error("--reuse: " + from + " has no protocol.txt and episodes.csv");
+      const CarryOver c = carry_over(protocol, read_file(from + "/protocol.txt"), read_rows(from + "/episodes.csv"));
+      std::printf("reuse: %zu rows of %zu unchanged methods from %s; %zu methods run anew\n", c.rows.size(), c.kept.size(),
+                  from.c_str(), c.rerun.size());
+      std::fflush(stdout);
+      const std::string bad = check_carried(protocol, runner, c.rows, int(flags.integer("reuse-check", 0, 1 << 20)), jobs);
+      if (!bad.empty()) throw std::runtime_error("--reuse: nothing carried: " + bad);
+      write_rows(csv, c.rows);
+    }
     std::set<std::string> done;
     const bool fresh = !fs::exists(csv);
     if (!fresh) {
