@@ -24,6 +24,16 @@ ProtocolOptions full() {
   return o;
 }
 
+// A scratch repository root with copies of what a protocol reads (policies/, the landscape).
+fs::path copy_of_root(const std::string& name) {
+  const fs::path root = fs::temp_directory_path() / name;
+  fs::remove_all(root);
+  fs::create_directories(root / "results");
+  fs::copy(fs::path(DAVIL_SOURCE_DIR) / "policies", root / "policies", fs::copy_options::recursive);
+  fs::copy(fs::path(DAVIL_SOURCE_DIR) / "results" / "landscape", root / "results" / "landscape", fs::copy_options::recursive);
+  return root;
+}
+
 TEST(Protocol, HoldsEveryMethodOnTheSameGoalsInGoalMajorOrder) {
   const Protocol p(full());
   // ideal: 6 objects x 4 masses x 100 goals x 7 methods + 6 x 100 x 3 all-objects; real: 6 x 4 x 25 x 4
@@ -90,11 +100,7 @@ TEST(Protocol, ShardsPartitionItAndTheMergeChecksDuplicates) {
 }
 
 TEST(Protocol, TheFingerprintChangesWithAPolicyFileAndAMissingFileIsNamed) {
-  const fs::path root = fs::temp_directory_path() / "davil_protocol_root";
-  fs::remove_all(root);
-  fs::create_directories(root / "results");
-  fs::copy(fs::path(DAVIL_SOURCE_DIR) / "policies", root / "policies", fs::copy_options::recursive);
-  fs::copy(fs::path(DAVIL_SOURCE_DIR) / "results" / "landscape", root / "results" / "landscape", fs::copy_options::recursive);
+  const fs::path root = copy_of_root("davil_protocol_root");
   ProtocolOptions o = full();
   o.root = root.string();
   o.goals = 1, o.real_goals = 1;
@@ -121,11 +127,7 @@ TEST(Protocol, TheFingerprintChangesWithAPolicyFileAndAMissingFileIsNamed) {
 // --reuse: the rows of the methods whose inputs did not change carry over, the others do not;
 // a carried row that no longer comes out the same is caught by running it again.
 TEST(CarryOver, KeepsTheUnchangedMethodsAndRerunsTheChangedOnes) {
-  const fs::path root = fs::temp_directory_path() / "davil_carry_root";
-  fs::remove_all(root);
-  fs::create_directories(root / "results");
-  fs::copy(fs::path(DAVIL_SOURCE_DIR) / "policies", root / "policies", fs::copy_options::recursive);
-  fs::copy(fs::path(DAVIL_SOURCE_DIR) / "results" / "landscape", root / "results" / "landscape", fs::copy_options::recursive);
+  const fs::path root = copy_of_root("davil_carry_root");
   ProtocolOptions o = full();
   o.root = root.string();
   o.goals = 2, o.real_goals = 1;
