@@ -29,6 +29,7 @@ fs::path copy_of_root(const std::string& name) {
   const fs::path root = fs::temp_directory_path() / name;
   fs::remove_all(root);
   fs::create_directories(root / "results");
+  fs::create_directories(root / "policies");
   for (const char* cond : {"ideal", "real"})  // the protocol's policies, not the retraining's
     fs::copy(fs::path(DAVIL_SOURCE_DIR) / "policies" / cond, root / "policies" / cond, fs::copy_options::recursive);
   fs::copy(fs::path(DAVIL_SOURCE_DIR) / "results" / "landscape", root / "results" / "landscape", fs::copy_options::recursive);
