@@ -17,4 +17,14 @@ bool plateaued(const std::vector<double>& v, const PlateauRule& rule) {
   return recent > (1 - rule.fraction) * before;
 }
 
+int exported_index(const std::vector<double>& v, double fraction) {
+  double best = INFINITY;
+  for (double x : v)
+    if (std::isfinite(x)) best = std::min(best, x);
+  int pick = -1;
+  for (int i = 0; i < int(v.size()); ++i)
+    if (std::isfinite(v[size_t(i)]) && v[size_t(i)] <= (1 + fraction) * best) pick = i;
+  return pick;
+}
+
 }  // namespace davil

@@ -17,4 +17,11 @@ struct PlateauRule {
 
 bool plateaued(const std::vector<double>& validation, const PlateauRule& rule);
 
+// Which network a run exports: the newest whose validation is within `fraction` of the best
+// (score <= (1 + fraction) * best), the tolerance by which the stop rule calls two scores the
+// same. The last network can be far worse than the best where a single dropped validation goal
+// moves the mean (the real condition); among equals the most trained is taken. Returns the
+// index into `validation` (NaNs skipped), or -1 when it holds no finite score.
+int exported_index(const std::vector<double>& validation, double fraction);
+
 }  // namespace davil

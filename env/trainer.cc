@@ -65,21 +65,24 @@ std::string log_row(const UpdateRow& r) {
   return b;
 }
 
-// The eval_tracking column of a log's rows, where scored (the plateau rule's history on resume).
-std::vector<double> validation_scores(const std::string& path) {
-  std::vector<double> v;
+// The (update, eval_tracking) of a log's scored rows (the plateau rule's history on resume).
+std::vector<std::pair<int64_t, double>> validation_history(const std::string& path) {
+  std::vector<std::pair<int64_t, double>> v;
   std::ifstream in(path);
   std::string line;
   std::getline(in, line);  // header
   while (std::getline(in, line)) {
     std::stringstream ss(line);
     std::string cell;
-    for (int c = 0; c <= 20 && std::getline(ss, cell, ','); ++c)
+    int64_t update = 0;
+    for (int c = 0; c <= 20 && std::getline(ss, cell, ','); ++c) {
+      if (c == 0) update = std::strtoll(cell.c_str(), nullptr, 10);
       if (c == 20) {
         char* end = nullptr;
         double x = std::strtod(cell.c_str(), &end);
-        if (end != cell.c_str() && std::isfinite(x)) v.push_back(x);
+        if (end != cell.c_str() && std::isfinite(x)) v.push_back({update, x});
       }
+    }
   }
   return v;
 }
@@ -148,7 +151,10 @@ Trainer::Trainer(const TrainOptions& options, const TrainPaths& paths, const std
     wall_before_ = std::stod(file_.meta.at("wall_s"));
     oic_tracking_ = std::stod(file_.meta.at("oic_tracking"));
     trim_log(paths_.log, update_);
-    validation_ = validation_scores(paths_.log);
+    for (const auto& [u, x] : validation_history(paths_.log)) {
+      validation_updates_.push_back(u);
+      validation_.push_back(x);
+    }
   }
   file_.norm.clip = cfg_.obs_clip;
   for (int j = 0; j < opt_.jobs; ++j) slots_.push_back(std::make_unique<Slot>());
@@ -248,8 +254,16 @@ UpdateRow Trainer::run(const std::function<void(const UpdateRow&)>& progress) {
   if (fresh_) std::ofstream(paths_.log, std::ios::trunc) << kLogHeader << "\n";
   fresh_ = false;
   if (opt_.eval_every > 0 && std::isnan(oic_tracking_)) oic_tracking_ = validation_tracking(StiffnessChoice::uniform());
+  const PlateauRule rule{opt_.until_plateau, PlateauRule().min_points};
+  auto stop_if_plateaued = [&] {
+    if (opt_.until_plateau > 0 && plateaued(validation_, rule))
+      stopped_by_ = "plateau: validation tracking did not improve by " + std::to_string(opt_.until_plateau) +
+                    " over the last quarter of " + std::to_string(validation_.size()) + " validations";
+    return !stopped_by_.empty();
+  };
+  stop_if_plateaued();  // a finished run resumed (killed before its manifest) goes no further
   UpdateRow row;
-  while (env_steps_ < opt_.steps) {
+  while (stopped_by_.empty() && env_steps_ < opt_.steps) {
     const int E = cfg_.episodes_per_update;
     std::vector<EpisodeOut> outs(static_cast<size_t>(E));
     const Policy policy(file_);
@@ -315,19 +329,57 @@ UpdateRow Trainer::run(const std::function<void(const UpdateRow&)>& progress) {
       log << log_row(row) << "\n";
     }
     write_checkpoint(row);
-    if (progress) progress(row);
     if (opt_.until_plateau > 0 && !std::isnan(row.eval_tracking)) {
       validation_.push_back(row.eval_tracking);
-      if (plateaued(validation_, PlateauRule{opt_.until_plateau, PlateauRule().min_points})) {
-        stopped_by_ = "plateau: validation tracking did not improve by " + std::to_string(opt_.until_plateau) +
-                      " over the last quarter of " + std::to_string(validation_.size()) + " validations";
-        break;
-      }
+      validation_updates_.push_back(update_);
+      // The newest network within the rule's fraction of the best is the one exported; written
+      // now, since the checkpoint moves on.
+      if (exported_index(validation_, opt_.until_plateau) == int(validation_.size()) - 1) write_policy();
     }
+    if (progress) progress(row);
+    if (opt_.halt_after_update > 0 && update_ >= opt_.halt_after_update) return row;
+    if (stop_if_plateaued()) break;
   }
-  write_policy();
+  if (opt_.halt_after_update > 0) return row;
+  if (row.update == 0) {  // resumed with nothing left to train: the checkpoint's figures
+    row.update = update_, row.env_steps = env_steps_, row.episodes = episodes_, row.wall_s = wall_before_;
+    row.eval_tracking = validation_.empty() ? NAN : validation_.back();
+  }
+  keep_exported();
   write_manifest(row);
   return row;
+}
+
+void Trainer::keep_exported() {
+  const int i = opt_.until_plateau > 0 ? exported_index(validation_, opt_.until_plateau) : -1;
+  if (i < 0 || validation_updates_[size_t(i)] == update_) {
+    write_policy();  // no rule, or the exported network is the current one
+    return;
+  }
+  const int64_t want = validation_updates_[size_t(i)];
+  try {
+    if (rl::load_policy_file(paths_.policy).meta.at("update") == std::to_string(want)) return;
+  } catch (const std::exception&) {
+  }
+  // Not on disk (a run begun before networks were exported this way): the same run again.
+  std::fprintf(stderr, "%s: the exported network (update %lld) is not on disk; running the run again up to it\n",
+               paths_.policy.c_str(), (long long)want);
+  regenerate(want);
+}
+
+void Trainer::regenerate(int64_t update) {
+  TrainOptions o = opt_;
+  o.halt_after_update = update;
+  const TrainPaths tmp = TrainPaths::for_output(paths_.policy + ".regenerate.bin");
+  Trainer(o, tmp, "").run(nullptr);
+  rl::PolicyFile ck = rl::load_policy_file(tmp.checkpoint);
+  if (ck.meta.at("update") != std::to_string(update))
+    throw std::runtime_error("regenerating update " + std::to_string(update) + " of " + paths_.policy + " ended at update " +
+                             ck.meta.at("update"));
+  ck.kind = "policy";
+  ck.adam = rl::Adam();
+  rl::save_policy_file(paths_.policy, ck);
+  for (const std::string& f : {tmp.policy, tmp.checkpoint, tmp.log}) std::remove(f.c_str());
 }
 
 void Trainer::write_manifest(const UpdateRow& last) {
@@ -346,9 +398,17 @@ void Trainer::write_manifest(const UpdateRow& last) {
   m << "config_hash: " << rl::hex64(rl::fnv1a(file_.config_text.data(), file_.config_text.size())) << "\n";
   m << "source_commit: " << commit << "\n";
   char b[200];
+  const int i = opt_.until_plateau > 0 ? exported_index(validation_, opt_.until_plateau) : -1;
+  const double exported = i < 0 ? last.eval_tracking : validation_[size_t(i)];
   std::snprintf(b, sizeof b, "wall_s: %.0f\nthreads: %d\nvalidation_tracking_m: %.6f\noic_validation_tracking_m: %.6f\n",
-                last.wall_s, opt_.jobs, last.eval_tracking, oic_tracking_);
+                last.wall_s, opt_.jobs, exported, oic_tracking_);
   m << b;
+  if (i >= 0) {
+    // validation_tracking_m above is the exported network's; the last update's may differ.
+    std::snprintf(b, sizeof b, "exported_update: %lld\nlast_validation_tracking_m: %.6f\n",
+                  (long long)validation_updates_[size_t(i)], validation_.back());
+    m << b;
+  }
   m << "log: " << paths_.log << "\ncheckpoint: " << paths_.checkpoint << "\n";
 }
 

@@ -6,7 +6,9 @@
 // the update number, so a run resumed from a checkpoint continues exactly as if it had never
 // stopped. After each update it appends a row to the learning log and rewrites the checkpoint
 // (atomically); every eval_every updates it scores the greedy policy on a fixed validation
-// set of goals that training never draws (nor does the held-out evaluation).
+// set of goals that training never draws (nor does the held-out evaluation). Under the plateau
+// rule the policy file is the network exported_index() picks (env/plateau.h), written when it
+// is scored; otherwise the last.
 #pragma once
 #include <cmath>
 #include <cstdint>
@@ -39,6 +41,9 @@ struct TrainOptions {
   double until_plateau = 0;
   std::string config_path;       // empty: default_train_config_path()
   std::string command;           // the command line, kept in the files
+  // > 0: stop after this update, export nothing and write no manifest (regenerating the network
+  // of an earlier update: the run is deterministic). Not part of the run's identity.
+  int64_t halt_after_update = 0;
 };
 
 // Where a run keeps its files, derived from --out FILE (e.g. policies/ideal/ours_chair.bin).
@@ -83,6 +88,9 @@ class Trainer {
   rl::PolicyFile file_;  // network + normaliser + optimiser state
   int64_t update_ = 0, env_steps_ = 0, episodes_ = 0;
   std::vector<double> validation_;  // the run's validation scores so far (the plateau rule)
+  std::vector<int64_t> validation_updates_;  // the update of each
+  void keep_exported();                      // the policy file holds the exported network
+  void regenerate(int64_t update);           // ... by running again up to `update`
   std::string stopped_by_;          // why the run ended before --steps, if it did
   double wall_before_ = 0, prev_wall_ = 0, oic_tracking_ = NAN;
   std::vector<std::unique_ptr<Slot>> slots_;

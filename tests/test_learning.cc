@@ -405,5 +405,58 @@ TEST(Trainer, ValidationTrackingIsWhatTheLogScores) {
     EXPECT_FALSE(std::ifstream(f).good()) << f << " was written";
 }
 
+// Under the plateau rule the policy file is the exported network (env/plateau.h), written when
+// scored; a run whose exported network is no longer on disk runs again up to it, bit for bit.
+TEST(Trainer, ExportsTheNewestNetworkWithinTheFractionOfTheBestAndRegeneratesALostOne) {
+  const std::string dir = testing::TempDir();
+  TrainConfig small = TrainConfig::load(default_train_config_path());
+  small.episodes_per_update = 2;
+  std::ofstream(dir + "small_x.conf") << small.canonical();
+  TrainOptions o;
+  o.object = "crate";
+  o.steps = 500;  // two updates
+  o.seed = 7;
+  o.eval_every = 1;
+  o.eval_episodes = 2;
+  o.until_plateau = 0.02;
+  o.config_path = dir + "small_x.conf";
+  TrainPaths a = TrainPaths::for_output(dir + "run_x.bin");
+  std::vector<double> first_params;
+  UpdateRow last = Trainer(o, a, "").run([&](const UpdateRow& r) {
+    if (r.update == 1) first_params = params_of(a.policy);  // written at its validation
+  });
+  ASSERT_EQ(last.update, 2);
+  ASSERT_FALSE(first_params.empty());
+  // Make the last validation the worst by far (as a dropped goal does), and lose the file.
+  std::ifstream in(a.log);
+  std::string text, line;
+  for (int n = 0; std::getline(in, line); ++n) {
+    if (n == 2) {  // update 2: eval_tracking is column 20
+      std::vector<std::string> c;
+      std::stringstream ss(line);
+      for (std::string x; std::getline(ss, x, ',');) c.push_back(x);
+      c[20] = "1.0";
+      line.clear();
+      for (size_t k = 0; k < c.size(); ++k) line += (k ? "," : "") + c[k];
+    }
+    text += line + "\n";
+  }
+  in.close();
+  std::ofstream(a.log) << text;
+  std::remove(a.policy.c_str());
+  std::remove(a.manifest.c_str());
+  Trainer resumed(o, a, a.checkpoint);
+  EXPECT_EQ(resumed.run(nullptr).update, 2);  // nothing more to train
+  rl::PolicyFile exported = rl::load_policy_file(a.policy);
+  EXPECT_EQ(exported.kind, "policy");
+  EXPECT_EQ(exported.meta.at("update"), "1");
+  EXPECT_EQ(params_of(a.policy), first_params);  // update 1's network, bit for bit
+  std::ifstream man(a.manifest);
+  const std::string m((std::istreambuf_iterator<char>(man)), std::istreambuf_iterator<char>());
+  EXPECT_NE(m.find("exported_update: 1\n"), std::string::npos) << m;
+  EXPECT_NE(m.find("last_validation_tracking_m: 1.000000\n"), std::string::npos) << m;
+  EXPECT_FALSE(std::ifstream(a.policy + ".regenerate.ckpt").good());
+}
+
 }  // namespace
 }  // namespace davil

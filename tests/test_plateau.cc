@@ -37,5 +37,19 @@ TEST(Plateau, TooFewScoresOrUnscoredUpdatesNeverStop) {
   EXPECT_TRUE(plateaued(v, r));
 }
 
+TEST(Plateau, TheExportedNetworkIsTheNewestWithinTheFractionOfTheBest) {
+  // The v4 real crate's validations: a dropped goal late in the run makes the last the worst.
+  const std::vector<double> crate = {0.0129, 0.0264, 0.00102, 0.00107, 0.0166, 0.0138, 0.000911, 0.000882,
+                                     0.0169, 0.000916, 0.00297, 0.00837, 0.00102, 0.00104, 0.176, 0.2215};
+  EXPECT_EQ(exported_index(crate, 0.02), 7);  // 0.000882, the best; 0.000911 is 3.3 % worse
+  EXPECT_EQ(exported_index(crate, 0.04), 9);  // 0.000916 is within 4 % and newer
+  // Among equals (within 2 %) the newest; the best itself when nothing after it is close.
+  EXPECT_EQ(exported_index({0.010, 0.0080, 0.0081, 0.0090}, 0.02), 2);
+  EXPECT_EQ(exported_index({0.010, 0.0080, 0.0090}, 0.02), 1);
+  EXPECT_EQ(exported_index({0.010, NAN, 0.0101, NAN}, 0.02), 2);  // unscored updates skipped
+  EXPECT_EQ(exported_index({NAN, NAN}, 0.02), -1);
+  EXPECT_EQ(exported_index({}, 0.02), -1);
+}
+
 }  // namespace
 }  // namespace davil
