@@ -371,7 +371,12 @@ void Trainer::regenerate(int64_t update) {
   TrainOptions o = opt_;
   o.halt_after_update = update;
   const TrainPaths tmp = TrainPaths::for_output(paths_.policy + ".regenerate.bin");
-  Trainer(o, tmp, "").run(nullptr);
+  std::string resume;  // a regeneration stopped part way (its checkpoint committed) continues
+  try {
+    if (std::stoll(rl::load_policy_file(tmp.checkpoint).meta.at("update")) <= update) resume = tmp.checkpoint;
+  } catch (const std::exception&) {
+  }
+  Trainer(o, tmp, resume).run(nullptr);
   rl::PolicyFile ck = rl::load_policy_file(tmp.checkpoint);
   if (ck.meta.at("update") != std::to_string(update))
     throw std::runtime_error("regenerating update " + std::to_string(update) + " of " + paths_.policy + " ended at update " +
