@@ -4,7 +4,8 @@
 # landscape), the trained policy (policies/<condition>/ours_<object>.bin, greedy) against OIC
 # (K uniform over the same bins, fixed per episode) and the best fixed K of the landscape
 # (results/landscape/best_fixed_k.csv), on the same goals. Appends to one episode CSV and resumes
-# from it; then tools/analysis/heldout_report.py writes the summary. Objects without a trained policy are
+# from it (a policy's rows only while its file is unchanged: DIR/ours_<condition>_<object>.sha256);
+# then tools/analysis/heldout_report.py writes the summary. Objects without a trained policy are
 # skipped (and said so). --policies DIR reads DIR/<condition>/ours_<object>.bin instead (the
 # retraining's policies/v3, before it replaces policies/); --conditions picks ideal, real or both.
 #   tools/heldout.sh [--goals 13] [--jobs 2] [--only baselines|policies] [--out DIR]
@@ -22,7 +23,7 @@ while [ $# -gt 0 ]; do
     --only) only="$2"; shift 2 ;;
     --policies) [ -d "$2" ] || { echo "heldout.sh: --policies: no directory '$2'" >&2; exit 2; }; policies="$(cd "$2" && pwd)"; shift 2 ;;
     --conditions) conditions="$2"; shift 2 ;;
-    -h|--help) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "heldout.sh: unknown flag '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -42,6 +43,13 @@ for cond in $conditions; do
     if [ "$only" != baselines ]; then
       policy="$policies/$cond/ours_$obj.bin"
       if [ -f "$policy" ] && [ -f "${policy%.bin}.manifest" ]; then
+        # The rows belong to one policy file: a retrained (or re-exported) one replaces its rows.
+        sums="$out/ours_${cond}_$obj.sha256" sum=$(sha256sum "$policy" | cut -d' ' -f1)
+        if [ -f "$sums" ] && [ "$(cat "$sums")" != "$sum" ] && [ -f "$csv" ]; then
+          echo "$cond $obj ours: $policy changed since its rows were run; running them again"
+          awk -F, -v c="$cond" -v o="$obj" 'NR == 1 || !($1 == "ours" && $2 == o && $4 == c)' "$csv" > "$csv.tmp" && mv "$csv.tmp" "$csv"
+        fi
+        echo "$sum" > "$sums"
         "$run" --object "$obj" --condition "$cond" --policy "$policy" --method ours "${common[@]}" | tail -n 1 | sed "s|^|$cond $obj ours: |"
       else
         echo "$cond $obj ours: no trained policy yet ($policy)"

@@ -4,10 +4,11 @@
 # with the policy's own training reward on the same held-out goals (seeds from 5001), under
 # training's rules. Did PPO reach at least the best constant's return? One CSV row per source
 # (results/reward_audit/audit.csv), then tools/analysis/reward_audit_report.py writes summary.md.
-# Objects already in the CSV are skipped, so a stopped run resumes.
+# Objects already in the CSV are skipped, so a stopped run resumes (while the policy file is
+# unchanged: DIR/ours_<condition>_<object>.sha256).
 #   tools/reward_audit.sh [--policies DIR] [--out DIR] [--goals 6] [--jobs 2] [--conditions "ideal real"]
 set -euo pipefail
-case "${1:-}" in -h|--help) sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
+case "${1:-}" in -h|--help) sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
 here="$(cd "$(dirname "$0")/.." && pwd)"
 build="${DAVIL_BUILD_DIR:-$here/build}"
 out="$here/results/reward_audit" goals=6 jobs=2 policies="$here/policies" conditions="ideal real"
@@ -31,6 +32,13 @@ for cond in $conditions; do
     policy="$policies/$cond/ours_$obj.bin"
     policy="${policy#"$here"/}"
     if ! [ -f "$policy" ] || ! [ -f "${policy%.bin}.manifest" ]; then echo "$cond $obj: no trained policy yet ($policy)"; continue; fi
+    # The rows belong to one policy file: a retrained (or re-exported) one replaces its rows.
+    sums="$out/ours_${cond}_$obj.sha256" sum=$(sha256sum "$policy" | cut -d' ' -f1)
+    if [ -f "$sums" ] && [ "$(cat "$sums")" != "$sum" ] && [ -f "$csv" ]; then
+      echo "$cond $obj: $policy changed since it was audited; auditing it again"
+      awk -F, -v o="$obj" -v c="$cond" -v p="$policy" 'NR == 1 || !($1 == o && $2 == c && $4 == p)' "$csv" > "$csv.tmp" && mv "$csv.tmp" "$csv"
+    fi
+    echo "$sum" > "$sums"
     if [ -f "$csv" ] && awk -F, -v o="$obj" -v c="$cond" -v p="$policy" '$1 == o && $2 == c && $4 == p { f = 1 } END { exit !f }' "$csv"; then
       echo "$cond $obj: in $csv"; continue
     fi
