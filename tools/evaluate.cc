@@ -156,6 +156,7 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
       const std::string bad = check_carried(protocol, runner, c.rows, int(flags.integer("reuse-check", 0, 1 << 20)), jobs);
       if (!bad.empty()) throw std::runtime_error("--reuse: nothing carried: " + bad);
+      std::printf("reuse: the sample of carried rows ran again and came out the same\n");
       write_rows(csv, c.rows);
     }
     std::set<std::string> done;
