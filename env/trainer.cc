@@ -263,7 +263,8 @@ UpdateRow Trainer::run(const std::function<void(const UpdateRow&)>& progress) {
   };
   stop_if_plateaued();  // a finished run resumed (killed before its manifest) goes no further
   UpdateRow row;
-  while (stopped_by_.empty() && env_steps_ < opt_.steps) {
+  auto halted = [&] { return opt_.halt_after_update > 0 && update_ >= opt_.halt_after_update; };
+  while (stopped_by_.empty() && env_steps_ < opt_.steps && !halted()) {
     const int E = cfg_.episodes_per_update;
     std::vector<EpisodeOut> outs(static_cast<size_t>(E));
     const Policy policy(file_);
@@ -337,7 +338,6 @@ UpdateRow Trainer::run(const std::function<void(const UpdateRow&)>& progress) {
       if (exported_index(validation_, opt_.until_plateau) == int(validation_.size()) - 1) write_policy();
     }
     if (progress) progress(row);
-    if (opt_.halt_after_update > 0 && update_ >= opt_.halt_after_update) return row;
     if (stop_if_plateaued()) break;
   }
   if (opt_.halt_after_update > 0) return row;
@@ -361,7 +361,8 @@ void Trainer::keep_exported() {
     if (rl::load_policy_file(paths_.policy).meta.at("update") == std::to_string(want)) return;
   } catch (const std::exception&) {
   }
-  // Not on disk (a run begun before networks were exported this way): the same run again.
+  // Not on disk (a run begun before networks were exported this way): the same run again,
+  // checked against the run's log.
   std::fprintf(stderr, "%s: the exported network (update %lld) is not on disk; running the run again up to it\n",
                paths_.policy.c_str(), (long long)want);
   regenerate(want);
@@ -377,6 +378,26 @@ void Trainer::regenerate(int64_t update) {
   } catch (const std::exception&) {
   }
   Trainer(o, tmp, resume).run(nullptr);
+  // The run again must be the run: every log row up to `update` the same, but the wall clock.
+  auto rows = [&](const std::string& path) {
+    std::vector<std::string> out;
+    std::ifstream in(path);
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line) && std::stoll(line.substr(0, line.find(','))) <= update) {
+      std::stringstream ss(line);
+      std::string cell, kept;
+      for (int c = 0; std::getline(ss, cell, ','); ++c)
+        if (c != 3 && c != 4) kept += cell + ",";  // wall_s, steps_per_s
+      out.push_back(kept);
+    }
+    return out;
+  };
+  const std::vector<std::string> was = rows(paths_.log), now = rows(tmp.log);
+  for (size_t i = 0; i < std::min(was.size(), now.size()); ++i)
+    if (was[i] != now[i])
+      throw std::runtime_error("regenerating " + paths_.policy + ": update " + std::to_string(i + 1) +
+                               " differs from the run's log (another build or config?):\n  " + was[i] + "\n  " + now[i]);
   rl::PolicyFile ck = rl::load_policy_file(tmp.checkpoint);
   if (ck.meta.at("update") != std::to_string(update))
     throw std::runtime_error("regenerating update " + std::to_string(update) + " of " + paths_.policy + " ended at update " +

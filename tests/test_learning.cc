@@ -405,6 +405,25 @@ TEST(Trainer, ValidationTrackingIsWhatTheLogScores) {
     EXPECT_FALSE(std::ifstream(f).good()) << f << " was written";
 }
 
+// Rewrites one cell of a learning log: row 1 is update 1 (row 0 the header).
+void set_log_cell(const std::string& path, int row, int col, const std::string& value) {
+  std::ifstream in(path);
+  std::string text, line;
+  for (int n = 0; std::getline(in, line); ++n) {
+    if (n == row) {
+      std::vector<std::string> c;
+      std::stringstream ss(line);
+      for (std::string x; std::getline(ss, x, ',');) c.push_back(x);
+      c.at(size_t(col)) = value;
+      line.clear();
+      for (size_t k = 0; k < c.size(); ++k) line += (k ? "," : "") + c[k];
+    }
+    text += line + "\n";
+  }
+  in.close();
+  std::ofstream(path) << text;
+}
+
 // Under the plateau rule the policy file is the exported network (env/plateau.h), written when
 // scored; a run whose exported network is no longer on disk runs again up to it, bit for bit.
 TEST(Trainer, ExportsTheNewestNetworkWithinTheFractionOfTheBestAndRegeneratesALostOne) {
@@ -421,6 +440,8 @@ TEST(Trainer, ExportsTheNewestNetworkWithinTheFractionOfTheBestAndRegeneratesALo
   o.until_plateau = 0.02;
   o.config_path = dir + "small_x.conf";
   TrainPaths a = TrainPaths::for_output(dir + "run_x.bin");
+  for (const char* f : {".regenerate.ckpt", ".regenerate.log.csv", ".regenerate.bin"})  // an earlier run's
+    std::remove((a.policy + f).c_str());
   std::vector<double> first_params;
   UpdateRow last = Trainer(o, a, "").run([&](const UpdateRow& r) {
     if (r.update == 1) first_params = params_of(a.policy);  // written at its validation
@@ -428,21 +449,7 @@ TEST(Trainer, ExportsTheNewestNetworkWithinTheFractionOfTheBestAndRegeneratesALo
   ASSERT_EQ(last.update, 2);
   ASSERT_FALSE(first_params.empty());
   // Make the last validation the worst by far (as a dropped goal does), and lose the file.
-  std::ifstream in(a.log);
-  std::string text, line;
-  for (int n = 0; std::getline(in, line); ++n) {
-    if (n == 2) {  // update 2: eval_tracking is column 20
-      std::vector<std::string> c;
-      std::stringstream ss(line);
-      for (std::string x; std::getline(ss, x, ',');) c.push_back(x);
-      c[20] = "1.0";
-      line.clear();
-      for (size_t k = 0; k < c.size(); ++k) line += (k ? "," : "") + c[k];
-    }
-    text += line + "\n";
-  }
-  in.close();
-  std::ofstream(a.log) << text;
+  set_log_cell(a.log, 2, 20, "1.0");  // update 2's eval_tracking
   std::remove(a.policy.c_str());
   std::remove(a.manifest.c_str());
   Trainer resumed(o, a, a.checkpoint);
@@ -456,6 +463,16 @@ TEST(Trainer, ExportsTheNewestNetworkWithinTheFractionOfTheBestAndRegeneratesALo
   EXPECT_NE(m.find("exported_update: 1\n"), std::string::npos) << m;
   EXPECT_NE(m.find("last_validation_tracking_m: 1.000000\n"), std::string::npos) << m;
   EXPECT_FALSE(std::ifstream(a.policy + ".regenerate.ckpt").good());
+  // A run again that is not the run (here: the log says update 1 returned otherwise) is refused.
+  set_log_cell(a.log, 1, 5, "-1");  // update 1's mean_return
+  std::remove(a.policy.c_str());
+  std::remove(a.manifest.c_str());
+  try {
+    Trainer(o, a, a.checkpoint).run(nullptr);
+    ADD_FAILURE() << "a regeneration that differs from the log was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("update 1 differs from the run's log"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
