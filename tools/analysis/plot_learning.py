@@ -6,7 +6,8 @@ draws, per condition, one panel per object: the mean tracking error of the train
 episodes (thin, sampled K) and of the validation goals with the greedy policy (markers),
 against policy decisions, one colour per variant (Ours, Ours w/o EMA, RL+IC), with the OIC
 baseline on the same validation goals dashed and the object's best fixed K on them dotted
-(results/landscape/best_fixed_validation.csv, tools/validate_best_fixed.sh). Writes
+(results/landscape/best_fixed_validation.csv, tools/validate_best_fixed.sh); a star marks the
+network the run exported (its manifest's exported_update). Writes
 docs/learning/learning_<condition>.png and docs/learning/policies.md (every policy's manifest
 in one table).
 """
@@ -73,6 +74,10 @@ def main():
                 ev = [(int(r["env_steps"]) / 1000, num(r["eval_tracking"])) for r in rs if num(r["eval_tracking"]) is not None]
                 if ev:
                     ax.plot(*zip(*ev), "o-", color=colour, ms=3.5, lw=1.4, label=label + " (validation, greedy)")
+                exported = manifest_value(p[:-len(".log.csv")] + ".manifest", "exported_update")
+                star = [(int(r["env_steps"]) / 1000, num(r["eval_tracking"])) for r in rs if r["update"] == exported]
+                if star and star[0][1] is not None:
+                    ax.plot(*star[0], "*", color=colour, ms=11, mec="k", mew=0.6, label="exported network")
                 for r in rs:
                     if num(r["oic_tracking"]) is not None and var == "ours":
                         oic = num(r["oic_tracking"])
@@ -104,6 +109,17 @@ def main():
         fig.savefig(out, dpi=110)
         print("wrote", out)
     manifest_table(a.policies, a.out, best)
+
+
+def manifest_value(path, key):
+    """One key of a policy's manifest, or None (no manifest yet, or no such key)."""
+    if not os.path.exists(path):
+        return None
+    for line in open(path):
+        k, _, v = line.partition(":")
+        if k.strip() == key:
+            return v.strip()
+    return None
 
 
 def manifest_table(policies, out, best):
