@@ -319,17 +319,24 @@ std::vector<std::string> log_rows(const std::string& path) {
   return rows;
 }
 
-TEST(Trainer, SameRunForAnyThreadCountAndAfterResuming) {
-  const std::string dir = testing::TempDir();
+// A short crate run (two episodes an update, seed 7) under its own copy of the training config.
+TrainOptions small_crate_run(const std::string& conf) {
+  const std::string path = testing::TempDir() + conf;
   TrainConfig small = TrainConfig::load(default_train_config_path());
   small.episodes_per_update = 2;
-  std::ofstream(dir + "small.conf") << small.canonical();
+  std::ofstream(path) << small.canonical();
   TrainOptions o;
   o.object = "crate";
-  o.steps = 500;  // two updates of two episodes (194 decisions each unless dropped)
   o.seed = 7;
+  o.config_path = path;
+  return o;
+}
+
+TEST(Trainer, SameRunForAnyThreadCountAndAfterResuming) {
+  const std::string dir = testing::TempDir();
+  TrainOptions o = small_crate_run("small.conf");
+  o.steps = 500;  // two updates of two episodes (194 decisions each unless dropped)
   o.eval_every = 0;
-  o.config_path = dir + "small.conf";
   o.jobs = 2;
   TrainPaths a = TrainPaths::for_output(dir + "run_a.bin");
   UpdateRow ra = Trainer(o, a, "").run(nullptr);
@@ -380,16 +387,10 @@ TEST(Trainer, SameRunForAnyThreadCountAndAfterResuming) {
 // validates writes no file.
 TEST(Trainer, ValidationTrackingIsWhatTheLogScores) {
   const std::string dir = testing::TempDir();
-  TrainConfig small = TrainConfig::load(default_train_config_path());
-  small.episodes_per_update = 2;
-  std::ofstream(dir + "small_v.conf") << small.canonical();
-  TrainOptions o;
-  o.object = "crate";
+  TrainOptions o = small_crate_run("small_v.conf");
   o.steps = 1;
-  o.seed = 7;
   o.eval_every = 1;
   o.eval_episodes = 2;
-  o.config_path = dir + "small_v.conf";
   TrainPaths run = TrainPaths::for_output(dir + "run_v.bin");
   UpdateRow r = Trainer(o, run, "").run(nullptr);
   ASSERT_EQ(r.update, 1);
@@ -428,17 +429,11 @@ void set_log_cell(const std::string& path, int row, int col, const std::string& 
 // scored; a run whose exported network is no longer on disk runs again up to it, bit for bit.
 TEST(Trainer, ExportsTheNewestNetworkWithinTheFractionOfTheBestAndRegeneratesALostOne) {
   const std::string dir = testing::TempDir();
-  TrainConfig small = TrainConfig::load(default_train_config_path());
-  small.episodes_per_update = 2;
-  std::ofstream(dir + "small_x.conf") << small.canonical();
-  TrainOptions o;
-  o.object = "crate";
+  TrainOptions o = small_crate_run("small_x.conf");
   o.steps = 500;  // two updates
-  o.seed = 7;
   o.eval_every = 1;
   o.eval_episodes = 2;
   o.until_plateau = 0.02;
-  o.config_path = dir + "small_x.conf";
   TrainPaths a = TrainPaths::for_output(dir + "run_x.bin");
   for (const char* f : {".regenerate.ckpt", ".regenerate.log.csv", ".regenerate.bin"})  // an earlier run's
     std::remove((a.policy + f).c_str());
