@@ -65,6 +65,14 @@ std::string log_row(const UpdateRow& r) {
   return b;
 }
 
+// The cells of a learning-log row.
+std::vector<std::string> log_cells(const std::string& line) {
+  std::vector<std::string> c;
+  std::stringstream ss(line);
+  for (std::string cell; std::getline(ss, cell, ',');) c.push_back(cell);
+  return c;
+}
+
 // The (update, eval_tracking) of a log's scored rows (the plateau rule's history on resume).
 std::vector<std::pair<int64_t, double>> validation_history(const std::string& path) {
   std::vector<std::pair<int64_t, double>> v;
@@ -72,19 +80,31 @@ std::vector<std::pair<int64_t, double>> validation_history(const std::string& pa
   std::string line;
   std::getline(in, line);  // header
   while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    std::string cell;
-    int64_t update = 0;
-    for (int c = 0; c <= 20 && std::getline(ss, cell, ','); ++c) {
-      if (c == 0) update = std::strtoll(cell.c_str(), nullptr, 10);
-      if (c == 20) {
-        char* end = nullptr;
-        double x = std::strtod(cell.c_str(), &end);
-        if (end != cell.c_str() && std::isfinite(x)) v.push_back({update, x});
-      }
-    }
+    const std::vector<std::string> c = log_cells(line);
+    if (c.size() <= 20) continue;
+    char* end = nullptr;
+    const double x = std::strtod(c[20].c_str(), &end);
+    if (end != c[20].c_str() && std::isfinite(x)) v.push_back({std::strtoll(c[0].c_str(), nullptr, 10), x});
   }
   return v;
+}
+
+// A log's rows of updates <= last without the wall-clock columns (wall_s, steps_per_s): what a
+// run again must reproduce.
+std::vector<std::string> log_results(const std::string& path, int64_t last) {
+  std::vector<std::string> out;
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<std::string> c = log_cells(line);
+    if (c.empty() || std::strtoll(c[0].c_str(), nullptr, 10) > last) break;
+    std::string kept;
+    for (size_t k = 0; k < c.size(); ++k)
+      if (k != 3 && k != 4) kept += c[k] + ",";
+    out.push_back(kept);
+  }
+  return out;
 }
 
 // Keeps the header and the rows of updates <= last (a resumed run rewrites what came after).
@@ -379,21 +399,7 @@ void Trainer::regenerate(int64_t update) {
   }
   Trainer(o, tmp, resume).run(nullptr);
   // The run again must be the run: every log row up to `update` the same, but the wall clock.
-  auto rows = [&](const std::string& path) {
-    std::vector<std::string> out;
-    std::ifstream in(path);
-    std::string line;
-    std::getline(in, line);  // header
-    while (std::getline(in, line) && std::stoll(line.substr(0, line.find(','))) <= update) {
-      std::stringstream ss(line);
-      std::string cell, kept;
-      for (int c = 0; std::getline(ss, cell, ','); ++c)
-        if (c != 3 && c != 4) kept += cell + ",";  // wall_s, steps_per_s
-      out.push_back(kept);
-    }
-    return out;
-  };
-  const std::vector<std::string> was = rows(paths_.log), now = rows(tmp.log);
+  const std::vector<std::string> was = log_results(paths_.log, update), now = log_results(tmp.log, update);
   for (size_t i = 0; i < std::min(was.size(), now.size()); ++i)
     if (was[i] != now[i])
       throw std::runtime_error("regenerating " + paths_.policy + ": update " + std::to_string(i + 1) +

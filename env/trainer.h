@@ -78,6 +78,8 @@ class Trainer {
   void write_checkpoint(const UpdateRow& row);
   void write_policy();
   void write_manifest(const UpdateRow& last);
+  void keep_exported();             // the policy file holds the exported network
+  void regenerate(int64_t update);  // ... by running the run again up to `update`
   void parallel_episodes(int n, const std::function<void(Slot&, int)>& episode);
   std::vector<std::string> objects() const;  // the run's objects
   Task draw_task(int64_t update, int episode, Slot& slot) const;
@@ -89,8 +91,6 @@ class Trainer {
   int64_t update_ = 0, env_steps_ = 0, episodes_ = 0;
   std::vector<double> validation_;  // the run's validation scores so far (the plateau rule)
   std::vector<int64_t> validation_updates_;  // the update of each
-  void keep_exported();                      // the policy file holds the exported network
-  void regenerate(int64_t update);           // ... by running again up to `update`
   std::string stopped_by_;          // why the run ended before --steps, if it did
   double wall_before_ = 0, prev_wall_ = 0, oic_tracking_ = NAN;
   std::vector<std::unique_ptr<Slot>> slots_;
