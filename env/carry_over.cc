@@ -44,10 +44,9 @@ std::string check_carried(const Protocol& now, const EvaluationRunner& runner, c
   }
   std::string bad;
   runner.run_all(list, jobs, [&](size_t i, const EpisodeRow& got) {
-    EpisodeRow a = *want[i], b = got;
-    a.wall_s = b.wall_s = 0;
-    if (bad.empty() && to_csv(a) != to_csv(b))
-      bad = "episode " + got.key() + " ran differently from the carried row:\n  carried " + to_csv(a) + "\n  now     " + to_csv(b);
+    if (bad.empty() && !same_result(*want[i], got))
+      bad = "episode " + got.key() + " ran differently from the carried row:\n  carried " + to_csv(*want[i]) +
+            "\n  now     " + to_csv(got);
   });
   return bad;
 }

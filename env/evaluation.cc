@@ -183,6 +183,11 @@ std::pair<int, int> parse_shard(const std::string& text) {
   return {i - 1, n};
 }
 
+bool same_result(EpisodeRow a, EpisodeRow b) {
+  a.wall_s = b.wall_s = 0;
+  return to_csv(a) == to_csv(b);
+}
+
 std::vector<EpisodeRow> merge_episode_rows(const Protocol& protocol, const std::vector<std::vector<EpisodeRow>>& inputs,
                                            size_t* missing) {
   std::vector<EpisodeRow> slot(protocol.episodes().size());
@@ -192,11 +197,9 @@ std::vector<EpisodeRow> merge_episode_rows(const Protocol& protocol, const std::
       const long i = protocol.index_of(r);
       if (i < 0) throw std::runtime_error("merge: episode " + r.key() + " is not part of this protocol");
       if (have[size_t(i)]) {
-        EpisodeRow a = slot[size_t(i)], b = r;
-        a.wall_s = b.wall_s = 0;
-        if (to_csv(a) != to_csv(b))
+        if (!same_result(slot[size_t(i)], r))
           throw std::runtime_error("merge: episode " + r.key() + " appears twice with different results:\n  " +
-                                   to_csv(a) + "\n  " + to_csv(b));
+                                   to_csv(slot[size_t(i)]) + "\n  " + to_csv(r));
         continue;
       }
       slot[size_t(i)] = r;

@@ -74,6 +74,9 @@ class Protocol {
 // "I/N" with 1 <= I <= N (as users write it) -> {I - 1, N}; throws std::invalid_argument.
 std::pair<int, int> parse_shard(const std::string& text);
 
+// Two rows of one episode give the same result: equal in every column but the measured wall_s.
+bool same_result(EpisodeRow a, EpisodeRow b);
+
 // Joins episode CSVs (shards, or a resumed run's file) into one list in protocol order. The same
 // episode in two inputs must agree in every column but wall_s (else std::runtime_error naming
 // it); rows outside the protocol are an error. `missing` receives how many protocol episodes
