@@ -12,6 +12,7 @@
 
 #include "node/bus.h"
 #include "node/health.h"
+#include "node/task_confirmation.h"
 #include "node/run_id.h"
 #include "node/sender_time.h"
 #include "node/histogram.h"
@@ -93,6 +94,13 @@ class SimNode : public LcmNode {
     }
     if (!supersedes(m->utime, task_utime_)) {  // a copy of an earlier request with its episode changed
       ++stale_messages_;
+      return;
+    }
+    const int64_t unconfirmed = confirmation_.unconfirmed();
+    if (!confirmation_.offer(*m)) {  // one packet could be a corrupted copy: wait for its twin
+      if (confirmation_.unconfirmed() > unconfirmed && (confirmation_.unconfirmed() <= 10 || confirmation_.unconfirmed() % 1000 == 0))
+        std::fprintf(stderr, "sim_server: a task request found no second copy before another came: dropped (%lld so far; requests are acted on when two copies agree)\n",
+                     (long long)confirmation_.unconfirmed());
       return;
     }
     try {
@@ -258,6 +266,7 @@ class SimNode : public LcmNode {
   RunFilter run_;  // our run: commands and task requests of any other are rejected and counted
   arm_state_t state_msg_{};
   int64_t episode_ = 0, rejected_tasks_ = 0, stale_messages_ = 0, task_utime_ = 0;
+  TaskConfirmation confirmation_;
   bool has_task_ = false;
   bool answered_ = false, reset_pending_ = false, rejected_since_publish_ = false;
   int64_t published_us_[1024]{};

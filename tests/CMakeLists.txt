@@ -38,6 +38,9 @@ davil_gtest(test_flags 60 davil_runtime)
 davil_gtest(test_safe_decode 60 davil_node)
 davil_gtest(test_handler_guard 60 davil_node)
 davil_gtest(test_state_stream 60 davil_controller davil_node)
+davil_gtest(test_episode_end 60 davil_controller_node)
+# A task request acts on its second copy; the trajectory node on its own port (7877).
+davil_gtest(test_task_confirmation 60 davil_trajectory_node davil_env)
 davil_gtest(test_bus_url 60 davil_node)
 # The controller and policy_server answer a lockstep republish of a state they answered (ports 7874, 7875).
 davil_gtest(test_lost_answer 60 davil_controller_node davil_policy_node)

@@ -24,6 +24,7 @@
 #include "env/workspace.h"
 #include "node/bus.h"
 #include "node/stats.h"
+#include "node/task_confirmation.h"
 #include "trajectory/plan_msg.h"
 
 namespace davil {
@@ -104,8 +105,7 @@ struct Client {
     episode = task.episode;
     task_request_t m = to_msg(task);
     m.run_id = run_id;
-    m.utime = wall_us();
-    lcm.publish(channel::kTaskRequest, &m);
+    publish_task(lcm, channel::kTaskRequest, m);
   }
 
   lcm::LCM lcm;

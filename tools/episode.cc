@@ -12,13 +12,14 @@
 #include <sstream>
 
 #include "controller/arm_state_msg.h"
+#include "controller/episode_end.h"
 #include "env/episode_runner.h"
 #include "env/workspace.h"
 #include "node/bus.h"
 #include "node/health_silence.h"
 #include "node/flags.h"
 #include "node/run_id.h"
-#include "node/sender_time.h"
+#include "node/task_confirmation.h"
 #include "trajectory/plan_msg.h"
 
 using namespace davil;
@@ -30,9 +31,8 @@ struct Listener {
   std::set<std::string> healthy;
   std::string stop_reason;
   int64_t episode = -1;
-  bool reset_seen = false, done = false;
-  controller_status_t last{};
-  int64_t statuses = 0;
+  bool reset_seen = false;
+  EpisodeEnd end{-1};
   HealthSilence silence;
   void on_health(const lcm::ReceiveBuffer*, const std::string&, const health_t* h) {
     // A process of another run is not ours; one that has heard no run yet (0) will lock onto ours.
@@ -49,14 +49,7 @@ struct Listener {
     if (s->episode == episode) reset_seen = true;
   }
   void on_status(const lcm::ReceiveBuffer*, const std::string&, const controller_status_t* s) {
-    if (!run.accept(s->run_id) || s->episode != episode) return;
-    // Statuses only advance (tick and sender time): a replayed or corrupted copy of an earlier
-    // one - a stage byte flipped to "done", say - cannot end the episode early.
-    if (statuses > 0 && (s->tick <= last.tick || !supersedes(s->utime, last.utime))) return;
-    if (statuses == 0 && s->utime > wall_us() + kFutureSlackUs) return;
-    last = *s;
-    ++statuses;
-    if (s->stage == kDone) done = true;
+    if (run.accept(s->run_id)) end.offer(*s);  // replays and corrupted copies: controller/episode_end.h
   }
 };
 }  // namespace
@@ -84,6 +77,7 @@ int main(int argc, char** argv) {
     Listener l;
     l.run = RunFilter(run_id_from_flags(flags));
     l.episode = task.episode;
+    l.end = EpisodeEnd(task.episode);
     Subscriptions subs;
     subs.add(lcm, channel::kHealth, &l, &Listener::on_health);
     subs.add(lcm, channel::kArmState, &l, &Listener::on_state);
@@ -112,13 +106,12 @@ int main(int argc, char** argv) {
     task_request_t req = to_msg(task);
     req.run_id = l.run.id();
     int64_t last_req = 0;
-    while (!l.done) {
+    while (!l.end.done()) {
       int64_t now = monotonic_us();
       // Resent until the controller reports the episode: a request lost on a flooded bus is not
       // fatal, and the sim and trajectory ignore repeats of the episode they run.
-      if (l.statuses == 0 && now - last_req > 500000) {
-        req.utime = wall_us();
-        lcm.publish(channel::kTaskRequest, &req);
+      if (l.end.statuses() == 0 && now - last_req > 500000) {
+        publish_task(lcm, channel::kTaskRequest, req);  // as two copies: node/task_confirmation.h
         last_req = now;
       }
       lcm.handleTimeout(20);
@@ -136,18 +129,18 @@ int main(int argc, char** argv) {
       if (now > deadline) {
         std::fprintf(stderr, "episode: timeout: %s\n",
                      !l.reset_seen ? "sim_server never reset to this episode"
-                                   : (l.statuses == 0 ? "no CONTROLLER_STATUS for this episode" : "the episode did not finish"));
+                                   : (l.end.statuses() == 0 ? "no CONTROLLER_STATUS for this episode" : "the episode did not finish"));
         return 3;
       }
     }
-    const controller_status_t& s = l.last;
+    const controller_status_t& s = l.end.last();
     std::printf("tracking error: %.6f\n", s.tracking_error);
     if (l.run.rejected()) std::printf("ignored %lld messages of other runs\n", (long long)l.run.rejected());
     std::printf("object %s %.1f kg, seed %lld: %s%s, max object error %.4f m, end-effector errors %.4f / %.4f m, "
                 "infeasible QP ticks %lld, torque digest %016llx, %lld status messages (10 Hz)\n",
                 task.object.c_str(), task.mass, (long long)task.seed, s.success ? "placed" : "NOT placed",
                 s.dropped ? " (dropped)" : "", s.max_object_error, s.ee_tracking_error[0], s.ee_tracking_error[1],
-                (long long)s.infeasible_ticks, (unsigned long long)s.torque_digest, (long long)l.statuses);
+                (long long)s.infeasible_ticks, (unsigned long long)s.torque_digest, (long long)l.end.statuses());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "episode: %s\n", e.what());

@@ -10,6 +10,7 @@
 #include "node/health.h"
 #include "node/run_id.h"
 #include "node/sender_time.h"
+#include "node/task_confirmation.h"
 #include "trajectory/plan_msg.h"
 
 namespace davil {
@@ -53,6 +54,7 @@ class TrajectoryNode : public LcmNode {
       ++stale_tasks_;  // or a copy of an earlier request with its episode changed
       return;
     }
+    if (!confirmation_.offer(*m)) return;  // one packet could be a corrupted copy: wait for its twin
     Task t = from_msg(*m);
     try {
       grasps_.pair(t.object, t.grasp_pair);  // unknown object or pair: say so now
@@ -113,6 +115,7 @@ class TrajectoryNode : public LcmNode {
 
   RunFilter run_;  // our group: task requests and states of any other run are ignored
   int64_t rejected_tasks_ = 0, stale_tasks_ = 0, task_utime_ = 0;
+  TaskConfirmation confirmation_;
   lcm::LCM lcm_;
   Subscriptions subs_;
   HealthReporter health_;
