@@ -1,8 +1,13 @@
 // Which processes of a group have gone quiet: HEALTH comes at 10 Hz, so one silent for
 // kSilentUs (5 periods) is down or cut off (a link between hosts, say), and saying so names the
 // reason a carry goes on without it. Each change is reported once, and again when it is back.
+// A name is watched once heard twice, kConfirmUs or more apart: a real process sends HEALTH every
+// 100 ms, a corrupted copy (its name's bytes flipped: "sim_seruer") is heard once. Watching such
+// names would report them "down" half a second later, and fill the table before a real process
+// that starts late (a restarted policy_server) is heard.
 #pragma once
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <string>
 #include <vector>
@@ -18,8 +23,23 @@ class HealthSilence {
     int64_t silent_us;   // how long it was quiet (for "heard again")
   };
   static constexpr size_t kMaxProcesses = 16;  // a flood of made-up names cannot grow it
+  static constexpr size_t kMaxCandidates = 4096;
+  static constexpr int64_t kConfirmUs = 50000;
   void heard(const std::string& process, int64_t now_us) {
-    if (!seen_.count(process) && seen_.size() >= kMaxProcesses) return;
+    if (!seen_.count(process)) {
+      auto c = candidates_.find(process);
+      if (c == candidates_.end()) {
+        if (order_.size() >= kMaxCandidates) {  // the oldest goes: seconds of a flood's names
+          candidates_.erase(order_.front());
+          order_.pop_front();
+        }
+        candidates_.emplace(process, now_us);
+        order_.push_back(process);
+        return;
+      }
+      if (now_us - c->second < kConfirmUs || seen_.size() >= kMaxProcesses) return;
+      candidates_.erase(c);  // its entry in order_ stays until it comes round (erase is a no-op then)
+    }
     Entry& e = seen_[process];
     if (e.silent) back_.push_back({process, false, now_us - e.last_us});
     e.last_us = now_us;
@@ -43,6 +63,8 @@ class HealthSilence {
     bool silent = false;
   };
   std::map<std::string, Entry> seen_;
+  std::map<std::string, int64_t> candidates_;  // heard once: name -> when
+  std::deque<std::string> order_;               // candidates in the order first heard
   std::vector<Change> back_;
 };
 

@@ -185,6 +185,8 @@ TEST(StateSpacing, AFullRateBusWithLostPacketsIsNotDecimated) {
 
 TEST(HealthSilence, QuietFor5PeriodsIsReportedOnceAndItsReturnWithTheGap) {
   davil::HealthSilence s;
+  s.heard("controller", -100000);
+  s.heard("trajectory", -100000);
   s.heard("controller", 0);
   s.heard("trajectory", 0);
   for (int64_t t = 100000; t <= 2000000; t += 100000) {
@@ -208,6 +210,24 @@ TEST(HealthSilence, QuietFor5PeriodsIsReportedOnceAndItsReturnWithTheGap) {
 
 TEST(HealthSilence, MadeUpProcessNamesCannotGrowIt) {
   davil::HealthSilence s;
-  for (int i = 0; i < 1000; ++i) s.heard("p" + std::to_string(i), 0);
+  for (int t = 0; t < 2; ++t)
+    for (int i = 0; i < 1000; ++i) s.heard("p" + std::to_string(i % 40), t * 100000 + i);
   EXPECT_EQ(s.changes(10000000).size(), davil::HealthSilence::kMaxProcesses);
+}
+
+TEST(HealthSilence, ANameHeardOnceIsNotWatched) {
+  // A flood of corrupted copies: each made-up name once, among a real process's heartbeats. The
+  // real process starts late (a restarted policy_server) and is still watched.
+  davil::HealthSilence s;
+  int64_t t = 0;
+  for (int i = 0; i < 5000; ++i, t += 1000) {
+    s.heard("sim_se" + std::to_string(i) + "ver", t);
+    if (i >= 3000 && i % 100 == 0) s.heard("policy_server", t);
+    auto c = s.changes(t);
+    EXPECT_TRUE(c.empty()) << t << " " << (c.empty() ? "" : c[0].process);
+  }
+  auto quiet = s.changes(t + 600000);
+  ASSERT_EQ(quiet.size(), 1u);
+  EXPECT_EQ(quiet[0].process, "policy_server");
+  EXPECT_TRUE(quiet[0].silent);
 }
