@@ -129,9 +129,9 @@ class ControllerNode : public LcmNode {
   // copy naming another episode cannot take the running one's plan away.
   void on_plan(const lcm::ReceiveBuffer*, const std::string&, const plan_t* m) {
     if (!ours(m->run_id)) return;
-    if (core_.ready_for(m->episode) || (core_.started() && m->episode < core_.episode())) return;  // a repeat or a late one
+    if (core_.started() && m->episode <= core_.episode()) return;  // a repeat or a late one
     try {
-      core_.add_plan(m->episode, from_msg(*m));
+      if (!core_.add_plan(m->episode, from_msg(*m), m->utime)) return;  // a copy (controller_core.h)
       health_.ok();
     } catch (const std::exception& e) {
       health_.warn(std::string("plan rejected: ") + e.what());
@@ -201,6 +201,11 @@ class ControllerNode : public LcmNode {
   // Answers s unless it must wait: for its episode's plan, or (--await-stiffness N, lockstep
   // with a policy) at every N-th tick for the STIFFNESS decided from this very state.
   void try_answer(const arm_state_t& s, const StateKey& key) {
+    if (core_.drop_plan_older_than(s.episode, s.utime)) {
+      ++stale_plans_;
+      std::fprintf(stderr, "controller: the plan held for episode %lld was sent before the episode began: a copy, dropped (%lld so far)\n",
+                   (long long)s.episode, (long long)stale_plans_);
+    }
     const bool need_plan = !core_.ready_for(s.episode);
     const bool need_k = !core_.hold() && opt_.await_stiffness > 0 && policy_alive_ && s.tick % opt_.await_stiffness == 0 &&
                         !core_.has_decision_for(s.episode, s.tick);
@@ -313,7 +318,7 @@ class ControllerNode : public LcmNode {
   torque_command_t cmd_{};
   controller_status_t status_{};
   int8_t last_stage_ = -1;
-  int64_t rejected_plans_ = 0;
+  int64_t rejected_plans_ = 0, stale_plans_ = 0;
   StateStream stream_;  // which ARM_STATEs are the next of our stream, which copies or strangers
   StateKey pending_key_;
   bool second_publisher_reported_ = false;

@@ -1,4 +1,6 @@
-// ControllerCore, the controller tick both wirings share: the first plan of an episode is kept;
+// ControllerCore, the controller tick both wirings share: the first plan of an episode is kept
+// (until the episode starts, a later-sent one replaces it; one sent before its episode began is
+// dropped);
 // a decision replaces the K in force only when it is in range and newer; an episode starts at
 // its first state and its plan waits through an outage the driver held; the hold is gravity
 // compensation; the mode is a choice among four, named when wrong.
@@ -66,6 +68,43 @@ TEST(ControllerCore, TheFirstPlanOfAnEpisodeIsKept) {
   EXPECT_EQ(core.task()->plan().phases[0].end.p.x(), p.phases[0].end.p.x());
   EXPECT_FALSE(core.add_plan(0, p));  // an episode before the running one
   EXPECT_FALSE(core.ready_for(0));
+}
+
+TEST(ControllerCore, UntilItsEpisodeStartsALaterPlanReplacesACopyOfAnOldOne) {
+  // A corrupted copy of episode 1's plan, its episode byte flipped to 2, arrives before episode
+  // 2's real plan. The real one (sent later) replaces it; once episode 2 runs, nothing does.
+  Fixture f;
+  ControllerCore core(f.runner.model(), {});
+  const int64_t now = wall_us();
+  Plan real = f.plan();
+  Plan copy = real;
+  copy.phases[0].end.p.x() += 0.3;
+  EXPECT_TRUE(core.add_plan(2, copy, now - 9000000));
+  EXPECT_FALSE(core.add_plan(2, real, now - 9500000));  // not later: a copy too
+  EXPECT_TRUE(core.add_plan(2, real, now));
+  f.run(core, 2, 5);
+  EXPECT_EQ(core.task()->plan().phases[0].end.p.x(), real.phases[0].end.p.x());
+  EXPECT_FALSE(core.add_plan(2, copy, now + 1000));  // the running episode's plan stays
+  EXPECT_EQ(core.task()->plan().phases[0].end.p.x(), real.phases[0].end.p.x());
+}
+
+TEST(ControllerCore, APlanSentBeforeItsEpisodeBeganIsDropped) {
+  Fixture f;
+  ControllerCore core(f.runner.model(), {});
+  const int64_t now = wall_us();
+  EXPECT_TRUE(core.add_plan(3, f.plan(), now - 9000000));  // an old plan's copy, renamed
+  EXPECT_TRUE(core.add_plan(4, f.plan(), now - 500000));   // the real one (another host's clock, 0.5 s behind)
+  EXPECT_TRUE(core.drop_plan_older_than(3, now));
+  EXPECT_FALSE(core.ready_for(3));  // the episode waits for its real plan
+  EXPECT_FALSE(core.drop_plan_older_than(4, now));
+  EXPECT_TRUE(core.ready_for(4));
+  EXPECT_TRUE(core.add_plan(3, f.plan(), now + 100));
+  EXPECT_TRUE(core.ready_for(3));
+  // The in-process wiring's plans are trusted.
+  ControllerCore in_process(f.runner.model(), {});
+  EXPECT_TRUE(in_process.add_plan(0, f.plan()));
+  EXPECT_FALSE(in_process.drop_plan_older_than(0, now));
+  EXPECT_FALSE(in_process.add_plan(0, f.plan()));
 }
 
 TEST(ControllerCore, ADecisionReplacesTheKInForceOnlyWhenInRangeAndNewer) {
