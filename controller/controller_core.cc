@@ -1,6 +1,7 @@
 #include "controller/controller_core.h"
 
 #include <stdexcept>
+#include <string>
 
 #include "node/sender_time.h"
 #include "robot/limits.h"
@@ -14,23 +15,6 @@ ControllerCore::ControllerCore(const DualArmModel& model, const ControllerCoreCo
     ctl_.emplace(model_, c);
   }
   k_ = {config.default_k, config.default_k};
-}
-
-bool ControllerCore::add_plan(int64_t episode, Plan plan, int64_t sent_utime) {
-  if (started_ && episode < episode_) return false;
-  auto known = plans_.find(episode);
-  if (known != plans_.end()) {
-    const bool running = started_ && episode == episode_;
-    if (running || sent_utime == kTrusted || !supersedes(sent_utime, known->second.utime)) return false;
-    known->second = {std::move(plan), sent_utime};
-    return true;
-  }
-  plans_.emplace(episode, SentPlan{std::move(plan), sent_utime});
-  while (plans_.size() > 4) {  // keep the running episode's and the nearest ones after it
-    auto last = std::prev(plans_.end());
-    plans_.erase(last->first == episode_ ? plans_.begin() : last);
-  }
-  return true;
 }
 
 StiffnessVerdict ControllerCore::offer_stiffness(const StiffnessDecision& d, const StateKey* head) {
@@ -50,14 +34,6 @@ StiffnessVerdict ControllerCore::offer_stiffness(const StiffnessDecision& d, con
   return StiffnessVerdict::kApplied;
 }
 
-bool ControllerCore::drop_plan_older_than(int64_t episode, int64_t state_utime) {
-  if (started_ && episode == episode_) return false;
-  auto p = plans_.find(episode);
-  if (p == plans_.end() || p->second.utime == kTrusted || p->second.utime >= state_utime - kFutureSlackUs) return false;
-  plans_.erase(p);
-  return true;
-}
-
 void ControllerCore::set_stiffness(const StiffnessPair& k) {
   for (int a = 0; a < 2; ++a)
     if (auto why = stiffness_fault(k[a])) throw std::invalid_argument("stiffness of arm " + std::to_string(a) + ": " + *why);
@@ -66,7 +42,11 @@ void ControllerCore::set_stiffness(const StiffnessPair& k) {
 
 void ControllerCore::begin(int64_t episode, const ArmStateView& v) {
   if (started_ && episode == episode_) return;
-  if (ctl_) ctl_->start(plans_.at(episode).plan, v);
+  if (ctl_) {
+    const Plan* plan = plans_.find(episode);
+    if (!plan) throw std::out_of_range("no plan for episode " + std::to_string(episode) + " (check ready_for first)");
+    ctl_->start(*plan, v);
+  }
   episode_ = episode;
   tick_ = v.tick - 1;  // nothing missed before the first state
   started_ = true;

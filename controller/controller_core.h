@@ -15,6 +15,7 @@
 #include <string>
 
 #include "controller/control_mode.h"
+#include "controller/plan_book.h"
 #include "controller/state_stream.h"
 #include "controller/stiffness_source.h"
 #include "controller/task_controller.h"
@@ -55,20 +56,19 @@ class ControllerCore {
   ControllerCore(const DualArmModel& model, const ControllerCoreConfig& config);
 
   // The plan of `episode`, sent at sender time `sent_utime` (the in-process wiring's plans are
-  // trusted: kTrusted). A repeat, or one of an episode before the running one, is ignored
-  // (false). Plans of a few episodes ahead are kept, so a corrupted copy naming another episode
-  // cannot push the running one's out. Until its episode starts, a plan is replaced by one sent
-  // later (sender_time.h): a corrupted copy of an old plan, its episode byte flipped to the next
-  // episode, must not take the place of the real plan when it comes.
-  static constexpr int64_t kTrusted = INT64_MIN;
-  bool add_plan(int64_t episode, Plan plan, int64_t sent_utime = kTrusted);
+  // trusted: kTrusted). False: not taken - a repeat, a copy, one of an episode before the running
+  // one (the rules against corrupted copies: controller/plan_book.h).
+  static constexpr int64_t kTrusted = PlanBook::kTrusted;
+  bool add_plan(int64_t episode, Plan plan, int64_t sent_utime = kTrusted) {
+    return plans_.add(episode, std::move(plan), sent_utime, started_ ? episode_ : -1);
+  }
   // Whether a state of `episode` can be answered now (the hold needs no plan).
-  bool ready_for(int64_t episode) const { return hold() || plans_.count(episode) > 0; }
-  // The first state of an episode not yet started arrived, sent at state_utime. A real plan is
-  // made from that state, so one sent well before it (more than the clock slack between hosts,
-  // kFutureSlackUs) is a copy of an older plan: dropped (true), and the episode waits for its
-  // real one.
-  bool drop_plan_older_than(int64_t episode, int64_t state_utime);
+  bool ready_for(int64_t episode) const { return hold() || plans_.find(episode) != nullptr; }
+  // The first state of an episode not yet started arrived, sent at state_utime: a plan held for
+  // it that was sent well before is a copy, dropped (true); the episode waits for its real one.
+  bool drop_plan_older_than(int64_t episode, int64_t state_utime) {
+    return plans_.drop_older_than(episode, state_utime, started_ ? episode_ : -1);
+  }
 
   // A decision replaces the K in force if it is in range and newer (see StiffnessVerdict). head:
   // the newest state published so far, if any.
@@ -117,11 +117,7 @@ class ControllerCore {
   const DualArmModel& model_;
   ControllerCoreConfig cfg_;
   std::optional<TaskController> ctl_;
-  struct SentPlan {
-    Plan plan;
-    int64_t utime = kTrusted;
-  };
-  std::map<int64_t, SentPlan> plans_;  // by episode
+  PlanBook plans_;
   StiffnessPair k_;
   int64_t k_episode_ = -1, k_tick_ = -1, k_utime_ = 0;
   bool started_ = false, finished_ = false;

@@ -55,6 +55,11 @@ StateVerdict StateStream::classify(const StateKey& s) {
   if (s.episode == head_.episode && s.tick == head_.tick) {
     if (s.values == head_.values) {
       ++replayed_;
+      // The head sent again at a later utime (a lockstep republish, every 50 ms while it waits):
+      // what comes next must be later than that. Else a corrupted copy of a republish - its
+      // episode or tick bytes flipped, its utime a real, recent one - would pass for the next
+      // state (measured: a policy_server "joined" episode 44 at start-up and stopped deciding).
+      if (s.utime > head_.utime && !from_future(s)) head_.utime = s.utime;
       return StateVerdict::kRepublished;
     }
     ++contradicting_;

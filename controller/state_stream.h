@@ -49,7 +49,8 @@ class StateStream {
   static constexpr int64_t kClockSlackUs = 5000;
   static constexpr int64_t kMaxRecordedTick = 200000;  // 200 s of ticks per episode (4.8 MB)
 
-  // What s is. Records nothing: call accept(s) once the state is answered.
+  // What s is. Records nothing (call accept(s) once the state is answered), but the sender time
+  // of the head when it is republished: what supersedes the head must be later than that.
   StateVerdict classify(const StateKey& s);
   // s is the stream's new head (answered): remembered for recognising later copies.
   void accept(const StateKey& s);

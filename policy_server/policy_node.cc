@@ -15,12 +15,14 @@
 #include <stdexcept>
 
 #include "controller/arm_state_msg.h"
+#include "controller/plan_book.h"
 #include "controller/state_stream.h"
 #include "policy/policy_core.h"
 #include "node/bus.h"
 #include "node/health.h"
 #include "node/run_id.h"
 #include "node/sender_time.h"
+#include "node/task_confirmation.h"
 #include "node/stats.h"
 #include "policy_server/state_spacing.h"
 #include "trajectory/plan_msg.h"
@@ -80,21 +82,24 @@ class PolicyNode : public LcmNode {
 
  private:
   void on_task(const lcm::ReceiveBuffer*, const std::string&, const task_request_t* m) {
-    // The first request of an episode gives its seed (a copy cannot change it); a few kept.
+    // The first confirmed request of an episode gives its seed (node/task_confirmation.h: a
+    // corrupted copy, naming a later episode with another seed, has no twin); a few kept.
     if (!run_.accept(m->run_id, "policy_server") || seeds_.count(m->episode)) return;
+    if (!confirmation_.offer(*m)) return;
     seeds_[m->episode] = m->seed;
     while (seeds_.size() > 8) seeds_.erase(seeds_.begin());
   }
 
   void on_plan(const lcm::ReceiveBuffer*, const std::string&, const plan_t* m) {
-    // One plan per episode, the first to arrive; never one of an earlier episode (a replay).
+    // The controller's rules (controller/plan_book.h): never one of an earlier episode (a
+    // replay), a later-sent one until its episode's first decision, then fixed.
     if (!run_.accept(m->run_id, "policy_server") || !policy_) return;
-    if (plan_ && m->episode <= plan_->episode) {
-      if (m->episode < plan_->episode) ++stale_;
+    if (decided_episode_ >= 0 && m->episode <= decided_episode_) {
+      if (m->episode < decided_episode_) ++stale_;
       return;
     }
     try {
-      plan_ = from_msg(*m);
+      if (!plans_.add(m->episode, from_msg(*m), m->utime, decided_episode_)) return;
     } catch (const std::exception& e) {
       health_.warn(std::string("plan rejected: ") + e.what());
       return;
@@ -147,6 +152,7 @@ class PolicyNode : public LcmNode {
     stream_.accept(key);
     if (s->episode != episode_) {
       episode_ = s->episode;
+      plans_.drop_older_than(s->episode, s->utime, decided_episode_);  // a copy of an older plan
       auto it = seeds_.find(s->episode);
       uint64_t seed = uint64_t(it != seeds_.end() ? it->second : s->episode);
       if (source_) source_->reset(seed);
@@ -164,7 +170,7 @@ class PolicyNode : public LcmNode {
     }
     // One K per period of simulated time; a republished state (lockstep) is not a new tick.
     if (s->tick <= last_tick_ || s->tick % period_ != 0) return;
-    if (policy_ && (!plan_ || plan_->episode != s->episode)) {
+    if (policy_ && !plans_.find(s->episode)) {
       pending_ = *s;  // decided as soon as the episode's plan arrives
       return;
     }
@@ -189,7 +195,8 @@ class PolicyNode : public LcmNode {
     StiffnessPair k;
     if (policy_) {
       auto t0 = std::chrono::steady_clock::now();
-      PolicyDecision d = policy_->decide(view_of(s), *plan_, &obs_);
+      PolicyDecision d = policy_->decide(view_of(s), *plans_.find(s.episode), &obs_);
+      decided_episode_ = s.episode;
       infer_.add(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
       k = {d.k, d.k};
     } else {
@@ -212,7 +219,9 @@ class PolicyNode : public LcmNode {
   HealthReporter health_;
   std::unique_ptr<StiffnessSource> source_;
   std::optional<PolicyCore> policy_;  // the same decision path as the in-process PolicyStiffness
-  std::optional<Plan> plan_;
+  PlanBook plans_;
+  int64_t decided_episode_ = -1;  // its plan is fixed
+  TaskConfirmation confirmation_;
   std::optional<arm_state_t> pending_;
   std::map<int64_t, int64_t> seeds_;
   Eigen::VectorXd obs_;

@@ -264,6 +264,11 @@ endforeach()
 add_test(NAME replay_flood_leaves_a_lockstep_episode_bit_identical COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_flood.sh --replay crate 7839)
 set_tests_properties(replay_flood_leaves_a_lockstep_episode_bit_identical PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
   PASS_REGULAR_EXPRESSION "fuzz replay ok" TIMEOUT 300 RUN_SERIAL TRUE)
+# Every kind (synthetic, replays, flips, truncations, appends) during a lockstep stool carry with
+# its policy: bit-identical too (port 7837).
+add_test(NAME hostile_flood_leaves_a_lockstep_episode_bit_identical COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_flood.sh --lockstep stool 7837)
+set_tests_properties(hostile_flood_leaves_a_lockstep_episode_bit_identical PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
+  PASS_REGULAR_EXPRESSION "fuzz replay ok" TIMEOUT 300 RUN_SERIAL TRUE)
 # A log recorded with both cores busy reaches the episode's end, real time and lockstep (port 7871).
 add_test(NAME log_under_load_reaches_the_episode_end COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/log_complete.sh)
 set_tests_properties(log_under_load_reaches_the_episode_end PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
@@ -304,7 +309,7 @@ set_tests_properties(group_file_errors PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=$
 set(davil_unit_tests models_match_generator pick_place_rejects_ttl group_file_errors reward_audit_report episode_rejects_unknown_object scripts_help
     eval_report_statistics readme_results_match_csv compliant_summary_matches_csv heldout_summaries_match_csv policy_diff)
 set(davil_slow_tests evaluate_quick evaluate_shards_merge_resume fuzz_targets_6s_each fault_matrix_three_cells
-    replay_flood_leaves_a_lockstep_episode_bit_identical log_under_load_reaches_the_episode_end
+    replay_flood_leaves_a_lockstep_episode_bit_identical hostile_flood_leaves_a_lockstep_episode_bit_identical log_under_load_reaches_the_episode_end
     train_all_parallel_equals_serial run_episodes_jobs_deterministic)
 get_property(davil_tests DIRECTORY PROPERTY TESTS)
 foreach(t ${davil_tests})

@@ -11,12 +11,17 @@
 #                                        rejected commands are asserted.
 #   fuzz_flood.sh --replay OBJECT PORT   lockstep, replays only: the episode is bit-identical to
 #                                        the calm one (torque digest and tracking error).
+#   fuzz_flood.sh --lockstep OBJECT PORT lockstep with the object's policy, every kind above:
+#                                        bit-identical too (no corrupted copy changes what the
+#                                        lockstep group computes).
 set -uo pipefail
 case "${1:-}" in -h|--help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;; esac  # usage: the lines above
 here="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${DAVIL_BUILD_DIR:-$here/build}"
-replay=""
+replay="" lockstep_kinds="replay"
 [ "${1:-}" = "--replay" ] && { replay=1; shift; }
+lockstep_policy=""
+[ "${1:-}" = "--lockstep" ] && { replay=1; lockstep_kinds="synthetic,replay,flip,truncate,append" lockstep_policy=1; shift; }
 object="${1:-crate}"
 port="${2:-7835}"
 dir="$(mktemp -d)"
@@ -27,7 +32,9 @@ export DAVIL_SKIP_SETUP=1
 args=(--lcm-url "$url" --object "$object" --mass 5 --seed 2 --timeout 120)
 kinds="synthetic,replay,flip,truncate,append" capture=1 min_secs=8
 # A lockstep episode runs faster than real time (about 4 s here): a shorter capture and flood.
-if [ -n "$replay" ]; then args+=(--lockstep); kinds="replay" capture=0.3 min_secs=2; fi
+if [ -n "$replay" ]; then args+=(--lockstep); kinds="$lockstep_kinds" capture=0.3 min_secs=2; fi
+# --lockstep: with the object's policy, so STIFFNESS is on the bus and the controller waits for it.
+[ -n "$lockstep_policy" ] && args+=(--policy "$here/policies/ideal/ours_$object.bin")
 "$here/tools/launch/pick_place.sh" "${args[@]}" > "$dir/calm" 2>&1 || { echo "baseline failed"; tail "$dir/calm"; exit 1; }
 "$here/tools/launch/pick_place.sh" "${args[@]}" > "$dir/flood" 2>&1 &
 launcher=$!
@@ -53,7 +60,7 @@ e1=$(sed -n 's/^tracking error: //p' "$dir/flood")
 if [ -n "$replay" ]; then
   d0=$(grep -o "torque digest [0-9a-f]*" "$dir/calm")
   d1=$(grep -o "torque digest [0-9a-f]*" "$dir/flood")
-  echo "calm: $e0 $d0; under $sent replays: $e1 $d1"
+  echo "calm: $e0 $d0; under $sent messages ($kinds): $e1 $d1"
   [ "$e0" = "$e1" ] && [ "$d0" = "$d1" ] || { echo "the replays changed the lockstep episode"; exit 1; }
   echo "fuzz replay ok"
   exit 0

@@ -27,6 +27,33 @@ void run(StateStream* s, int64_t from, int64_t to, int64_t episode = 1) {
   }
 }
 
+TEST(StateStream, ACorruptedCopyOfARepublishIsNotTheNextState) {
+  // A lockstep sim waiting on tick 40 republishes it every 50 ms with a fresh utime. A copy of a
+  // republish with its episode or tick bytes flipped carries a real, recent utime: it must not
+  // pass for a new episode or a later tick.
+  StateStream s;
+  run(&s, 0, 40, 0);  // start-up states (episode 0)
+  StateKey again = ours(40, 0);
+  for (int i = 1; i <= 10; ++i) {
+    again.utime = ours(40, 0).utime + i * 50000;
+    again.received_us = again.utime + 200;
+    ASSERT_EQ(s.classify(again), StateVerdict::kRepublished);
+  }
+  StateKey renamed = again;  // episode 0 -> 44
+  renamed.episode = 44;
+  renamed.received_us += 3000;
+  EXPECT_EQ(s.classify(renamed), StateVerdict::kImplausible);
+  StateKey ahead = again;  // tick 40 -> 296
+  ahead.tick = 296;
+  ahead.received_us += 3000;
+  EXPECT_EQ(s.classify(ahead), StateVerdict::kImplausible);
+  // The real next state (later than the last republish) still is.
+  StateKey next = ours(41, 0);
+  next.utime = again.utime + 1000;
+  next.received_us = next.utime + 200;
+  EXPECT_EQ(s.classify(next), StateVerdict::kNext);
+}
+
 TEST(StateStream, ReplaysAndRepublishesAreDroppedQuietly) {
   StateStream s;
   run(&s, 0, 3000);
@@ -41,7 +68,13 @@ TEST(StateStream, ReplaysAndRepublishesAreDroppedQuietly) {
   }
   EXPECT_FALSE(s.second_publisher());
   EXPECT_EQ(s.replayed(), 5001);
-  run(&s, 3001, 3100);  // and the stream goes on
+  for (int64_t t = 3001; t <= 3100; ++t) {  // and the stream goes on, after the republish
+    StateKey k = ours(t);
+    k.utime += 50000;
+    k.received_us += 50000;
+    ASSERT_EQ(s.classify(k), StateVerdict::kNext) << "tick " << t;
+    s.accept(k);
+  }
 }
 
 TEST(StateStream, AStallThenABurstThenAJumpToThePresentIsOurStream) {
