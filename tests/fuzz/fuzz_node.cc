@@ -55,6 +55,16 @@ std::unique_ptr<davil::LcmNode> make() {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static std::unique_ptr<davil::LcmNode> node = make();
   if (size < 1 || size > (1 << 16)) return 0;
-  node->deliver(kChannels[data[0] % kNumChannels], data + 1, int(size - 1));
+  const char* channel = kChannels[data[0] % kNumChannels];
+  node->deliver(channel, data + 1, int(size - 1));
+  // A task request is acted on at its second copy (node/task_confirmation.h): deliver its twin,
+  // the same bytes one microsecond later (utime: the big-endian int64 after the fingerprint),
+  // so that the handler behind the confirmation is fuzzed by every input too.
+  if (std::string(channel) == "TASK_REQUEST" && size - 1 >= 16) {
+    std::string twin(reinterpret_cast<const char*>(data + 1), size - 1);
+    for (int i = 15; i >= 8 && ++reinterpret_cast<uint8_t&>(twin[size_t(i)]) == 0; --i) {
+    }
+    node->deliver(channel, twin.data(), int(twin.size()));
+  }
   return 0;
 }
