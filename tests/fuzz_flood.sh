@@ -5,10 +5,11 @@
 # ids, far ticks) mixed with mutations of the group's own packets captured in its first second
 # (byte-identical replays, bytes flipped after the fingerprint - length fields included -,
 # truncations, appends).
-#   fuzz_flood.sh OBJECT PORT            real time: no process dies (the launcher would exit 4),
-#                                        the object is placed, tracking within 10 % of the calm
-#                                        run; the flood's rate and duration and the sim's
-#                                        rejected commands are asserted.
+#   fuzz_flood.sh OBJECT PORT            real time, the object's policy served (as in the demo):
+#                                        no process dies (the launcher would exit 4), the object
+#                                        is placed, tracking within 10 % of the calm run; the
+#                                        flood's rate and duration and the sim's rejected
+#                                        commands are asserted.
 #   fuzz_flood.sh --replay OBJECT PORT   lockstep, replays only: the episode is bit-identical to
 #                                        the calm one (torque digest and tracking error).
 #   fuzz_flood.sh --lockstep OBJECT PORT lockstep with the object's policy, every kind above:
@@ -33,8 +34,9 @@ args=(--lcm-url "$url" --object "$object" --mass 5 --seed 2 --timeout 120)
 kinds="synthetic,replay,flip,truncate,append" capture=1 min_secs=8
 # A lockstep episode runs faster than real time (about 4 s here): a shorter capture and flood.
 if [ -n "$replay" ]; then args+=(--lockstep); kinds="$lockstep_kinds" capture=0.3 min_secs=2; fi
-# --lockstep: with the object's policy, so STIFFNESS is on the bus and the controller waits for it.
-[ -n "$lockstep_policy" ] && args+=(--policy "$here/policies/ideal/ours_$object.bin")
+# Real time and --lockstep: with the object's policy, as the demo runs, so STIFFNESS is on the bus
+# (in lockstep the controller waits for it). --replay: without (the fixed K).
+[ -z "$replay" ] || [ -n "$lockstep_policy" ] && args+=(--policy "$here/policies/ideal/ours_$object.bin")
 "$here/tools/launch/pick_place.sh" "${args[@]}" > "$dir/calm" 2>&1 || { echo "baseline failed"; tail "$dir/calm"; exit 1; }
 "$here/tools/launch/pick_place.sh" "${args[@]}" > "$dir/flood" 2>&1 &
 launcher=$!
