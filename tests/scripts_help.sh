@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every shell and Python script's --help prints its usage and exits 0 at once, without side
 # effects: no build, no process started, no file written under the build, results or models (not
-# policies: a training may be running in the background).
+# policies: a training may be running in the background; nor a file a background job holds open).
 set -euo pipefail
 case "${1:-}" in -h|--help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;; esac  # usage: the lines above
 here="$(cd "$(dirname "$0")/.." && pwd)"
@@ -21,7 +21,11 @@ for f in "$here"/tools/*.py "$here"/tools/analysis/*.py "$here"/tools/launch/*.p
   rc=0; out="$(cd /tmp && timeout 10 /usr/bin/python3 "$f" --help 2>&1 < /dev/null)" || rc=$?
   if [ "$rc" != 0 ] || [ -z "$out" ]; then echo "FAIL ${f#$here/}: rc $rc, output: $(head -c 200 <<<"$out")"; fail=1; fi
 done
-touched="$(find "$build" "$here/results" "$here/models" -newer "$marker" -type f -not -path "$build/Testing/*" 2>/dev/null | head -5)"
+# A file some process still holds open is that process's (every --help has exited by now): a
+# training or evaluation running in the background appends to its CSV while the suite runs.
+held="$(for fd in /proc/[0-9]*/fd/*; do readlink "$fd"; done 2>/dev/null | sort -u)"
+touched="$(find "$build" "$here/results" "$here/models" -newer "$marker" -type f -not -path "$build/Testing/*" 2>/dev/null |
+  grep -vxF -f <(printf '%s\n' "$held") | head -5 || true)"
 [ -z "$touched" ] || { echo "FAIL: --help wrote files: $touched"; fail=1; }
 pgrep -f "$build/(sim_server|controller|trajectory|policy_server)/" > /dev/null && { echo "FAIL: a --help left a process running"; fail=1; }
 [ "$fail" = 0 ] && echo "scripts_help ok: $n scripts"
