@@ -4,7 +4,10 @@
 // A name is watched once heard twice, kConfirmUs or more apart: a real process sends HEALTH every
 // 100 ms, a corrupted copy (its name's bytes flipped: "sim_seruer") is heard once. Watching such
 // names would report them "down" half a second later, and fill the table before a real process
-// that starts late (a restarted policy_server) is heard.
+// that starts late (a restarted policy_server) is heard. The caller passes only HEALTH sent now
+// (its utime within the clock slack of ours): a flood's corrupted copies repeat the same flip
+// often enough for a name to be heard twice, and replays of a dead process's old HEALTH must
+// not keep it looking alive.
 #pragma once
 #include <cstdint>
 #include <deque>

@@ -8,6 +8,7 @@
 #include <davil/health_t.hpp>
 
 #include <cstdio>
+#include <cstdlib>
 #include <set>
 #include <sstream>
 
@@ -19,6 +20,7 @@
 #include "node/health_silence.h"
 #include "node/flags.h"
 #include "node/run_id.h"
+#include "node/sender_time.h"
 #include "node/task_confirmation.h"
 #include "trajectory/plan_msg.h"
 
@@ -37,7 +39,9 @@ struct Listener {
   void on_health(const lcm::ReceiveBuffer*, const std::string&, const health_t* h) {
     // A process of another run is not ours; one that has heard no run yet (0) will lock onto ours.
     if (h->run_id != 0 && run.id() != 0 && h->run_id != run.id()) return;
-    if (h->run_id == run.id()) silence.heard(h->process, monotonic_us());
+    // Only a HEALTH sent now says a process is alive: a replayed or corrupted copy of an old one
+    // (a flood of them) must neither keep a dead process looking alive nor add a made-up name.
+    if (h->run_id == run.id() && std::llabs(h->utime - wall_us()) <= kFutureSlackUs) silence.heard(h->process, monotonic_us());
     if (h->status == 1) healthy.insert(h->process);
     else if (h->status == 2) std::fprintf(stderr, "episode: %s reports: %s\n", h->process.c_str(), h->message.c_str());
     // Another publisher of this run's states: the episode cannot be trusted; stop the group.
