@@ -2,6 +2,7 @@
 # Gravity-compensation check over LCM: sim_server in real time and the controller in hold mode;
 # both arms are held at their start posture for 5 s and the joint drift is printed.
 # usage: tools/launch/hold.sh [--lcm-url URL] [--object NAME] [--mass KG]
+. "$(cd "$(dirname "$0")" && pwd)/signals.sh" "$0" "$@"  # Ctrl-C and kill -INT reach us also when started with &
 set -euo pipefail
 case "${1:-}" in -h|--help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;; esac  # usage: the lines above
 here="$(cd "$(dirname "$0")/../.." && pwd)"

@@ -17,6 +17,7 @@
 # --group FILE [--hosts NAME=netns:NS|ssh:TARGET|local,...]: the group from a group file (INI:
 # each process' host and extra flags, the bus, the options above; docs/groups.md). Flags given
 # on the command line override the file's options.
+. "$(cd "$(dirname "$0")" && pwd)/signals.sh" "$0" "$@"  # Ctrl-C and kill -INT reach us also when started with &
 set -uo pipefail
 here="$(cd "$(dirname "$0")/../.." && pwd)"
 bin="${DAVIL_BUILD_DIR:-$here/build}"
@@ -211,15 +212,22 @@ declare -A reported=()
 while kill -0 "$client" 2>/dev/null; do
   for i in "${!pids[@]}"; do
     kill -0 "${pids[$i]}" 2>/dev/null && continue
+    [ "${names[$i]}" = viewer ] && continue  # closed by its user: the group goes on
+    [ -n "${reported[$i]:-}" ] && continue
+    reported[$i]=1
+    wait "${pids[$i]}"; pcode=$?
+    # Exit 2 is every tool's refusal of a flag or file (named on its stderr above): the episode
+    # cannot run as asked, so stop now rather than at the episode tool's timeout.
+    if [ "$pcode" = 2 ]; then
+      echo "pick_place.sh: ${names[$i]} refused its flags or file (exit 2, its message is above); stopping the group" >&2
+      kill "$client" 2>/dev/null
+      exit 2
+    fi
     case "${names[$i]}" in
-      viewer) ;;  # closed by its user: the group goes on
       trajectory|policy_server)
-        if [ -z "${reported[$i]:-}" ]; then
-          reported[$i]=1
-          echo "pick_place.sh: ${names[$i]} exited mid-episode; the controller goes on with the plan and K it has. Restart it by hand with the same flags (--run-id $run_id --lcm-url '$url')" >&2
-        fi ;;
+        echo "pick_place.sh: ${names[$i]} exited mid-episode; the controller goes on with the plan and K it has. Restart it by hand with the same flags (--run-id $run_id --lcm-url '$url')" >&2 ;;
       *)
-        echo "pick_place.sh: ${names[$i]} exited early; stopping the group" >&2
+        echo "pick_place.sh: ${names[$i]} exited early; stopping the group (its exit status $pcode)" >&2
         kill "$client" 2>/dev/null
         exit 4 ;;
     esac

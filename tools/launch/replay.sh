@@ -11,6 +11,7 @@
 # bit-identical (a lockstep log through an unchanged controller), 1 with the first differing tick.
 # usage: tools/launch/replay.sh FILE [--lcm-url URL] [--speed FACTOR] [--force]
 #        tools/launch/replay.sh FILE --check [--controller "FLAGS"]
+. "$(cd "$(dirname "$0")" && pwd)/signals.sh" "$0" "$@"  # Ctrl-C and kill -INT reach us also when started with &
 set -euo pipefail
 case "${1:-}" in -h|--help) sed -n '2,/^[^#]/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;; esac  # usage: the lines above
 [ $# -ge 1 ] || { echo "usage: tools/launch/replay.sh FILE [--lcm-url URL] [--speed FACTOR] | FILE --check [--controller FLAGS]" >&2; exit 2; }
