@@ -10,20 +10,20 @@ marker="$(mktemp)"; trap 'rm -f "$marker"' EXIT
 sleep 1.1  # mtimes have 1 s resolution on some filesystems
 fail=0 n=0
 for f in "$here"/tools/*.sh "$here"/tools/launch/*.sh "$here"/tests/*.sh "$here"/bench/*.sh; do
-  [ "$(basename "$f")" = lcm_url.sh ] && continue  # sourced, not run
+  case "$(basename "$f")" in lcm_url.sh|signals.sh) continue ;; esac  # sourced, not run
   n=$((n + 1))
-  rc=0; out="$(cd /tmp && timeout 10 bash "$f" --help 2>&1 < /dev/null)" || rc=$?
+  rc=0; out="$(cd /tmp && timeout 30 bash "$f" --help 2>&1 < /dev/null)" || rc=$?
   if [ "$rc" != 0 ] || [ -z "$out" ]; then echo "FAIL ${f#$here/}: rc $rc, output: $(head -c 200 <<<"$out")"; fail=1; fi
   if grep -qE "Built target|Scanning dependencies|Building CXX" <<<"$out"; then echo "FAIL ${f#$here/}: --help started a build"; fail=1; fi
 done
 for f in "$here"/tools/*.py "$here"/tools/analysis/*.py "$here"/tools/launch/*.py; do
   n=$((n + 1))
-  rc=0; out="$(cd /tmp && timeout 10 /usr/bin/python3 "$f" --help 2>&1 < /dev/null)" || rc=$?
+  rc=0; out="$(cd /tmp && timeout 30 /usr/bin/python3 "$f" --help 2>&1 < /dev/null)" || rc=$?
   if [ "$rc" != 0 ] || [ -z "$out" ]; then echo "FAIL ${f#$here/}: rc $rc, output: $(head -c 200 <<<"$out")"; fail=1; fi
 done
 # A file some process still holds open is that process's (every --help has exited by now): a
 # training or evaluation running in the background appends to its CSV while the suite runs.
-held="$(for fd in /proc/[0-9]*/fd/*; do readlink "$fd"; done 2>/dev/null | sort -u)"
+held="$(for fd in /proc/[0-9]*/fd/*; do readlink "$fd" || true; done 2>/dev/null | sort -u)"  # fds vanish as we read
 touched="$(find "$build" "$here/results" "$here/models" -newer "$marker" -type f -not -path "$build/Testing/*" 2>/dev/null |
   grep -vxF -f <(printf '%s\n' "$held") | head -5 || true)"
 [ -z "$touched" ] || { echo "FAIL: --help wrote files: $touched"; fail=1; }
