@@ -20,7 +20,9 @@ done
 [ -n "${DAVIL_SKIP_SETUP:-}" ] || "$here/tools/setup.sh" > /dev/null
 cd "$here"
 policy=policies/ideal/ours-compliant_chair.bin
-if [ ! -f "$policy" ]; then
+# A run writes its .bin before it ends (the exported network, as soon as it is scored): only the
+# manifest says it finished.
+if [ ! -f "${policy%.bin}.manifest" ]; then
   "$here/tools/train_all.sh" --only ideal/ours-compliant_chair --steps 400000 --until-plateau 0.02
 fi
 mkdir -p results/compliant
