@@ -22,12 +22,18 @@ other=$("$bin/tools/png_diff" "$dir/viewer/chair_004700.png" "$dir/render/chair_
 echo "viewer (log, tick 4700) against render_episode tick 4700: $same; against tick 4600: $other"
 pct() { sed -n 's/.*differing pixels \([0-9.]*\) %.*/\1/p' <<<"$1"; }
 awk -v s="$(pct "$same")" -v o="$(pct "$other")" 'BEGIN { exit !(s < 0.5 && o > 2) }' || { echo "FAIL: frames do not match"; exit 1; }
-# The same log into a video (every 1000 ticks: 10 frames), when ffmpeg is there.
+# The same log into a video, a frame every 1000 ticks, when ffmpeg is there. The log runs on past
+# the plan's end until the launcher stops the group (the controller holds the placed object, in
+# lockstep at ~2 kHz), so its last tick varies with the machine's load: the frames expected are
+# those of the ticks the log holds (0, 1000, ... up to its last ARM_STATE tick).
 if command -v ffprobe > /dev/null; then
   xvfb-run -a "$bin/tools/viewer" --log "$dir/run.lcmlog" --offscreen --every 1000 --video "$dir/run.mp4" > /dev/null || exit 1
   n=$(ffprobe -v error -select_streams v:0 -show_entries stream=nb_frames -of csv=p=0 "$dir/run.mp4")
-  echo "video from the log: $n frames"
-  [ "$n" = 10 ] || { echo "FAIL: the video has $n frames, not 10"; exit 1; }
+  last=$("$bin/tools/log_info" --log "$dir/run.lcmlog" | sed -n 's/^ARM_STATE .* ticks 0\.\.\([0-9]*\) .*/\1/p')
+  [ -n "$last" ] && [ "$last" -ge 9000 ] || { echo "FAIL: the log's ARM_STATE does not cover the episode (last tick '$last')"; exit 1; }
+  want=$(( last / 1000 + 1 ))
+  echo "video from the log: $n frames (ticks 0..$last: $want expected)"
+  [ "$n" = "$want" ] || { echo "FAIL: the video has $n frames, not $want"; exit 1; }
 fi
 
 U="udpm://239.255.76.67:7967?ttl=0"
