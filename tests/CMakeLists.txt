@@ -81,11 +81,14 @@ set_tests_properties(lcm_spy_finds_project_types PROPERTIES
   PASS_REGULAR_EXPRESSION "Found ${N_LCM_TYPES} LCM types" ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 60)
 
 # Gravity compensation over LCM holds both arms (drift below 1e-3 rad) with our commands: none
-# rejected, no tick in the driver's fallback (which would hold as still on its own).
+# rejected, at least 4950 of the 5000 ticks ours and under 50 in the driver's fallback (which would
+# hold as still on its own). Not 0: without real-time priority, a loaded 2-core machine can
+# deschedule a process for over the driver's 20 ms staleness limit (seen: 2 fallback ticks in 1
+# of 6 runs with `stress-ng --cpu 1`), and the fallback taking over then is the driver doing its job.
 add_test(NAME hold_over_lcm
   COMMAND ${CMAKE_SOURCE_DIR}/tools/launch/hold.sh --lcm-url "udpm://239.255.76.67:7822?ttl=0")
 set_tests_properties(hold_over_lcm PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
-  PASS_REGULAR_EXPRESSION "joint drift: [0-9.]+e-(0[4-9]|[1-9][0-9]) rad[^\n]*\ndriver: [0-9]+ of [0-9]+ ticks applied our command, 0 rejected, 0 in fallback" TIMEOUT 60 RUN_SERIAL TRUE)
+  PASS_REGULAR_EXPRESSION "joint drift: [0-9.]+e-(0[4-9]|[1-9][0-9]) rad[^\n]*\ndriver: (49[5-9][0-9]|50[0-9][0-9]) of [0-9]+ ticks applied our command, 0 rejected, ([0-9]|[1-4][0-9]) in fallback" TIMEOUT 60 RUN_SERIAL TRUE)
 
 # The README's main command, on its own port: a real-time pick-and-place with a tracking error
 # under 5 cm and the chair placed.
