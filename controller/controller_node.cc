@@ -36,6 +36,7 @@ ControllerCoreConfig core_config(const ControllerNodeOptions& o) {
   c.mode = o.mode;
   c.controller.solver = o.solver;
   c.controller.qp.limit_rows = o.limit_rows;
+  c.controller.qp.task_space = o.task_space;
   c.default_k = o.default_k;
   c.hold_duration_s = o.duration_s;
   return c;

@@ -1,5 +1,9 @@
 #include "controller/episode_metrics.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include <cmath>
 #include <cstring>
 
@@ -18,7 +22,25 @@ double internal_force(const std::array<Pose, 2>& tool, const std::array<Vector6d
   return 0.5 * (fr - fl).dot(axis);
 }
 
+double joint_limit_margin(const Vector14d& q, const std::array<ArmLimits, 2>& limits) {
+  double margin = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 2; ++a)
+    for (int j = 0; j < 7; ++j)
+      margin = std::min({margin, q[7 * a + j] - limits[a].q_min[j], limits[a].q_max[j] - q[7 * a + j]});
+  return margin;
+}
+
 void EpisodeMetrics::reset() { *this = EpisodeMetrics(); }
+
+void EpisodeMetrics::add_joints(const Vector14d& q, const Vector14d& qd, const std::array<ArmLimits, 2>& limits) {
+  for (int a = 0; a < 2; ++a)
+    for (int j = 0; j < 7; ++j) {
+      const ArmLimits& l = limits[a];
+      const double x = q[7 * a + j];
+      max_q_excess_ = std::max({max_q_excess_, l.q_min[j] - x, x - l.q_max[j]});
+      max_qd_ratio_ = std::max(max_qd_ratio_, std::abs(qd[7 * a + j]) / l.qd_max[j]);
+    }
+}
 
 void EpisodeMetrics::add(const PlanSample& ref, const Pose& object, double internal, const ControlOutput& out) {
   ++ticks_;

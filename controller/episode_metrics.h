@@ -20,6 +20,8 @@ namespace davil {
 // the difference of the two wrist forces projected on that axis. `wrench` is each wrist's F/T
 // reading in its hand frame (force first), as ARM_STATE carries it.
 double internal_force(const std::array<Pose, 2>& tool, const std::array<Vector6d, 2>& wrench);
+// The smallest distance of any arm joint to its nearer position limit (rad; negative past it).
+double joint_limit_margin(const Vector14d& q, const std::array<ArmLimits, 2>& limits);
 
 class EpisodeMetrics {
  public:
@@ -31,6 +33,9 @@ class EpisodeMetrics {
   // command sent.
   void add(const PlanSample& ref, const Pose& object, double internal_force, const ControlOutput& out);
   void finish(const Pose& object, const Pose& goal);
+  // One tick's joints against both arms' limits: the worst excess past a position limit and the
+  // worst speed as a share of its limit.
+  void add_joints(const Vector14d& q, const Vector14d& qd, const std::array<ArmLimits, 2>& limits);
 
   double tracking_error() const { return ticks_ ? sum_track_ / double(ticks_) : 0.0; }
   double carry_error() const { return n_carry_ ? sum_carry_ / double(n_carry_) : 0.0; }
@@ -46,12 +51,15 @@ class EpisodeMetrics {
   bool finished() const { return finished_; }
   bool success() const { return finished_ && !dropped_ && goal_err_ < kSuccessDistance; }
   uint64_t torque_digest() const { return digest_; }
+  double joint_limit_excess() const { return max_q_excess_; }  // rad past the nearer position limit, 0 when none
+  double joint_speed_ratio() const { return max_qd_ratio_; }   // max |qd| / qd_max
   // Running sums (the reward of a stretch of ticks is read from their differences).
   double object_error_sum() const { return sum_track_; }
   double ee_error_sum(int arm) const { return sum_ee_[arm]; }
   double internal_force_sum() const { return sum_internal_; }  // |internal force| while held
 
  private:
+  double max_q_excess_ = 0, max_qd_ratio_ = 0;
   double sum_track_ = 0, sum_carry_ = 0, sum_internal_ = 0, max_err_ = 0, goal_err_ = 0, max_tau_ = 0, max_internal_ = 0;
   std::array<double, 2> sum_ee_{};
   int64_t ticks_ = 0, n_carry_ = 0, infeasible_ = 0;

@@ -18,6 +18,7 @@ void impedance_terms(const ArmDynamics& dyn, const Vector7d& qd, const Motion& r
   const Matrix6d& V = eig.eigenvectors();
   out->Lambda = V * lam.cwiseInverse().asDiagonal() * V.transpose();
   Matrix6d sqrt_lambda = V * lam.cwiseInverse().cwiseSqrt().asDiagonal() * V.transpose();
+  out->sqrt_Lambda = sqrt_lambda;
   Vector6d sqrt_k = K.cwiseSqrt();  // K >= 0: checked where it enters (stiffness_fault)
   out->D = sqrt_lambda * sqrt_k.asDiagonal();
   out->D += sqrt_k.asDiagonal() * sqrt_lambda;

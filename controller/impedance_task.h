@@ -12,6 +12,7 @@ struct ImpedanceTerms {
   Vector6d e = Vector6d::Zero(), ed = Vector6d::Zero();  // pose and twist error
   Matrix6d Lambda_inv = Matrix6d::Zero();                // J M^-1 J'
   Matrix6d Lambda = Matrix6d::Zero();
+  Matrix6d sqrt_Lambda = Matrix6d::Zero();
   Matrix6d D = Matrix6d::Zero();
   Vector6d f = Vector6d::Zero();                         // D ed + K e
   Eigen::Matrix<double, 7, 7> M_inv;

@@ -20,6 +20,12 @@ JointLimitRows parse_limit_rows(const std::string& name) {
   throw std::invalid_argument("limit rows '" + name + "': choose paper or braking");
 }
 
+TaskSpace parse_task_space(const std::string& name) {
+  if (name == "per-hand") return TaskSpace::kPerHand;
+  if (name == "cooperative") return TaskSpace::kCooperative;
+  throw std::invalid_argument("task space '" + name + "': choose per-hand or cooperative");
+}
+
 QpController::QpController(const DualArmModel& model, std::unique_ptr<QpSolver> solver, const QpControllerConfig& config)
     : model_(model), solver_(std::move(solver)), cfg_(config) {}
 
@@ -31,14 +37,23 @@ void QpController::build(const ControlInput& in) {
   cuts_ = 0;
   grasp_width_ = (in.ref.ee[0].pose.p - in.ref.ee[1].pose.p).norm();
   const double h = cfg_.limit_horizon, dt = cfg_.dt;
+  for (int a = 0; a < 2; ++a) impedance_terms(dyn_[a], in.qd.segment<7>(7 * a), in.ref.ee[a], in.K[a], &terms_[a]);
+  // From the close phase on: the fingers closing on the object couple the hands already (measured:
+  // the per-hand law until the pick chatters on a stiff 5 kg stockpot and drops it).
+  const bool cooperative = cfg_.task_space == TaskSpace::kCooperative &&
+                           (in.ref.grasped || (in.ref.stage == kGrasp && in.ref.phase == kClose));
+  if (cooperative)
+    cooperative_accelerations({dyn_[0].tool.translation(), dyn_[1].tool.translation()}, terms_, in.K, cfg_.cooperative, &coop_);
   for (int a = 0; a < 2; ++a) {
     const ArmDynamics& d = dyn_[a];
     ImpedanceTerms& it = terms_[a];
     const ArmLimits& lim = model_.arm(a).limits();
     Vector7d q = in.q.segment<7>(7 * a), qd = in.qd.segment<7>(7 * a);
-    impedance_terms(d, qd, in.ref.ee[a], in.K[a], &it);
-    // Impedance task: J qdd should equal Lambda^-1 f - Jd qd.
-    Vector6d c = it.Lambda_inv * it.f - d.Jdqd;
+    // Impedance task: J qdd should equal the hand's task acceleration minus Jd qd: Lambda^-1 f
+    // (per hand), or the cooperative task's.
+    Vector6d c;
+    if (cooperative) c = coop_.xdd[a] - d.Jdqd;
+    else c = it.Lambda_inv * it.f - d.Jdqd;
     // Posture task pulls toward the posture reference, critically damped.
     Vector7d b = cfg_.k_null.cwiseProduct(q_ref_.segment<7>(7 * a) - q) - 2.0 * cfg_.k_null.cwiseSqrt().cwiseProduct(qd);
     problem_.H.block<7, 7>(7 * a, 7 * a) =

@@ -28,6 +28,7 @@
 #include <string>
 
 #include "controller/control_law.h"
+#include "controller/cooperative_task.h"
 #include "controller/impedance_task.h"
 #include "controller/qp_solver.h"
 #include "robot/limits.h"
@@ -45,6 +46,13 @@ enum class JointLimitRows { kPaper, kBraking };
 // "paper" | "braking"; throws std::invalid_argument naming the choices.
 JointLimitRows parse_limit_rows(const std::string& name);
 
+// The impedance task while the object is held: the paper's, one impedance per hand toward its own
+// reference, or the cooperative one (controller/cooperative_task.h): K on the object's motion,
+// a soft capped impedance on the hands' motion relative to each other.
+enum class TaskSpace { kPerHand, kCooperative };
+// "per-hand" | "cooperative"; throws std::invalid_argument naming the choices.
+TaskSpace parse_task_space(const std::string& name);
+
 struct QpControllerConfig {
   double w_imp = 10.0, w_pos = 0.01;
   Vector7d k_null = (Vector7d() << 100, 100, 55, 55, 22.5, 20, 5).finished();  // 1/s^2
@@ -56,6 +64,8 @@ struct QpControllerConfig {
   // Share of a joint's modelled jerk and deceleration the braking bounds rely on: the estimates
   // take one joint at a time (1/M_jj) while the others move too, and the model knows no object.
   double braking_share = 0.5;
+  TaskSpace task_space = TaskSpace::kPerHand;
+  CooperativeConfig cooperative;
 };
 
 class QpController : public ControlLaw {
@@ -97,6 +107,7 @@ class QpController : public ControlLaw {
   Vector14d q_ref_ = Vector14d::Zero();
   std::array<ArmDynamics, 2> dyn_;
   std::array<ImpedanceTerms, 2> terms_;
+  CooperativeTerms coop_;
   QpProblem problem_, reduced_, softened_;
   QpResult result_, softened_result_;
   Eigen::VectorXd best_ = Eigen::VectorXd::Zero(14);

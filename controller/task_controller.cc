@@ -21,7 +21,7 @@ std::unique_ptr<ControlLaw> make_control_law(const DualArmModel& model, const Ta
 }
 
 TaskController::TaskController(const DualArmModel& model, const TaskControllerConfig& config)
-    : cfg_(config), law_(make_control_law(model, config)) {}
+    : cfg_(config), limits_{model.arm(0).limits(), model.arm(1).limits()}, law_(make_control_law(model, config)) {}
 
 void TaskController::start(const Plan& plan, const ArmStateView& first) {
   plan_ = plan;
@@ -66,7 +66,10 @@ void TaskController::step(const ArmStateView& s, const std::array<Vector6d, 2>& 
   law_->compute(in_, out);
   in_.tau_prev = out->tau;
   in_.has_tau_prev = true;
-  if (!in_.ref.done) metrics_.add(in_.ref, s.object, internal_force(s.tool, s.wrench), *out);
+  if (!in_.ref.done) {
+    metrics_.add(in_.ref, s.object, internal_force(s.tool, s.wrench), *out);
+    metrics_.add_joints(s.q, s.qd, limits_);
+  }
   if (in_.ref.done && !metrics_.finished()) metrics_.finish(s.object, plan_.phases.back().end);
 }
 

@@ -58,6 +58,7 @@ class TaskController {
 
  private:
   TaskControllerConfig cfg_;
+  std::array<ArmLimits, 2> limits_;  // for the metrics' joint columns
   std::unique_ptr<ControlLaw> law_;
   Plan plan_;
   ControlInput in_;

@@ -14,7 +14,7 @@ const std::string& episode_csv_header() {
   static const std::string h =
       "method,object,mass,condition,seed,grasp,goal_x,goal_y,goal_z,goal_yaw,waypoint_z,tracking_error,carry_error,"
       "ee_error_l,ee_error_r,max_object_error,success,dropped,infeasible_ticks,max_abs_torque,max_internal_force,"
-      "wall_s,k_x,k_y,k_z,k_phi,k_theta,k_psi";
+      "wall_s,k_x,k_y,k_z,k_phi,k_theta,k_psi,joint_limit_excess,joint_speed_ratio";
   return h;
 }
 
@@ -51,6 +51,8 @@ EpisodeRow episode_row(const std::string& method, const std::string& condition, 
   row.max_internal_force = m.max_internal_force();
   row.wall_s = result.wall_s;
   for (int i = 0; i < 6; ++i) row.k[i] = result.mean_k[i];
+  row.joint_limit_excess = m.joint_limit_excess();
+  row.joint_speed_ratio = m.joint_speed_ratio();
   return row;
 }
 
@@ -58,11 +60,11 @@ std::string to_csv(const EpisodeRow& r) {
   char buf[1024];
   std::snprintf(buf, sizeof buf,
                 "%s,%s,%g,%s,%lld,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.7f,%.7f,%.7f,%.7f,%.7f,%d,%d,%lld,%.4f,%.4f,%.3f,"
-                "%g,%g,%g,%g,%g,%g",
+                "%g,%g,%g,%g,%g,%g,%.6f,%.4f",
                 r.method.c_str(), r.object.c_str(), r.mass, r.condition.c_str(), r.seed, r.grasp, r.goal_x, r.goal_y,
                 r.goal_z, r.goal_yaw, r.waypoint_z, r.tracking_error, r.carry_error, r.ee_error_l, r.ee_error_r,
                 r.max_object_error, r.success, r.dropped, r.infeasible_ticks, r.max_abs_torque, r.max_internal_force,
-                r.wall_s, r.k[0], r.k[1], r.k[2], r.k[3], r.k[4], r.k[5]);
+                r.wall_s, r.k[0], r.k[1], r.k[2], r.k[3], r.k[4], r.k[5], r.joint_limit_excess, r.joint_speed_ratio);
   return buf;
 }
 
@@ -72,7 +74,7 @@ EpisodeRow parse_csv_row(const std::string& line, int n) {
   std::string cell;
   while (std::getline(ss, cell, ',')) f.push_back(cell);
   if (!line.empty() && line.back() == ',') f.push_back("");
-  const size_t want = 28;
+  const size_t want = 30;
   auto where = [&](size_t c) { return "episode CSV line " + std::to_string(n) + " column " + std::to_string(c + 1); };
   if (f.size() != want)
     throw std::runtime_error("episode CSV line " + std::to_string(n) + ": " + std::to_string(f.size()) + " columns, expected " + std::to_string(want));
@@ -99,6 +101,8 @@ EpisodeRow parse_csv_row(const std::string& line, int n) {
   r.max_internal_force = num(20);
   r.wall_s = num(21);
   for (int k = 0; k < 6; ++k) r.k[k] = num(22 + k);
+  r.joint_limit_excess = num(28);
+  r.joint_speed_ratio = num(29);
   return r;
 }
 

@@ -1,7 +1,9 @@
 // The episode CSV: one row per episode, the format every runner, the landscape, training's
 // held-out evaluation and the evaluation protocol write and read. The first columns are fixed
 // (method ... wall_s, in this order); the stiffness K the episode ran with (its mean over the
-// ticks, left arm: both arms share K) follows.
+// ticks, left arm: both arms share K) follows, then the joints against their limits over the
+// episode (joint_limit_excess: rad past the nearer position limit, 0 when none;
+// joint_speed_ratio: max |qd| / qd_max).
 #pragma once
 #include <string>
 #include <vector>
@@ -21,6 +23,7 @@ struct EpisodeRow {
   int success = 0, dropped = 0;
   long long infeasible_ticks = 0;
   double max_abs_torque = 0, max_internal_force = 0, wall_s = 0;
+  double joint_limit_excess = 0, joint_speed_ratio = 0;  // rad past a position limit; max |qd| / qd_max
   double k[6] = {0, 0, 0, 0, 0, 0};
 
   // Identifies the episode within a run (method, object, mass, condition, seed, grasp): what a

@@ -1,7 +1,11 @@
 #include "env/tick_trace.h"
 
 #include <cstdio>
+#include <algorithm>
+#include <limits>
 #include <memory>
+
+#include "controller/episode_metrics.h"
 
 namespace davil {
 
@@ -9,7 +13,7 @@ const std::string& trace_csv_header() {
   static const std::string h = [] {
     std::string s = "object,mass,seed,tick,stage,k_x,k_y,k_z,k_phi,k_theta,k_psi";
     for (int j = 0; j < 14; ++j) s += ",tau_" + std::to_string(j);
-    return s + ",object_error";
+    return s + ",object_error,qp_status,internal_force,joint_limit_margin";
   }();
   return h;
 }
@@ -26,8 +30,16 @@ std::string to_csv(const TraceRow& r) {
     std::snprintf(buf, sizeof buf, ",%.4f", r.tau[j]);
     s += buf;
   }
-  std::snprintf(buf, sizeof buf, ",%.6f", r.object_error);
+  std::snprintf(buf, sizeof buf, ",%.6f,%d,%.3f,%.6f", r.object_error, r.qp_status, r.internal_force, r.joint_limit_margin);
   return s + buf;
+}
+
+const std::array<ArmLimits, 2>& panda_limits() {
+  static const std::array<ArmLimits, 2> limits = [] {
+    const DualArmModel model;
+    return std::array<ArmLimits, 2>{model.arm(0).limits(), model.arm(1).limits()};
+  }();
+  return limits;
 }
 
 void record_trace(EpisodeConfig& c, const Scene& scene, std::vector<TraceRow>* out) {
@@ -43,6 +55,11 @@ void record_trace(EpisodeConfig& c, const Scene& scene, std::vector<TraceRow>* o
     row->tau = o.tau;
     const double* p = scene.data()->qpos + scene.object_qpos();
     row->object_error = (ref.object.pose.p - Eigen::Vector3d(p[0], p[1], p[2])).norm();
+    row->qp_status = o.qp_status;
+    const SimState st = scene.state();
+    const std::array<Pose, 2> tool{Pose::from7(st.tool_pose[0].data()), Pose::from7(st.tool_pose[1].data())};
+    row->internal_force = internal_force(tool, {Vector6d(st.wrench[0]), Vector6d(st.wrench[1])});
+    row->joint_limit_margin = joint_limit_margin(Vector14d(st.q), panda_limits());
     out->push_back(*row);
   };
 }

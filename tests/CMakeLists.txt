@@ -30,6 +30,7 @@ davil_gtest(test_task_fidelity 300 davil_env)
 davil_gtest(test_control_laws 300 davil_env)
 davil_gtest(test_controller_core 120 davil_env)
 davil_gtest(test_braking_bound 60 davil_controller)
+davil_gtest(test_cooperative_task 120 davil_env)
 davil_gtest(test_command_guard 60 davil_sim)
 davil_gtest(test_sim_core 60 davil_sim)
 davil_gtest(test_rt_clock 60 davil_runtime)
@@ -56,7 +57,7 @@ gtest_discover_tests(test_sim_server_lcm PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE 
 
 # The committed model files are exactly what the generator writes from DESIGN.md's facts.
 add_test(NAME models_match_generator
-  COMMAND sh -c "rm -rf gen_models_out && python3 ${CMAKE_SOURCE_DIR}/tools/gen_models.py --out gen_models_out && diff -r -x workspace.txt gen_models_out ${CMAKE_SOURCE_DIR}/models"
+  COMMAND sh -c "rm -rf gen_models_out && /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/gen_models.py --out gen_models_out && diff -r -x workspace.txt gen_models_out ${CMAKE_SOURCE_DIR}/models"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # MuJoCo's own model check (load, save, reload, compare) on every scene.
@@ -156,7 +157,7 @@ set_tests_properties(launcher_shutdown PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=$
 
 # Rendered frames decode as real, distinct images.
 add_test(NAME render_frames
-  COMMAND sh -c "rm -rf render_out && mkdir render_out && ${CMAKE_SOURCE_DIR}/tools/render.sh --object crate --ticks 1,4700 --out render_out && python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_png.py render_out/*.png"
+  COMMAND sh -c "rm -rf render_out && mkdir render_out && ${CMAKE_SOURCE_DIR}/tools/render.sh --object crate --ticks 1,4700 --out render_out && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_png.py render_out/*.png"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(render_frames PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
   PASS_REGULAR_EXPRESSION "2 PNG files ok" TIMEOUT 120)
@@ -229,10 +230,10 @@ set_tests_properties(compliant_summary_matches_csv PROPERTIES PASS_REGULAR_EXPRE
 add_test(NAME heldout_summaries_match_csv COMMAND sh -c "set -e; t=$(mktemp -d); for d in heldout heldout_v3 heldout_v4; do /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/analysis/heldout_report.py ${CMAKE_SOURCE_DIR}/results/$d/heldout.csv --out $t >/dev/null; diff $t/summary.md ${CMAKE_SOURCE_DIR}/results/$d/summary.md; done; rm -r $t; echo heldout summaries in sync")
 set_tests_properties(heldout_summaries_match_csv PROPERTIES PASS_REGULAR_EXPRESSION "heldout summaries in sync" TIMEOUT 60)
 # eval_report.py's statistics (paired comparison, shared episodes, object wins) on known data.
-add_test(NAME eval_report_statistics COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_eval_report.py)
+add_test(NAME eval_report_statistics COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_eval_report.py)
 set_tests_properties(eval_report_statistics PROPERTIES PASS_REGULAR_EXPRESSION "eval_report statistics ok" TIMEOUT 60)
 # The README's results section is what the committed episode CSV says (tools/analysis/eval_report.py).
-add_test(NAME readme_results_match_csv COMMAND python3 ${CMAKE_SOURCE_DIR}/tools/analysis/eval_report.py
+add_test(NAME readme_results_match_csv COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/analysis/eval_report.py
   ${CMAKE_SOURCE_DIR}/results/eval --no-figures --check-readme ${CMAKE_SOURCE_DIR}/README.md)
 set_tests_properties(readme_results_match_csv PROPERTIES PASS_REGULAR_EXPRESSION "readme results in sync" TIMEOUT 60)
 add_test(NAME log2csv_live_equals_in_process COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_log2csv.sh ${CMAKE_BINARY_DIR})
@@ -283,7 +284,7 @@ set_tests_properties(fuzz_targets_6s_each PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE
 # Three cells of the fault matrix (tools/analysis/fault_matrix.py; the whole matrix is results/faults/):
 # the controller stopped 300 ms and the sim 2 s mid-carry hold the object and place it; the
 # policy_server killed and restarted by hand, and the carry goes on (port 7891).
-add_test(NAME fault_matrix_three_cells COMMAND python3 ${CMAKE_SOURCE_DIR}/tools/analysis/fault_matrix.py
+add_test(NAME fault_matrix_three_cells COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/analysis/fault_matrix.py
   --cells controller:stop300,sim_server:stop2000,policy_server:kill --port 7891)
 set_tests_properties(fault_matrix_three_cells PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
   PASS_REGULAR_EXPRESSION "fault matrix ok" TIMEOUT 300 RUN_SERIAL TRUE)

@@ -29,5 +29,10 @@ for r in body:
     vals = [float(x) for x in r[2:3] + r[4:]]
     assert 0 < float(r[11]) < 0.2 and 0 < float(r[12]) < 0.2, r
 assert body[5][4] == "3", body[5]
+# The joints against their limits: a carry moves every episode's joints (ratio > 0), and these
+# ordinary crate carries keep the limits.
+jl, js = rows[0].index("joint_limit_excess"), rows[0].index("joint_speed_ratio")
+for r in body:
+    assert float(r[jl]) == 0.0 and 0.01 < float(r[js]) < 1.0, (r[jl], r[js])
 print("episode csv ok: %d rows" % len(body))
 PY

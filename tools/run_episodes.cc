@@ -58,6 +58,7 @@ int main(int argc, char** argv) {
   flags.add("mass", "1", "kg: 0.5, 1, 2.5, 5, a comma list, or 'all'");
   flags.add("law", "qp", "control law: qp | ic (conventional impedance) | ic-osc (impedance with operational-space damping)");
   flags.add("solver", "dual", "QP solver: dual | slsqp");
+  flags.add("task-space", "per-hand", "QP impedance task while the object is held: per-hand (the paper's, one impedance per hand) | cooperative (K on the object's motion, a soft capped impedance between the hands: docs/controller.md)");
   flags.add("limit-rows", "paper", "QP joint limit rows: paper (one step/horizon ahead) | braking (plus each joint's braking bounds and the torque rate: docs/controller.md)");
   flags.add("condition", "ideal", "ideal (the paper's simulation) | real (friction, state noise, one tick of delay)");
   flags.add("k", "", "fixed stiffness kx,ky,kz,kphi,ktheta,kpsi (default: the controller default)");
@@ -102,6 +103,7 @@ int main(int argc, char** argv) {
       probe.law = law;
       probe.solver = flags.str("solver");
       probe.qp.limit_rows = parse_limit_rows(flags.str("limit-rows"));
+      probe.qp.task_space = parse_task_space(flags.str("task-space"));
       DualArmModel model;
       make_control_law(model, probe);  // bad law or solver: fail now
     }
@@ -188,6 +190,7 @@ int main(int argc, char** argv) {
           c.controller.law = law;
           c.controller.solver = flags.str("solver");
           c.controller.qp.limit_rows = parse_limit_rows(flags.str("limit-rows"));
+          c.controller.qp.task_space = parse_task_space(flags.str("task-space"));
           std::vector<int> stages;  // the plan stage at each tick, for the K trace
           if (learned && !flags.str("k-trace").empty())
             c.on_command = [&](int64_t, const PlanSample& ref, ControlOutput&) { stages.push_back(ref.stage); };

@@ -3,4 +3,4 @@
 # log_info, replay_check and viewer, and the tests, build on it.
 add_library(davil_log_trace STATIC log_file.cc log_trace.cc log_replay.cc log_summary.cc)
 target_include_directories(davil_log_trace PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(davil_log_trace PUBLIC davil_env davil_node)
+target_link_libraries(davil_log_trace PUBLIC davil_env davil_controller_node davil_node)

@@ -2,6 +2,7 @@
 
 #include "node/safe_decode.h"
 
+#include <davil/arm_state_t.hpp>
 #include <davil/controller_status_t.hpp>
 #include <davil/task_request_t.hpp>
 #include <davil/torque_command_t.hpp>
@@ -13,6 +14,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "controller/arm_state_msg.h"
+#include "env/tick_trace.h"
 #include "node/bus.h"
 #include "tools/log/log_file.h"
 
@@ -32,12 +35,20 @@ LogTrace trace_from_log(const std::string& path, long long episode) {
   std::map<long long, LoggedTask> tasks;       // by episode
   std::set<long long> ended;             // episodes whose done status was seen
   std::map<long long, Vector14d> tau;    // by state tick, the latest command (cleared per episode)
+  struct Squeeze { double internal, margin; };
+  std::map<long long, Squeeze> squeeze;  // by state tick: the state's internal force and joint margin
   while (const lcm::LogEvent* ev = log->readNextEvent()) {
     ++out.events;
     if (ev->channel == channel::kTaskRequest) {
       task_request_t m{};
       if (!safe_decode(ev->data, ev->datalen, &m)) { ++out.undecodable; continue; }
       tasks[m.episode] = {m.object, m.mass, m.seed};
+    } else if (ev->channel == channel::kArmState) {
+      arm_state_t m{};
+      if (!safe_decode(ev->data, ev->datalen, &m) || !usable(m)) continue;  // counted by the controller, not here
+      const ArmStateView v = view_of(m);
+      squeeze[m.tick] = {internal_force(v.tool, v.wrench), joint_limit_margin(v.q, panda_limits())};
+      if (squeeze.size() > 64) squeeze.erase(squeeze.begin());
     } else if (ev->channel == channel::kTorqueCmd) {
       torque_command_t m{};
       if (!safe_decode(ev->data, ev->datalen, &m) || m.num_joints != 14) { ++out.undecodable; continue; }
@@ -71,6 +82,9 @@ LogTrace trace_from_log(const std::string& path, long long episode) {
       for (int i = 0; i < 6; ++i) r.k[i] = m.k[0][i];
       r.tau = t->second;
       r.object_error = m.object_error;
+      r.qp_status = m.qp_status;
+      auto sq = squeeze.find(m.state_tick);  // NaN when the log lost the state
+      if (sq != squeeze.end()) r.internal_force = sq->second.internal, r.joint_limit_margin = sq->second.margin;
       if (!r.k.allFinite() || !std::isfinite(r.object_error)) { ++out.undecodable; continue; }
       out.rows.push_back(r);
     }

@@ -1,0 +1,138 @@
+// The cooperative impedance task (controller/cooperative_task.h) against hand computations: a
+// rigid error moves both hands as one body and meets no internal impedance; a squeeze moves the
+// object not at all and meets only the soft internal impedance, capped at every K of the bins;
+// and in closed loop, the stiffest K holds an object the per-hand law drops.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "controller/cooperative_task.h"
+#include "env/episode_runner.h"
+#include "env/workspace.h"
+#include "tests/random_control_input.h"
+
+namespace davil {
+namespace {
+
+Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d s;
+  s << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return s;
+}
+
+// Both hands' impedance terms at a random state, their errors replaced by the given ones.
+struct Hands {
+  std::array<ArmDynamics, 2> dyn;
+  std::array<ImpedanceTerms, 2> terms;
+  std::array<Eigen::Vector3d, 2> p;
+};
+Hands random_hands(std::mt19937& rng, const Vector6d& K) {
+  static const DualArmModel model;
+  const ControlInput in = random_control_input(model, rng);
+  Hands h;
+  model.compute(in.q, in.qd, in.finger_width, &h.dyn);
+  for (int a = 0; a < 2; ++a) {
+    impedance_terms(h.dyn[a], in.qd.segment<7>(7 * a), in.ref.ee[a], K, &h.terms[a]);
+    h.p[a] = h.dyn[a].tool.translation();
+  }
+  return h;
+}
+
+TEST(CooperativeTask, ARigidErrorMovesBothHandsAsOneBodyAndMeetsNoInternalImpedance) {
+  std::mt19937 rng(3);
+  std::normal_distribution<double> n(0.0, 0.01);
+  Vector6d K;
+  K << 100000, 100000, 100000, 10000, 10000, 10000;
+  for (int k = 0; k < 50; ++k) {
+    Hands h = random_hands(rng, K);
+    const Eigen::Vector3d c = 0.5 * (h.p[0] + h.p[1]);
+    // The object displaced by (delta, theta) and moving at (v, w) relative to its reference: each
+    // hand's error is the rigid motion at its own point.
+    const Eigen::Vector3d delta(n(rng), n(rng), n(rng)), theta(n(rng), n(rng), n(rng));
+    const Eigen::Vector3d v(n(rng), n(rng), n(rng)), w(n(rng), n(rng), n(rng));
+    for (int a = 0; a < 2; ++a) {
+      const Eigen::Vector3d r = h.p[a] - c;
+      h.terms[a].e << delta + theta.cross(r), theta;
+      h.terms[a].ed << v + w.cross(r), w;
+    }
+    CooperativeTerms out;
+    cooperative_accelerations(h.p, h.terms, {K, K}, CooperativeConfig{}, &out);
+    for (int a = 0; a < 2; ++a) EXPECT_LT(out.internal[a].norm(), 1e-6) << k;
+    // One body: equal angular accelerations, and the hands' linear ones differ by alpha x (p_L - p_R).
+    const Vector6d& l = out.xdd[0];
+    const Vector6d& r = out.xdd[1];
+    const Eigen::Vector3d alpha = out.object_acceleration.tail<3>();
+    EXPECT_LT((l.tail<3>() - r.tail<3>()).norm(), 1e-9 * (1 + alpha.norm())) << k;
+    EXPECT_LT((l.head<3>() - r.head<3>() - alpha.cross(h.p[0] - h.p[1])).norm(), 1e-9 * (1 + l.norm())) << k;
+    // The object wrench is the paper's per-hand wrench summed through the grasp: sum G_a (K e_a + D_a ed_a).
+    Vector6d wrench = Vector6d::Zero();
+    Matrix6d lambda_o = Matrix6d::Zero();
+    for (int a = 0; a < 2; ++a) {
+      Matrix6d G = Matrix6d::Identity();
+      G.block<3, 3>(3, 0) = skew(h.p[a] - c);
+      wrench += G * (K.cwiseProduct(h.terms[a].e) + h.terms[a].D * h.terms[a].ed);
+      lambda_o += G * h.terms[a].Lambda * G.transpose();
+    }
+    EXPECT_LT((lambda_o * out.object_acceleration - wrench).norm(), 1e-6 * wrench.norm()) << k;
+    EXPECT_GT(out.object_acceleration.norm(), 1.0) << k;  // the errors do move the object
+  }
+}
+
+TEST(CooperativeTask, ASqueezeMovesNothingButMeetsTheSoftInternalImpedanceCappedAtEveryK) {
+  std::mt19937 rng(4);
+  const CooperativeConfig cfg;
+  for (double k_t : {100.0, 1600.0, 25600.0, 100000.0}) {
+    Vector6d K;
+    K << k_t, k_t, k_t, k_t / 10, k_t / 10, k_t / 10;
+    for (double d : {0.001, 0.01, 0.1}) {
+      Hands h = random_hands(rng, K);
+      const Eigen::Vector3d axis = (h.p[1] - h.p[0]).normalized();
+      // Each hand pushed d toward the other, at rest: the object's shape would have to change.
+      h.terms[0].e << d * axis, Eigen::Vector3d::Zero();
+      h.terms[1].e << -d * axis, Eigen::Vector3d::Zero();
+      h.terms[0].ed.setZero();
+      h.terms[1].ed.setZero();
+      CooperativeTerms out;
+      cooperative_accelerations(h.p, h.terms, {K, K}, cfg, &out);
+      EXPECT_LT(out.object_acceleration.norm(), 1e-9) << k_t << " " << d;
+      const double want = std::min(std::min(k_t, cfg.k_internal_max[0]) * d, cfg.f_internal_max);
+      for (int a = 0; a < 2; ++a) {
+        EXPECT_NEAR(out.internal[a].head<3>().norm(), want, 1e-9 * want) << k_t << " " << d;
+        EXPECT_LE(out.internal[a].head<3>().norm(), cfg.f_internal_max + 1e-9);
+        // The hand is asked for the internal wrench's acceleration, and only for it.
+        EXPECT_LT((out.xdd[a] - h.terms[a].Lambda_inv * out.internal[a]).norm(), 1e-9 * (1 + out.xdd[a].norm()));
+      }
+      // Toward each other: the left hand's internal force along +axis, the right's along -axis.
+      EXPECT_GT(out.internal[0].head<3>().dot(axis), 0);
+      EXPECT_LT(out.internal[1].head<3>().dot(axis), 0);
+    }
+  }
+}
+
+// The stiffest K of the bins on a carry the per-hand law loses (measured: dropped, 132 infeasible
+// ticks, 103 N of squeeze): the cooperative task places it with the hands barely pressing.
+TEST(CooperativeTask, InClosedLoopTheStiffestKHoldsALaptopThePerHandLawDrops) {
+  EpisodeRunner runner;
+  Vector6d K;
+  K << 100000, 100000, 100000, 10000, 10000, 10000;
+  FixedStiffness stiff(K);
+  EpisodeConfig c;
+  c.task = make_task("laptop", 0.5, 40001);
+  c.controller.qp.limit_rows = JointLimitRows::kBraking;
+  c.controller.qp.task_space = TaskSpace::kPerHand;
+  const EpisodeMetrics per_hand = runner.run(c, stiff).metrics;
+  c.controller.qp.task_space = TaskSpace::kCooperative;
+  const EpisodeMetrics coop = runner.run(c, stiff).metrics;
+  std::printf("per hand: tracking %.4f m, dropped %d, squeeze %.1f N, infeasible %lld; cooperative: %.4f m, %d, %.1f N, %lld\n",
+              per_hand.tracking_error(), per_hand.dropped(), per_hand.max_internal_force(),
+              (long long)per_hand.infeasible_ticks(), coop.tracking_error(), coop.dropped(), coop.max_internal_force(),
+              (long long)coop.infeasible_ticks());
+  EXPECT_TRUE(per_hand.dropped());
+  EXPECT_TRUE(coop.success());
+  EXPECT_LT(coop.max_internal_force(), 20.0);
+  EXPECT_EQ(coop.infeasible_ticks(), 0);
+  EXPECT_LT(coop.tracking_error(), 0.002);
+}
+
+}  // namespace
+}  // namespace davil
