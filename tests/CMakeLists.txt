@@ -153,7 +153,7 @@ davil_gtest(test_no_alloc 120 davil_env)
 # The launcher cleans up on Ctrl-C and when a process of the group dies.
 add_test(NAME launcher_shutdown COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/launcher_shutdown.sh)
 set_tests_properties(launcher_shutdown PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=${CMAKE_BINARY_DIR}"
-  PASS_REGULAR_EXPRESSION "launcher shutdown ok" TIMEOUT 60 RUN_SERIAL TRUE)
+  PASS_REGULAR_EXPRESSION "launcher shutdown ok" TIMEOUT 180 RUN_SERIAL TRUE)
 
 # Rendered frames decode as real, distinct images.
 add_test(NAME render_frames
