@@ -15,9 +15,11 @@
 //    and it accelerates the object as one body, a_o = Lambda_o^-1 w with the arms' inertia
 //    reflected to the object, Lambda_o = sum_a G_a Lambda_a G_a'. Each hand is asked for the
 //    rigid-body acceleration G_a' a_o: both hands move the object together, at any K;
-//  - E_i meets a soft, capped impedance: K_i = min(K, k_internal_max) per axis, critically damped,
-//    its wrench clipped to f_internal_max and tau_internal_max. That bounds the squeeze the
-//    controller adds, whatever K is.
+//  - E_i meets its own impedance: K_i = min(K, k_internal_max) per axis, critically damped, its
+//    wrench clipped to f_internal_max and tau_internal_max. That bounds the squeeze the controller
+//    adds, whatever K is. The caps are measured (docs/controller.md, "The cooperative task"):
+//    softer internal gains (1000 N/m, 50 Nm/rad) squeeze less but let the hands' relative
+//    orientation go, and the laptop and the monitor then track 27-32 % worse at their best K.
 // Everything is fixed-size: no allocation on the 1 kHz path.
 #pragma once
 #include <array>
@@ -28,9 +30,9 @@ namespace davil {
 
 struct CooperativeConfig {
   // Per axis (N/m, Nm/rad): the internal impedance's stiffness, at most the chosen K.
-  Vector6d k_internal_max = (Vector6d() << 1000, 1000, 1000, 50, 50, 50).finished();
-  double f_internal_max = 40.0;    // N: the internal wrench's force, per hand
-  double tau_internal_max = 4.0;   // Nm: its torque, per hand
+  Vector6d k_internal_max = (Vector6d() << 10000, 10000, 10000, 1000, 1000, 1000).finished();
+  double f_internal_max = 80.0;    // N: the internal wrench's force, per hand (the bound: 100 N)
+  double tau_internal_max = 20.0;  // Nm: its torque, per hand
 };
 
 struct CooperativeTerms {

@@ -39,16 +39,16 @@ namespace davil {
 constexpr int kQpSolved = 0, kQpInfeasible = 1, kQpDistanceExceeded = 2;
 
 // Which joint limit rows the QP holds: the paper's (one step or horizon ahead), or those plus the
-// braking bounds and the rate rows (above). kPaper is the default while the policies are trained
-// with it; the two give identical torques on every tick where neither a braking bound nor a rate
-// row binds.
+// braking bounds and the rate rows (above). kBraking is the default (issue 28: limits kept by
+// construction); the two give identical torques on every tick where neither a braking bound nor a
+// rate row binds.
 enum class JointLimitRows { kPaper, kBraking };
 // "paper" | "braking"; throws std::invalid_argument naming the choices.
 JointLimitRows parse_limit_rows(const std::string& name);
 
 // The impedance task while the object is held: the paper's, one impedance per hand toward its own
 // reference, or the cooperative one (controller/cooperative_task.h): K on the object's motion,
-// a soft capped impedance on the hands' motion relative to each other.
+// a capped impedance on the hands' motion relative to each other. kCooperative is the default.
 enum class TaskSpace { kPerHand, kCooperative };
 // "per-hand" | "cooperative"; throws std::invalid_argument naming the choices.
 TaskSpace parse_task_space(const std::string& name);
@@ -59,12 +59,12 @@ struct QpControllerConfig {
   double dt = 0.001;            // control step (velocity limits)
   double limit_horizon = 0.05;  // s, look-ahead for joint position limits and the hand distance
   double distance_tol = 0.01;   // m, allowed stretch of the grasp width W_G
-  JointLimitRows limit_rows = JointLimitRows::kPaper;
+  JointLimitRows limit_rows = JointLimitRows::kBraking;
   double torque_rate_max = kTorqueRateMax;  // Nm/s: the driver's rate limit (braking bounds)
   // Share of a joint's modelled jerk and deceleration the braking bounds rely on: the estimates
   // take one joint at a time (1/M_jj) while the others move too, and the model knows no object.
   double braking_share = 0.5;
-  TaskSpace task_space = TaskSpace::kPerHand;
+  TaskSpace task_space = TaskSpace::kCooperative;
   CooperativeConfig cooperative;
 };
 

@@ -121,6 +121,11 @@ foreach(bad "ttl=05" "ttl=1&ttl=0" "ttl=0x1" "noquery")
 endforeach()
 add_test(NAME episode_rejects_unknown_object COMMAND $<TARGET_FILE:episode> --object sofa)
 set_tests_properties(episode_rejects_unknown_object PROPERTIES PASS_REGULAR_EXPRESSION "unknown object 'sofa': valid objects are")
+# A method name that would break its CSV row is refused before any episode runs, and the CSV is not made.
+add_test(NAME run_episodes_rejects_a_method_breaking_the_csv COMMAND sh -c "rm -f bad_method.csv; $<TARGET_FILE:run_episodes> --method a,b --csv bad_method.csv && echo 'FAIL: exit 0'; [ -e bad_method.csv ] && echo 'FAIL: the CSV was made'; true")
+set_tests_properties(run_episodes_rejects_a_method_breaking_the_csv PROPERTIES
+  PASS_REGULAR_EXPRESSION "--method 'a,b': a method name may not hold a comma" FAIL_REGULAR_EXPRESSION "FAIL:"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # Record an episode with lcm-logger, replay it with lcm-logplayer.
 add_test(NAME log_and_replay COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/log_replay.sh)
@@ -310,7 +315,8 @@ set_tests_properties(group_file_errors PROPERTIES ENVIRONMENT "DAVIL_BUILD_DIR=$
 
 # Labels of the tests above that are not GoogleTest cases: unit if listed here, slow if listed
 # below, else integration. Real-time and two-core tests run alone (RUN_SERIAL).
-set(davil_unit_tests models_match_generator pick_place_rejects_ttl group_file_errors reward_audit_report episode_rejects_unknown_object scripts_help
+set(davil_unit_tests models_match_generator pick_place_rejects_ttl group_file_errors reward_audit_report episode_rejects_unknown_object
+    run_episodes_rejects_a_method_breaking_the_csv scripts_help
     eval_report_statistics readme_results_match_csv compliant_summary_matches_csv heldout_summaries_match_csv policy_diff)
 set(davil_slow_tests evaluate_quick evaluate_shards_merge_resume fuzz_targets_6s_each fault_matrix_three_cells
     replay_flood_leaves_a_lockstep_episode_bit_identical hostile_flood_leaves_a_lockstep_episode_bit_identical log_under_load_reaches_the_episode_end

@@ -9,16 +9,19 @@ build="${DAVIL_BUILD_DIR:-$here/build}"
 marker="$(mktemp)"; trap 'rm -f "$marker"' EXIT
 sleep 1.1  # mtimes have 1 s resolution on some filesystems
 fail=0 n=0
+# Every --help runs with this in its environment, and so does anything it starts: what is left
+# running afterwards is found by it, not by name (a group another test runs is not ours).
+probe="DAVIL_HELP_PROBE=$$"
 for f in "$here"/tools/*.sh "$here"/tools/launch/*.sh "$here"/tests/*.sh "$here"/bench/*.sh; do
   case "$(basename "$f")" in lcm_url.sh|signals.sh) continue ;; esac  # sourced, not run
   n=$((n + 1))
-  rc=0; out="$(cd /tmp && timeout 30 bash "$f" --help 2>&1 < /dev/null)" || rc=$?
+  rc=0; out="$(cd /tmp && env "$probe" timeout 30 bash "$f" --help 2>&1 < /dev/null)" || rc=$?
   if [ "$rc" != 0 ] || [ -z "$out" ]; then echo "FAIL ${f#$here/}: rc $rc, output: $(head -c 200 <<<"$out")"; fail=1; fi
   if grep -qE "Built target|Scanning dependencies|Building CXX" <<<"$out"; then echo "FAIL ${f#$here/}: --help started a build"; fail=1; fi
 done
 for f in "$here"/tools/*.py "$here"/tools/analysis/*.py "$here"/tools/launch/*.py; do
   n=$((n + 1))
-  rc=0; out="$(cd /tmp && timeout 30 /usr/bin/python3 "$f" --help 2>&1 < /dev/null)" || rc=$?
+  rc=0; out="$(cd /tmp && env "$probe" timeout 30 /usr/bin/python3 "$f" --help 2>&1 < /dev/null)" || rc=$?
   if [ "$rc" != 0 ] || [ -z "$out" ]; then echo "FAIL ${f#$here/}: rc $rc, output: $(head -c 200 <<<"$out")"; fail=1; fi
 done
 # A file some process still holds open is that process's (every --help has exited by now): a
@@ -27,6 +30,10 @@ held="$(for fd in /proc/[0-9]*/fd/*; do readlink "$fd" || true; done 2>/dev/null
 touched="$(find "$build" "$here/results" "$here/models" -newer "$marker" -type f -not -path "$build/Testing/*" 2>/dev/null |
   grep -vxF -f <(printf '%s\n' "$held") | head -5 || true)"
 [ -z "$touched" ] || { echo "FAIL: --help wrote files: $touched"; fail=1; }
-pgrep -f "$build/(sim_server|controller|trajectory|policy_server)/" > /dev/null && { echo "FAIL: a --help left a process running"; fail=1; }
+left=""
+for p in /proc/[0-9]*; do
+  tr '\0' '\n' < "$p/environ" 2> /dev/null | grep -qx "$probe" && left="$left $(tr '\0' ' ' < "$p/cmdline" 2> /dev/null)"
+done
+[ -z "$left" ] || { echo "FAIL: a --help left a process running:$left"; fail=1; }
 [ "$fail" = 0 ] && echo "scripts_help ok: $n scripts"
 exit "$fail"

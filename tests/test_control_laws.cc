@@ -212,11 +212,15 @@ TEST(ControlLaws, EverySolvedQpOfAStiffFiveKgEpisodeMeetsItsLimits) {
 
 // Built to reach the limits: the stiffest K of the policy's bins (100000 N/m, 10000 Nm/rad), 5 kg,
 // every stage of the plan in two thirds of its time (tools/hurried_limits runs more goals).
-LimitReport run_hurried(const std::string& object, int seed, JointLimitRows rows) {
+// The paper's rows run with the paper's per-hand impedance task (the paper's controller as
+// printed); the braking bounds with the task asked for (the default: cooperative).
+LimitReport run_hurried(const std::string& object, int seed, JointLimitRows rows,
+                        TaskSpace task = TaskSpace::kCooperative) {
   EpisodeRunner runner;
   EpisodeConfig c;
   c.task = make_task(object, 5.0, seed);
   c.controller.qp.limit_rows = rows;
+  c.controller.qp.task_space = rows == JointLimitRows::kPaper ? TaskSpace::kPerHand : task;
   hurry(&c.timing, 1.5);
   LimitProbe probe(runner.model(), &c);
   Vector6d K;
@@ -243,13 +247,20 @@ TEST(ControlLaws, InClosedLoopAHurriedStiffFiveKgCarryStaysWithinTheLimitsTheQpH
   EXPECT_LE(pot.worst_tau, 1e-9);
   EXPECT_GT(pot.box_active, 1000);
   EXPECT_FALSE(pot.dropped);
-  const LimitReport mon = run_hurried("monitor", 4, JointLimitRows::kBraking);
+  // The per-hand task drives the monitor onto a torque limit (the cooperative one stays 0.22 Nm
+  // short of it): the torque rows hold it there.
+  const LimitReport mon = run_hurried("monitor", 4, JointLimitRows::kBraking, TaskSpace::kPerHand);
   EXPECT_LT(mon.worst_q, 1e-6);
   EXPECT_LT(mon.worst_qd, 1e-6);
   EXPECT_LE(mon.worst_tau, 1e-9);
   EXPECT_GT(mon.worst_tau, -1e-6);  // it did reach the torque limit
   EXPECT_GT(mon.torque_active, 100);
   EXPECT_GT(mon.box_active, 1000);
+  const LimitReport coop = run_hurried("monitor", 4, JointLimitRows::kBraking);
+  EXPECT_LT(coop.worst_q, 1e-6);
+  EXPECT_LT(coop.worst_qd, 1e-6);
+  EXPECT_LE(coop.worst_tau, 1e-9);
+  EXPECT_FALSE(coop.dropped);
 }
 
 // The same episodes with the paper's rows (the braking bounds taken out): the limits go.
@@ -265,6 +276,8 @@ TEST(ControlLaws, InClosedLoopThePaperRowsLoseTheLimitsOnAHurriedStiffCarry) {
 TEST(ControlLaws, RandomQpSolutionsMeetTheirLimitsAndTheLimitsBite) {
   DualArmModel model;
   QpControllerConfig cfg;
+  cfg.limit_rows = JointLimitRows::kPaper;  // the rows check_limits recomputes (the braking bounds
+                                            // lie inside them: test_braking_bound)
   QpController ctl(model, std::make_unique<DualActiveSetSolver>(), cfg);
   std::mt19937 rng(17);
   LimitCheck joints, torque, distance;
@@ -322,20 +335,27 @@ TEST(ControlLaws, EachRungOfTheFallbackLadder) {
   ControlInput in = random_control_input(model, rng);
   in.ref.grasped = true;
   const int full = 56 + QpController::kMaxCuts;
-  // Rung n is reached when the full QP and the n - 1 rungs before it fail.
-  const std::vector<std::vector<int>> expect_rows{{full, 56}, {full, 56, 28}, {full, 56, 28, 0}};
-  for (int rung = 1; rung <= 3; ++rung) {
-    std::vector<int> fail;
-    for (int c = 0; c < rung; ++c) fail.push_back(c);
-    auto solver = std::make_unique<FailingSolver>(fail);
-    FailingSolver* s = solver.get();
-    QpController ctl(model, std::move(solver));
-    ctl.set_posture(in.q);
-    ControlOutput out;
-    ctl.compute(in, &out);
-    EXPECT_EQ(ctl.last_fallback_level(), rung);
-    EXPECT_EQ(out.qp_status, kQpInfeasible);
-    EXPECT_EQ(s->rows, expect_rows[rung - 1]) << "rung " << rung;
+  // Rung n is reached when the full QP and the n - 1 rungs before it fail. The paper's rows drop
+  // the joint rows on rung 2 (28 torque rows left); the braking rows soften them instead (all 56
+  // rows, each joint row with its slack).
+  for (JointLimitRows kind : {JointLimitRows::kPaper, JointLimitRows::kBraking}) {
+    const int second = kind == JointLimitRows::kPaper ? 28 : 56;
+    const std::vector<std::vector<int>> expect_rows{{full, 56}, {full, 56, second}, {full, 56, second, 0}};
+    QpControllerConfig cfg;
+    cfg.limit_rows = kind;
+    for (int rung = 1; rung <= 3; ++rung) {
+      std::vector<int> fail;
+      for (int c = 0; c < rung; ++c) fail.push_back(c);
+      auto solver = std::make_unique<FailingSolver>(fail);
+      FailingSolver* s = solver.get();
+      QpController ctl(model, std::move(solver), cfg);
+      ctl.set_posture(in.q);
+      ControlOutput out;
+      ctl.compute(in, &out);
+      EXPECT_EQ(ctl.last_fallback_level(), rung);
+      EXPECT_EQ(out.qp_status, kQpInfeasible);
+      EXPECT_EQ(s->rows, expect_rows[rung - 1]) << "rung " << rung << (kind == JointLimitRows::kPaper ? " paper" : " braking");
+    }
   }
   // Everything fails: the command is h alone (zero acceleration), still reported infeasible.
   auto solver = std::make_unique<FailingSolver>(std::vector<int>{0, 1, 2, 3});

@@ -78,7 +78,7 @@ TEST(CooperativeTask, ARigidErrorMovesBothHandsAsOneBodyAndMeetsNoInternalImpeda
   }
 }
 
-TEST(CooperativeTask, ASqueezeMovesNothingButMeetsTheSoftInternalImpedanceCappedAtEveryK) {
+TEST(CooperativeTask, ASqueezeMovesNothingButMeetsTheInternalImpedanceCappedAtEveryK) {
   std::mt19937 rng(4);
   const CooperativeConfig cfg;
   for (double k_t : {100.0, 1600.0, 25600.0, 100000.0}) {

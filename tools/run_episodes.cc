@@ -58,8 +58,8 @@ int main(int argc, char** argv) {
   flags.add("mass", "1", "kg: 0.5, 1, 2.5, 5, a comma list, or 'all'");
   flags.add("law", "qp", "control law: qp | ic (conventional impedance) | ic-osc (impedance with operational-space damping)");
   flags.add("solver", "dual", "QP solver: dual | slsqp");
-  flags.add("task-space", "per-hand", "QP impedance task while the object is held: per-hand (the paper's, one impedance per hand) | cooperative (K on the object's motion, a soft capped impedance between the hands: docs/controller.md)");
-  flags.add("limit-rows", "paper", "QP joint limit rows: paper (one step/horizon ahead) | braking (plus each joint's braking bounds and the torque rate: docs/controller.md)");
+  flags.add("task-space", "cooperative", "QP impedance task while the object is held: per-hand (the paper's, one impedance per hand) | cooperative (K on the object's motion, a soft capped impedance between the hands: docs/controller.md)");
+  flags.add("limit-rows", "braking", "QP joint limit rows: paper (one step/horizon ahead) | braking (plus each joint's braking bounds and the torque rate: docs/controller.md)");
   flags.add("condition", "ideal", "ideal (the paper's simulation) | real (friction, state noise, one tick of delay)");
   flags.add("k", "", "fixed stiffness kx,ky,kz,kphi,ktheta,kpsi (default: the controller default)");
   flags.add("k-source", "fixed", "fixed (--k) or uniform (OIC: each axis drawn per episode, uniformly over the policy's bins: 100..25600 N/m, 20..2560 Nm/rad)");
@@ -90,6 +90,9 @@ int main(int argc, char** argv) {
                                : policy                     ? (law == "qp" ? "ours" : "rl+" + law)
                                : ksrc == StiffnessChoice::Kind::kUniform ? "oic"
                                                             : law;
+    // A CSV cell: a comma or a line break would shift every later column of the row.
+    if (method.find_first_of(",\n\r\"") != std::string::npos)
+      throw std::invalid_argument("--method '" + method + "': a method name may not hold a comma, quote or line break (it is a CSV cell)");
     const auto boxes = load_workspace(flags.str("workspace"));
     std::vector<std::string> objects = flags.str("object") == "all" ? GraspTable::load(GraspTable::default_path()).objects()
                                                                      : std::vector<std::string>{flags.str("object")};
