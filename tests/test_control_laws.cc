@@ -213,7 +213,7 @@ TEST(ControlLaws, EverySolvedQpOfAStiffFiveKgEpisodeMeetsItsLimits) {
 // Built to reach the limits: the stiffest K of the policy's bins (100000 N/m, 10000 Nm/rad), 5 kg,
 // every stage of the plan in two thirds of its time (tools/hurried_limits runs more goals).
 // The paper's rows run with the paper's per-hand impedance task (the paper's controller as
-// printed); the braking bounds with the task asked for (the default: cooperative).
+// printed); the braking bounds with the task asked for (cooperative unless asked otherwise).
 LimitReport run_hurried(const std::string& object, int seed, JointLimitRows rows,
                         TaskSpace task = TaskSpace::kCooperative) {
   EpisodeRunner runner;
