@@ -36,7 +36,8 @@ void cap(Vector6d* w, double f_max, double tau_max) {
 }  // namespace
 
 void cooperative_accelerations(const std::array<Eigen::Vector3d, 2>& p, const std::array<ImpedanceTerms, 2>& terms,
-                               const std::array<Vector6d, 2>& K, const CooperativeConfig& cfg, CooperativeTerms* out) {
+                               const std::array<Vector6d, 2>& K, const CooperativeConfig& cfg, double dt,
+                               CooperativeTerms* out) {
   const Eigen::Vector3d c = 0.5 * (p[0] + p[1]);
   const std::array<Matrix6d, 2> G{grasp_block(p[0] - c), grasp_block(p[1] - c)};
   const Matrix6d GGt = G[0] * G[0].transpose() + G[1] * G[1].transpose();
@@ -51,7 +52,14 @@ void cooperative_accelerations(const std::array<Eigen::Vector3d, 2>& p, const st
     w += G[a] * (K[a].cwiseProduct(e_r[a]) + t.D * ed_r[a]);
     lambda_o += G[a] * t.Lambda * G[a].transpose();
   }
-  out->object_acceleration = lambda_o.ldlt().solve(w);
+  if (!out->load_started) {
+    out->load = w;
+    out->load_started = true;
+  } else {
+    out->load += std::min(dt / cfg.load_filter_s, 1.0) * (w - out->load);
+  }
+  const Vector6d share = GGt_ldlt.solve(out->load);  // hand a's load wrench: G_a' share
+  out->object_acceleration = lambda_o.ldlt().solve(w - out->load);
   for (int a = 0; a < 2; ++a) {
     const ImpedanceTerms& t = terms[a];
     const Vector6d k_i = K[a].cwiseMin(cfg.k_internal_max).cwiseMax(0.0);
@@ -60,7 +68,7 @@ void cooperative_accelerations(const std::array<Eigen::Vector3d, 2>& p, const st
     Vector6d f_i = k_i.cwiseProduct(t.e - e_r[a]) + d_i * (t.ed - ed_r[a]);
     cap(&f_i, cfg.f_internal_max, cfg.tau_internal_max);
     out->internal[a] = f_i;
-    out->xdd[a] = G[a].transpose() * out->object_acceleration + t.Lambda_inv * f_i;
+    out->xdd[a] = G[a].transpose() * out->object_acceleration + t.Lambda_inv * (G[a].transpose() * share + f_i);
   }
 }
 

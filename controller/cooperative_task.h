@@ -15,6 +15,14 @@
 //    and it accelerates the object as one body, a_o = Lambda_o^-1 w with the arms' inertia
 //    reflected to the object, Lambda_o = sum_a G_a Lambda_a G_a'. Each hand is asked for the
 //    rigid-body acceleration G_a' a_o: both hands move the object together, at any K;
+//  - who carries the load: the object wrench's slow part w_load (w low-passed over
+//    load_filter_s, what holds the object's weight) is shared between the hands by the grasp's
+//    pseudo-inverse G+ w_load, the split that squeezes nothing; only the rest, w - w_load,
+//    accelerates the object as one body. Why: with all of w sent as one rigid-body acceleration,
+//    the load the controller does not model (the object's weight) falls on the hands in
+//    proportion to each arm's inertia Lambda_a, which differ, and the internal impedance must
+//    then deflect to even it out; the object rotates in the fingers (measured: a 5 kg crate
+//    slipped 1.24 mm/s at the default K, 0.58 with the split, 0.55 per hand; docs/controller.md);
 //  - E_i meets its own impedance: K_i = min(K, k_internal_max) per axis, critically damped, its
 //    wrench clipped to f_internal_max and tau_internal_max. That bounds the squeeze the controller
 //    adds, whatever K is. The caps are measured (docs/controller.md, "The cooperative task"):
@@ -33,17 +41,26 @@ struct CooperativeConfig {
   Vector6d k_internal_max = (Vector6d() << 10000, 10000, 10000, 1000, 1000, 1000).finished();
   double f_internal_max = 80.0;    // N: the internal wrench's force, per hand (the bound: 100 N)
   double tau_internal_max = 20.0;  // Nm: its torque, per hand
+  // s: the low-pass time constant that separates the load (shared by G+) from the motion
+  // (one body). Measured on the 5 kg grasps: 0.05 s and 0.5 s slip up to 0.98 and 0.87 mm/s,
+  // 0.2 s up to 0.74; 2 s lets the inertia split back in (1.54).
+  double load_filter_s = 0.2;
 };
 
 struct CooperativeTerms {
   std::array<Vector6d, 2> xdd{};          // the task acceleration each hand is asked for
   std::array<Vector6d, 2> internal{};     // the internal wrench per hand (after the caps)
   Vector6d object_acceleration = Vector6d::Zero();  // a_o about the hands' midpoint
+  // The filter's state, carried from tick to tick: w_load, and whether it has started (the
+  // first cooperative tick starts it at w). Clear load_started when the task stops being used.
+  Vector6d load = Vector6d::Zero();
+  bool load_started = false;
 };
 
 // From both hands' impedance terms (e, ed, Lambda, sqrt(Lambda): impedance_terms), their tool
-// positions and stiffness.
+// positions and stiffness, one tick dt (s) after the last call on the same *out.
 void cooperative_accelerations(const std::array<Eigen::Vector3d, 2>& p, const std::array<ImpedanceTerms, 2>& terms,
-                               const std::array<Vector6d, 2>& K, const CooperativeConfig& config, CooperativeTerms* out);
+                               const std::array<Vector6d, 2>& K, const CooperativeConfig& config, double dt,
+                               CooperativeTerms* out);
 
 }  // namespace davil

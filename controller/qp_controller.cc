@@ -43,7 +43,10 @@ void QpController::build(const ControlInput& in) {
   const bool cooperative = cfg_.task_space == TaskSpace::kCooperative &&
                            (in.ref.grasped || (in.ref.stage == kGrasp && in.ref.phase == kClose));
   if (cooperative)
-    cooperative_accelerations({dyn_[0].tool.translation(), dyn_[1].tool.translation()}, terms_, in.K, cfg_.cooperative, &coop_);
+    cooperative_accelerations({dyn_[0].tool.translation(), dyn_[1].tool.translation()}, terms_, in.K, cfg_.cooperative,
+                              cfg_.dt, &coop_);
+  else
+    coop_.load_started = false;  // the load filter starts again at the next grasp
   for (int a = 0; a < 2; ++a) {
     const ArmDynamics& d = dyn_[a];
     ImpedanceTerms& it = terms_[a];

@@ -55,25 +55,36 @@ TEST(CooperativeTask, ARigidErrorMovesBothHandsAsOneBodyAndMeetsNoInternalImpeda
       h.terms[a].e << delta + theta.cross(r), theta;
       h.terms[a].ed << v + w.cross(r), w;
     }
+    // A sudden error on a grasp that carried no load: the load filter has only just started to see it.
     CooperativeTerms out;
-    cooperative_accelerations(h.p, h.terms, {K, K}, CooperativeConfig{}, &out);
+    out.load_started = true;
+    const CooperativeConfig cfg;
+    cooperative_accelerations(h.p, h.terms, {K, K}, cfg, 0.001, &out);
     for (int a = 0; a < 2; ++a) EXPECT_LT(out.internal[a].norm(), 1e-6) << k;
-    // One body: equal angular accelerations, and the hands' linear ones differ by alpha x (p_L - p_R).
-    const Vector6d& l = out.xdd[0];
-    const Vector6d& r = out.xdd[1];
+    // The motion part (all but the load's share, Lambda_a^-1 G_a' share) moves one body: equal
+    // angular accelerations, and the hands' linear ones differ by alpha x (p_L - p_R).
+    std::array<Matrix6d, 2> G;
+    for (int a = 0; a < 2; ++a) {
+      G[a].setIdentity();
+      G[a].block<3, 3>(3, 0) = skew(h.p[a] - c);
+    }
+    const Vector6d share = (G[0] * G[0].transpose() + G[1] * G[1].transpose()).ldlt().solve(out.load);
+    const Vector6d l = out.xdd[0] - h.terms[0].Lambda_inv * G[0].transpose() * share;
+    const Vector6d r = out.xdd[1] - h.terms[1].Lambda_inv * G[1].transpose() * share;
     const Eigen::Vector3d alpha = out.object_acceleration.tail<3>();
     EXPECT_LT((l.tail<3>() - r.tail<3>()).norm(), 1e-9 * (1 + alpha.norm())) << k;
     EXPECT_LT((l.head<3>() - r.head<3>() - alpha.cross(h.p[0] - h.p[1])).norm(), 1e-9 * (1 + l.norm())) << k;
     // The object wrench is the paper's per-hand wrench summed through the grasp: sum G_a (K e_a + D_a ed_a).
+    // Of it, one tick's worth (dt / load_filter_s) is taken as load; the rest accelerates the object.
     Vector6d wrench = Vector6d::Zero();
     Matrix6d lambda_o = Matrix6d::Zero();
     for (int a = 0; a < 2; ++a) {
-      Matrix6d G = Matrix6d::Identity();
-      G.block<3, 3>(3, 0) = skew(h.p[a] - c);
-      wrench += G * (K.cwiseProduct(h.terms[a].e) + h.terms[a].D * h.terms[a].ed);
-      lambda_o += G * h.terms[a].Lambda * G.transpose();
+      wrench += G[a] * (K.cwiseProduct(h.terms[a].e) + h.terms[a].D * h.terms[a].ed);
+      lambda_o += G[a] * h.terms[a].Lambda * G[a].transpose();
     }
-    EXPECT_LT((lambda_o * out.object_acceleration - wrench).norm(), 1e-6 * wrench.norm()) << k;
+    const double taken = 0.001 / cfg.load_filter_s;
+    EXPECT_LT((out.load - taken * wrench).norm(), 1e-9 * wrench.norm()) << k;
+    EXPECT_LT((lambda_o * out.object_acceleration - (1 - taken) * wrench).norm(), 1e-6 * wrench.norm()) << k;
     EXPECT_GT(out.object_acceleration.norm(), 1.0) << k;  // the errors do move the object
   }
 }
@@ -93,7 +104,7 @@ TEST(CooperativeTask, ASqueezeMovesNothingButMeetsTheInternalImpedanceCappedAtEv
       h.terms[0].ed.setZero();
       h.terms[1].ed.setZero();
       CooperativeTerms out;
-      cooperative_accelerations(h.p, h.terms, {K, K}, cfg, &out);
+      cooperative_accelerations(h.p, h.terms, {K, K}, cfg, 0.001, &out);
       EXPECT_LT(out.object_acceleration.norm(), 1e-9) << k_t << " " << d;
       const double want = std::min(std::min(k_t, cfg.k_internal_max[0]) * d, cfg.f_internal_max);
       for (int a = 0; a < 2; ++a) {
@@ -106,6 +117,48 @@ TEST(CooperativeTask, ASqueezeMovesNothingButMeetsTheInternalImpedanceCappedAtEv
       EXPECT_GT(out.internal[0].head<3>().dot(axis), 0);
       EXPECT_LT(out.internal[1].head<3>().dot(axis), 0);
     }
+  }
+}
+
+// A held load (both hands sagging alike, at rest, for 2 s): the filter takes it all as load, the
+// object is no longer accelerated, and each hand is asked to carry half of it, whatever its arm's
+// inertia. Under a one-body split each hand would carry Lambda_a G_a' Lambda_o^-1 w, in proportion
+// to its own arm's inertia (the two arms' Lambda differ at these random states).
+TEST(CooperativeTask, AHeldLoadIsSharedEquallyWhateverTheArmsInertia) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> sag(0.001, 0.03);
+  const CooperativeConfig cfg;
+  for (double k_t : {100.0, 1600.0, 25600.0, 100000.0}) {
+    Vector6d K;
+    K << k_t, k_t, k_t, k_t / 10, k_t / 10, k_t / 10;
+    Hands h = random_hands(rng, K);
+    const Eigen::Vector3d d(0, 0, sag(rng));  // the references above the hands: lift
+    for (int a = 0; a < 2; ++a) {
+      h.terms[a].e << d, Eigen::Vector3d::Zero();
+      h.terms[a].ed.setZero();
+    }
+    CooperativeTerms out;
+    for (int t = 0; t < 2000; ++t) cooperative_accelerations(h.p, h.terms, {K, K}, cfg, 0.001, &out);
+    const Eigen::Vector3d w = 2.0 * k_t * d;  // the object force: both hands' K d
+    EXPECT_LT(out.object_acceleration.norm(), 1e-4 * w.norm() / 10) << k_t;
+    const Vector6d l = h.terms[0].Lambda * out.xdd[0], r = h.terms[1].Lambda * out.xdd[1];
+    EXPECT_LT((l.head<3>() - 0.5 * w).norm(), 1e-3 * w.norm()) << k_t;
+    EXPECT_LT((r.head<3>() - 0.5 * w).norm(), 1e-3 * w.norm()) << k_t;
+    // No hand is asked to twist the object against the other (the load has no torque about c).
+    EXPECT_LT((l.tail<3>() + r.tail<3>()).norm(), 1e-3 * w.norm()) << k_t;
+    // The split this replaces puts the load where the inertia is: the hands' shares differ.
+    Matrix6d lambda_o = Matrix6d::Zero();
+    std::array<Matrix6d, 2> G;
+    for (int a = 0; a < 2; ++a) {
+      G[a].setIdentity();
+      G[a].block<3, 3>(3, 0) = skew(h.p[a] - 0.5 * (h.p[0] + h.p[1]));
+      lambda_o += G[a] * h.terms[a].Lambda * G[a].transpose();
+    }
+    Vector6d wo;
+    wo << w, Eigen::Vector3d::Zero();
+    const Vector6d a_o = lambda_o.ldlt().solve(wo);
+    const Vector6d l_inertia = h.terms[0].Lambda * G[0].transpose() * a_o;
+    EXPECT_GT((l_inertia.head<3>() - 0.5 * w).norm(), 0.02 * w.norm()) << k_t;
   }
 }
 
