@@ -12,7 +12,7 @@ int main(int argc, char** argv) {
   flags.add("mode", "qp", "qp (QP variable impedance), ic (conventional impedance), ic-osc (impedance with operational-space damping) or hold (gravity compensation)");
   flags.add("solver", o.solver, "qp mode: dual (Goldfarb-Idnani, default) or slsqp (NLopt reference, slow)");
   flags.add("limit-rows", "braking", "qp mode: the joint limit rows - paper (one step or horizon ahead, as printed) or braking (plus each joint's braking bounds and the torque rate limit: docs/controller.md)");
-  flags.add("task-space", "per-hand", "qp mode: the impedance task while the object is held - per-hand (the paper's, one impedance per hand) or cooperative (K on the object's motion, a soft capped impedance between the hands: docs/controller.md)");
+  flags.add("task-space", "cooperative", "qp mode: the impedance task while the object is held - per-hand (the paper's, one impedance per hand) or cooperative (K on the object's motion, a soft capped impedance between the hands: docs/controller.md)");
   flags.add("k", "", "default stiffness kx,ky,kz,kphi,ktheta,kpsi before any STIFFNESS message (default 1500,1500,1500,150,150,150)");
   flags.add("duration", "0", "hold mode: stop after this many simulated seconds (0: until SIGINT/SIGTERM)");
   flags.add("await-stiffness", "0", "lockstep with a policy: at every N-th tick wait for the STIFFNESS decided from that state (N = the policy's period in ticks; 0: never)");

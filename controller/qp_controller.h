@@ -48,9 +48,9 @@ JointLimitRows parse_limit_rows(const std::string& name);
 
 // The impedance task while the object is held: the paper's, one impedance per hand toward its own
 // reference, or the cooperative one (controller/cooperative_task.h): K on the object's motion,
-// a capped impedance on the hands' motion relative to each other. kPerHand stays the default
-// (docs/controller.md: at the default soft K the cooperative task lets a 5 kg crate slip in the
-// grasp at 1.24 mm/s, against 0.55 per hand).
+// a capped impedance on the hands' motion relative to each other. kCooperative is the default
+// (docs/controller.md: at 100000 N/m it places what the per-hand law drops, at 36 N of squeeze
+// against 439 N).
 enum class TaskSpace { kPerHand, kCooperative };
 // "per-hand" | "cooperative"; throws std::invalid_argument naming the choices.
 TaskSpace parse_task_space(const std::string& name);
@@ -66,7 +66,7 @@ struct QpControllerConfig {
   // Share of a joint's modelled jerk and deceleration the braking bounds rely on: the estimates
   // take one joint at a time (1/M_jj) while the others move too, and the model knows no object.
   double braking_share = 0.5;
-  TaskSpace task_space = TaskSpace::kPerHand;
+  TaskSpace task_space = TaskSpace::kCooperative;
   CooperativeConfig cooperative;
 };
 

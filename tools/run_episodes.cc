@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
   flags.add("mass", "1", "kg: 0.5, 1, 2.5, 5, a comma list, or 'all'");
   flags.add("law", "qp", "control law: qp | ic (conventional impedance) | ic-osc (impedance with operational-space damping)");
   flags.add("solver", "dual", "QP solver: dual | slsqp");
-  flags.add("task-space", "per-hand", "QP impedance task while the object is held: per-hand (the paper's, one impedance per hand) | cooperative (K on the object's motion, a soft capped impedance between the hands: docs/controller.md)");
+  flags.add("task-space", "cooperative", "QP impedance task while the object is held: per-hand (the paper's, one impedance per hand) | cooperative (K on the object's motion, a soft capped impedance between the hands: docs/controller.md)");
   flags.add("limit-rows", "braking", "QP joint limit rows: paper (one step/horizon ahead) | braking (plus each joint's braking bounds and the torque rate: docs/controller.md)");
   flags.add("condition", "ideal", "ideal (the paper's simulation) | real (friction, state noise, one tick of delay)");
   flags.add("k", "", "fixed stiffness kx,ky,kz,kphi,ktheta,kpsi (default: the controller default)");

@@ -22,7 +22,7 @@ set -uo pipefail
 here="$(cd "$(dirname "$0")/../.." && pwd)"
 bin="${DAVIL_BUILD_DIR:-$here/build}"
 url="udpm://239.255.76.67:7667?ttl=0"
-object=chair mass=1 seed=1 grasp=0 condition=ideal mode=qp solver=dual limit_rows=braking task_space=per-hand k="" log="" lockstep="" timeout=120 policy= rt=0
+object=chair mass=1 seed=1 grasp=0 condition=ideal mode=qp solver=dual limit_rows=braking task_space=cooperative k="" log="" lockstep="" timeout=120 policy= rt=0
 fast_url="" group_split=0 group="" hosts="" view=0
 for p in sim_server trajectory controller policy_server episode; do eval "host_$p=local hostname_$p=local extra_$p=()"; done
 # The group file first, so that the command line's flags override its options.
