@@ -28,6 +28,7 @@ struct ControlOutput {
   std::array<double, 2> finger_width{}, finger_force{};
   std::array<Pose, 2> x;                 // measured tool poses
   std::array<Vector6d, 2> ee_error{};    // position (m), orientation (rad)
+  std::array<Vector6d, 2> ee_error_rate{};  // its rate: reference twist minus the hand's (m/s, rad/s)
   std::array<Matrix6d, 2> D{};           // damping used
   int qp_status = -1;                    // 0 solved, 1 infeasible (fallback ran), 2 hand distance exceeded, -1 no QP
   int qp_iterations = 0;

@@ -4,20 +4,18 @@
 
 namespace davil {
 
-namespace {
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d s;
-  s << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return s;
-}
-
-// G_a: hand wrench [f; tau] at p_a to the object wrench about c (r_a = p_a - c).
 Matrix6d grasp_block(const Eigen::Vector3d& r) {
   Matrix6d g = Matrix6d::Identity();
-  g.block<3, 3>(3, 0) = skew(r);
+  g(3, 1) = -r.z();  // the lower left block is [r]x: r x f
+  g(3, 2) = r.y();
+  g(4, 0) = r.z();
+  g(4, 2) = -r.x();
+  g(5, 0) = -r.y();
+  g(5, 1) = r.x();
   return g;
 }
+
+namespace {
 
 // The part of both hands' 6-vectors a rigid motion of the object explains (least squares).
 void rigid_part(const std::array<Matrix6d, 2>& G, const Eigen::LDLT<Matrix6d>& GGt, const std::array<Vector6d, 2>& v,

@@ -57,6 +57,9 @@ struct CooperativeTerms {
   bool load_started = false;
 };
 
+// G_a: a hand's wrench [f; tau] at p_a to the object wrench about c, r_a = p_a - c: [I 0; [r_a]x I].
+Matrix6d grasp_block(const Eigen::Vector3d& r);
+
 // From both hands' impedance terms (e, ed, Lambda, sqrt(Lambda): impedance_terms), their tool
 // positions and stiffness, one tick dt (s) after the last call on the same *out.
 void cooperative_accelerations(const std::array<Eigen::Vector3d, 2>& p, const std::array<ImpedanceTerms, 2>& terms,

@@ -15,6 +15,7 @@ class DualArmModel {
                         const Eigen::Isometry3d& left_base = default_base(0),
                         const Eigen::Isometry3d& right_base = default_base(1));
   const RobotModel& arm(int a) const { return arms_[a]; }
+  std::array<ArmLimits, 2> limits() const { return {arms_[0].limits(), arms_[1].limits()}; }
   void compute(const Vector14d& q, const Vector14d& qd, const std::array<double, 2>& finger_width,
                std::array<ArmDynamics, 2>* out) const;
   // h = C qd + g for both arms: the torque that holds the arms where they are.

@@ -24,6 +24,7 @@ void IcController::compute(const ControlInput& in, ControlOutput* out) {
     out->tau.segment<7>(7 * a) = d.J.transpose() * f + d.h + N * posture;
     out->D[a] = damping.asDiagonal();
     out->ee_error[a] = e;
+    out->ee_error_rate[a] = ed;
     out->x[a] = Pose::from(d.tool);
   }
   command_gripper_without_qp(in, out);

@@ -14,6 +14,7 @@ void OscIcController::compute(const ControlInput& in, ControlOutput* out) {
     out->tau.segment<7>(7 * a) = d.J.transpose() * terms_.f + d.h + N * (d.M * posture);
     out->D[a] = terms_.D;
     out->ee_error[a] = terms_.e;
+    out->ee_error_rate[a] = terms_.ed;
     out->x[a] = Pose::from(d.tool);
   }
   command_gripper_without_qp(in, out);

@@ -211,6 +211,7 @@ void QpController::compute(const ControlInput& in, ControlOutput* out) {
     out->tau.segment<7>(7 * a) = d.M * qdd + d.h;
     out->D[a] = terms_[a].D;
     out->ee_error[a] = terms_[a].e;
+    out->ee_error_rate[a] = terms_[a].ed;
     out->x[a] = Pose::from(d.tool);
   }
   out->finger_width = in.ref.finger_width;

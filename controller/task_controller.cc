@@ -21,7 +21,10 @@ std::unique_ptr<ControlLaw> make_control_law(const DualArmModel& model, const Ta
 }
 
 TaskController::TaskController(const DualArmModel& model, const TaskControllerConfig& config)
-    : cfg_(config), limits_{model.arm(0).limits(), model.arm(1).limits()}, law_(make_control_law(model, config)) {}
+    : cfg_(config),
+      limits_(model.limits()),
+      law_(make_control_law(model, config)),
+      tanks_{StiffnessTank(config.tank), StiffnessTank(config.tank)} {}
 
 void TaskController::start(const Plan& plan, const ArmStateView& first) {
   plan_ = plan;
@@ -32,6 +35,10 @@ void TaskController::start(const Plan& plan, const ArmStateView& first) {
   resume_plan_ = plan_tick_ = 0;
   in_.ref = PlanSample();
   in_.has_tau_prev = false;
+  for (int a = 0; a < 2; ++a) {
+    tanks_[a].reset();
+    last_error_[a].setZero();
+  }
 }
 
 void TaskController::resume_after_outage(int64_t state_tick) {
@@ -44,7 +51,7 @@ void TaskController::step(const ArmStateView& s, const std::array<Vector6d, 2>& 
   in_.q = s.q;
   in_.qd = s.qd;
   in_.finger_width = s.finger_width;
-  in_.K = K;
+  for (int a = 0; a < 2; ++a) in_.K[a] = tanks_[a].admit(K[a], last_error_[a]);
   double rate = 1;
   if (resume_tick_ < 0) {
     plan_tick_ = double(s.tick);
@@ -64,6 +71,10 @@ void TaskController::step(const ArmStateView& s, const std::array<Vector6d, 2>& 
   }
   if (hook_) hook_(in_);
   law_->compute(in_, out);
+  for (int a = 0; a < 2; ++a) {
+    tanks_[a].fill(out->ee_error_rate[a], out->D[a], cfg_.dt);
+    last_error_[a] = out->ee_error[a];
+  }
   in_.tau_prev = out->tau;
   in_.has_tau_prev = true;
   if (!in_.ref.done) {

@@ -11,6 +11,7 @@
 #include "controller/ic_controller.h"
 #include "controller/osc_ic_controller.h"
 #include "controller/qp_controller.h"
+#include "controller/stiffness_tank.h"
 
 namespace davil {
 
@@ -30,6 +31,7 @@ struct TaskControllerConfig {
   IcControllerConfig ic;
   OscIcControllerConfig ic_osc;
   double dt = 0.001;
+  StiffnessTankConfig tank;  // every law: K changes paid from an energy tank (stiffness_tank.h)
 };
 
 // Throws std::invalid_argument naming the valid choices.
@@ -55,11 +57,15 @@ class TaskController {
   // Called after the plan is sampled and before the law runs (tests perturb references).
   void set_input_hook(std::function<void(ControlInput&)> hook) { hook_ = std::move(hook); }
   ControlLaw& law() { return *law_; }
+  // Arm a's stiffness tank: the K it admitted last tick, what it holds, what raises took from it.
+  const StiffnessTank& tank(int a) const { return tanks_[a]; }
 
  private:
   TaskControllerConfig cfg_;
   std::array<ArmLimits, 2> limits_;  // for the metrics' joint columns
   std::unique_ptr<ControlLaw> law_;
+  std::array<StiffnessTank, 2> tanks_;
+  std::array<Vector6d, 2> last_error_{};  // the pose error of the last tick: what a raise costs
   Plan plan_;
   ControlInput in_;
   EpisodeMetrics metrics_;

@@ -92,6 +92,11 @@ EpisodeResult EpisodeRunner::run(const EpisodeConfig& config, StiffnessSource& s
     if (config.on_tick) config.on_tick(sim.state().tick, ctl.ref(), sim.scene());
   }
   res.metrics = ctl.metrics();
+  for (int a = 0; a < 2; ++a) {
+    res.stiffness_held_ticks += ctl.tank(a).held_ticks();
+    res.stiffness_net_j += ctl.tank(a).injected();
+    res.stiffness_budget_j += config.controller.tank.initial_j + ctl.tank(a).filled();
+  }
   res.ticks = sim.state().tick;
   res.qp_solve_us_mean = res.ticks ? qp_sum / double(res.ticks) : 0;
   if (res.ticks) res.mean_k /= double(res.ticks);

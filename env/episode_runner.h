@@ -34,6 +34,11 @@ struct EpisodeResult {
   int64_t ticks = 0;
   double wall_s = 0;
   double qp_solve_us_mean = 0, qp_solve_us_max = 0;
+  // The stiffness tanks (both arms): ticks on which a raise of K was cut short, and the net J
+  // that K changes put into the impedance springs (raises paid minus lowerings returned).
+  int64_t stiffness_held_ticks = 0;
+  double stiffness_net_j = 0;
+  double stiffness_budget_j = 0;  // what the tanks could have paid: their start plus the dampers' fill
 };
 
 class EpisodeRunner {

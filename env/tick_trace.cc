@@ -35,10 +35,7 @@ std::string to_csv(const TraceRow& r) {
 }
 
 const std::array<ArmLimits, 2>& panda_limits() {
-  static const std::array<ArmLimits, 2> limits = [] {
-    const DualArmModel model;
-    return std::array<ArmLimits, 2>{model.arm(0).limits(), model.arm(1).limits()};
-  }();
+  static const std::array<ArmLimits, 2> limits = DualArmModel().limits();
   return limits;
 }
 

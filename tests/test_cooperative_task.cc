@@ -14,12 +14,6 @@
 namespace davil {
 namespace {
 
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d s;
-  s << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return s;
-}
-
 // Both hands' impedance terms at a random state, their errors replaced by the given ones.
 struct Hands {
   std::array<ArmDynamics, 2> dyn;
@@ -36,6 +30,15 @@ Hands random_hands(std::mt19937& rng, const Vector6d& K) {
     h.p[a] = h.dyn[a].tool.translation();
   }
   return h;
+}
+
+TEST(CooperativeTask, TheGraspBlockMovesAWrenchToTheObjectsCentre) {
+  const Eigen::Vector3d r(0.3, -0.2, 0.1), f(1.0, 2.0, -3.0), tau(0.5, -0.1, 0.2);
+  Vector6d w;
+  w << f, tau;
+  const Vector6d o = grasp_block(r) * w;
+  EXPECT_LT((o.head<3>() - f).norm(), 1e-15);
+  EXPECT_LT((o.tail<3>() - (tau + r.cross(f))).norm(), 1e-15);
 }
 
 TEST(CooperativeTask, ARigidErrorMovesBothHandsAsOneBodyAndMeetsNoInternalImpedance) {
@@ -63,11 +66,7 @@ TEST(CooperativeTask, ARigidErrorMovesBothHandsAsOneBodyAndMeetsNoInternalImpeda
     for (int a = 0; a < 2; ++a) EXPECT_LT(out.internal[a].norm(), 1e-6) << k;
     // The motion part (all but the load's share, Lambda_a^-1 G_a' share) moves one body: equal
     // angular accelerations, and the hands' linear ones differ by alpha x (p_L - p_R).
-    std::array<Matrix6d, 2> G;
-    for (int a = 0; a < 2; ++a) {
-      G[a].setIdentity();
-      G[a].block<3, 3>(3, 0) = skew(h.p[a] - c);
-    }
+    const std::array<Matrix6d, 2> G{grasp_block(h.p[0] - c), grasp_block(h.p[1] - c)};
     const Vector6d share = (G[0] * G[0].transpose() + G[1] * G[1].transpose()).ldlt().solve(out.load);
     const Vector6d l = out.xdd[0] - h.terms[0].Lambda_inv * G[0].transpose() * share;
     const Vector6d r = out.xdd[1] - h.terms[1].Lambda_inv * G[1].transpose() * share;
@@ -148,12 +147,9 @@ TEST(CooperativeTask, AHeldLoadIsSharedEquallyWhateverTheArmsInertia) {
     EXPECT_LT((l.tail<3>() + r.tail<3>()).norm(), 1e-3 * w.norm()) << k_t;
     // The split this replaces puts the load where the inertia is: the hands' shares differ.
     Matrix6d lambda_o = Matrix6d::Zero();
-    std::array<Matrix6d, 2> G;
-    for (int a = 0; a < 2; ++a) {
-      G[a].setIdentity();
-      G[a].block<3, 3>(3, 0) = skew(h.p[a] - 0.5 * (h.p[0] + h.p[1]));
-      lambda_o += G[a] * h.terms[a].Lambda * G[a].transpose();
-    }
+    const Eigen::Vector3d c = 0.5 * (h.p[0] + h.p[1]);
+    const std::array<Matrix6d, 2> G{grasp_block(h.p[0] - c), grasp_block(h.p[1] - c)};
+    for (int a = 0; a < 2; ++a) lambda_o += G[a] * h.terms[a].Lambda * G[a].transpose();
     Vector6d wo;
     wo << w, Eigen::Vector3d::Zero();
     const Vector6d a_o = lambda_o.ldlt().solve(wo);

@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
   flags.add("law", "qp", "control law: qp | ic (conventional impedance) | ic-osc (impedance with operational-space damping)");
   flags.add("solver", "dual", "QP solver: dual | slsqp");
   flags.add("task-space", "cooperative", "QP impedance task while the object is held: per-hand (the paper's, one impedance per hand) | cooperative (K on the object's motion, a soft capped impedance between the hands: docs/controller.md)");
+  flags.add("stiffness-tank", "on", "on: K changes are paid from an energy tank per arm, so no K stream injects energy beyond its budget (docs/controller.md) | off (the paper's controller)");
   flags.add("limit-rows", "braking", "QP joint limit rows: paper (one step/horizon ahead) | braking (plus each joint's braking bounds and the torque rate: docs/controller.md)");
   flags.add("condition", "ideal", "ideal (the paper's simulation) | real (friction, state noise, one tick of delay)");
   flags.add("k", "", "fixed stiffness kx,ky,kz,kphi,ktheta,kpsi (default: the controller default)");
@@ -107,6 +108,7 @@ int main(int argc, char** argv) {
       probe.solver = flags.str("solver");
       probe.qp.limit_rows = parse_limit_rows(flags.str("limit-rows"));
       probe.qp.task_space = parse_task_space(flags.str("task-space"));
+      parse_stiffness_tank(flags.str("stiffness-tank"));
       DualArmModel model;
       make_control_law(model, probe);  // bad law or solver: fail now
     }
@@ -194,6 +196,7 @@ int main(int argc, char** argv) {
           c.controller.solver = flags.str("solver");
           c.controller.qp.limit_rows = parse_limit_rows(flags.str("limit-rows"));
           c.controller.qp.task_space = parse_task_space(flags.str("task-space"));
+          c.controller.tank.enabled = parse_stiffness_tank(flags.str("stiffness-tank"));
           std::vector<int> stages;  // the plan stage at each tick, for the K trace
           if (learned && !flags.str("k-trace").empty())
             c.on_command = [&](int64_t, const PlanSample& ref, ControlOutput&) { stages.push_back(ref.stage); };
@@ -217,11 +220,11 @@ int main(int argc, char** argv) {
           char line[500];
           std::snprintf(line, sizeof line,
                         "%-8s %3.1f kg seed %3lld: tracking %.4f m, carry %.4f m, ee %.4f/%.4f m, max %.4f m, goal %.4f m, "
-                        "%s%s, infeasible %lld, internal %.1f N, qp %.1f/%.1f us, torque digest %016llx, %.2f s wall\n",
+                        "%s%s, infeasible %lld, internal %.1f N, tank held %lld ticks, net %.3f J, qp %.1f/%.1f us, torque digest %016llx, %.2f s wall\n",
                         c.task.object.c_str(), c.task.mass, (long long)c.task.seed, m.tracking_error(), m.carry_error(),
                         m.ee_error(0), m.ee_error(1), m.max_object_error(), m.final_goal_error(),
                         m.success() ? "success" : "FAIL", m.dropped() ? " dropped" : "", (long long)m.infeasible_ticks(),
-                        m.max_internal_force(), r.qp_solve_us_mean, r.qp_solve_us_max, (unsigned long long)m.torque_digest(), r.wall_s);
+                        m.max_internal_force(), (long long)r.stiffness_held_ticks, r.stiffness_net_j, r.qp_solve_us_mean, r.qp_solve_us_max, (unsigned long long)m.torque_digest(), r.wall_s);
           const EpisodeRow row = episode_row(method, condition.name, c.task, r);
           return Done{line, trace, std::move(tick_trace), to_csv(row), m};
         },
