@@ -121,9 +121,7 @@ int main(int argc, char** argv) {
   Plan plan = make_plan(c.task, runner.grasps(), tool_poses(sc.state()), c.timing);
   runner.run(st, K);
   StiffnessPair k{default_stiffness(), default_stiffness()};
-  auto replay = [&](bool paced, JointLimitRows rows = JointLimitRows::kPaper) {
-    TaskControllerConfig cfg;
-    cfg.qp.limit_rows = rows;
+  auto replay_with = [&](bool paced, const TaskControllerConfig& cfg) {
     TaskController ctl(runner.model(), cfg);
     ctl.start(plan, first);
     ControlOutput out;
@@ -143,6 +141,11 @@ int main(int argc, char** argv) {
     }
     return us;
   };
+  auto replay = [&](bool paced, JointLimitRows rows = JointLimitRows::kPaper) {
+    TaskControllerConfig cfg;
+    cfg.qp.limit_rows = rows;
+    return replay_with(paced, cfg);
+  };
   std::vector<double> hot = replay(false), paced = replay(true);
   std::printf("controller tick replayed over %zu states: back to back p50 %.1f us, p99 %.1f us; paced at 1 kHz "
               "(sleeping between ticks) p50 %.1f us, p99 %.1f us: %.2fx at the median, %.2fx at p99\n",
@@ -158,5 +161,22 @@ int main(int argc, char** argv) {
   std::printf("controller tick with the paper's limit rows p50 %.1f us (p99 %.1f), with the braking bounds p50 %.1f us "
               "(p99 %.1f): %.2fx at the median\n",
               pct(paper, 0.5), pct(paper, 0.99), pct(braking, 0.5), pct(braking, 0.99), pct(braking, 0.5) / pct(paper, 0.5));
+
+  // 6. The paper's controller as printed (its rows, one impedance per hand, no stiffness tank)
+  //    against the default (braking rows, the cooperative task, the tank), alternating rounds.
+  //    Issue 28's aim: the default's p99 at most 1.2x the paper controller's.
+  TaskControllerConfig as_printed;
+  as_printed.qp.limit_rows = JointLimitRows::kPaper;
+  as_printed.qp.task_space = TaskSpace::kPerHand;
+  as_printed.tank.enabled = false;
+  std::vector<double> printed, now;
+  for (int round = 0; round < 3; ++round) {
+    for (double u : replay_with(false, as_printed)) printed.push_back(u);
+    for (double u : replay_with(false, TaskControllerConfig{})) now.push_back(u);
+  }
+  std::printf("controller tick, the paper's controller p50 %.1f us (p99 %.1f), the default (braking, cooperative, tank) "
+              "p50 %.1f us (p99 %.1f): %.2fx at the median, %.2fx at p99 (aim <= 1.2x)\n",
+              pct(printed, 0.5), pct(printed, 0.99), pct(now, 0.5), pct(now, 0.99), pct(now, 0.5) / pct(printed, 0.5),
+              pct(now, 0.99) / pct(printed, 0.99));
   return 0;
 }
