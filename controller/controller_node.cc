@@ -38,6 +38,7 @@ ControllerCoreConfig core_config(const ControllerNodeOptions& o) {
   c.controller.qp.limit_rows = o.limit_rows;
   c.controller.qp.task_space = o.task_space;
   c.controller.tank.enabled = o.stiffness_tank;
+  c.controller.grasp_posture = o.grasp_posture;
   c.default_k = o.default_k;
   c.hold_duration_s = o.duration_s;
   return c;

@@ -28,6 +28,7 @@ struct ControllerNodeOptions {
   JointLimitRows limit_rows = JointLimitRows::kBraking;  // qp mode: the QP's joint limit rows
   TaskSpace task_space = TaskSpace::kCooperative;      // qp mode: the impedance task while held
   bool stiffness_tank = true;                          // K changes paid from an energy tank
+  bool grasp_posture = true;                           // posture reference: the grasp's (or the start's)
   Vector6d default_k = default_stiffness();
   double duration_s = 0;         // hold mode: stop after this much simulated time (0: until signalled)
   int64_t state_timeout_ms = 0;  // exit with an error if no state arrives for this long (0: wait)

@@ -1,5 +1,6 @@
 // controller: joint torque commands for both arms from ARM_STATE, over LCM.
 #include "controller/controller_node.h"
+#include "controller/grasp_posture.h"
 #include "controller/stiffness_tank.h"
 #include "node/flags.h"
 #include "node/process.h"
@@ -14,6 +15,7 @@ int main(int argc, char** argv) {
   flags.add("solver", o.solver, "qp mode: dual (Goldfarb-Idnani, default) or slsqp (NLopt reference, slow)");
   flags.add("limit-rows", "braking", "qp mode: the joint limit rows - paper (one step or horizon ahead, as printed) or braking (plus each joint's braking bounds and the torque rate limit: docs/controller.md)");
   flags.add("task-space", "cooperative", "qp mode: the impedance task while the object is held - per-hand (the paper's, one impedance per hand) or cooperative (K on the object's motion, a soft capped impedance between the hands: docs/controller.md)");
+  flags.add("posture", "grasp", "qp and ic modes: the posture reference until the grasp closes - grasp (both hands' grasp posture: docs/controller.md) or start (the episode's first posture)");
   flags.add("stiffness-tank", "on", "on: K changes are paid from an energy tank per arm, so no STIFFNESS stream injects energy beyond its budget (docs/controller.md) - off: the paper's controller");
   flags.add("k", "", "default stiffness kx,ky,kz,kphi,ktheta,kpsi before any STIFFNESS message (default 1500,1500,1500,150,150,150)");
   flags.add("duration", "0", "hold mode: stop after this many simulated seconds (0: until SIGINT/SIGTERM)");
@@ -32,6 +34,7 @@ int main(int argc, char** argv) {
     o.limit_rows = davil::parse_limit_rows(flags.str("limit-rows"));
     o.task_space = davil::parse_task_space(flags.str("task-space"));
     o.stiffness_tank = davil::parse_stiffness_tank(flags.str("stiffness-tank"));
+    o.grasp_posture = davil::parse_posture(flags.str("posture"));
     if (!flags.str("k").empty()) o.default_k = davil::parse_stiffness(flags.str("k"));
     o.duration_s = flags.num("duration", 0, 1e9);
     o.state_timeout_ms = flags.integer("state-timeout-ms", 0, 86400000);

@@ -21,7 +21,8 @@ std::unique_ptr<ControlLaw> make_control_law(const DualArmModel& model, const Ta
 }
 
 TaskController::TaskController(const DualArmModel& model, const TaskControllerConfig& config)
-    : cfg_(config),
+    : model_(model),
+      cfg_(config),
       limits_(model.limits()),
       law_(make_control_law(model, config)),
       tanks_{StiffnessTank(config.tank), StiffnessTank(config.tank)} {}
@@ -29,7 +30,7 @@ TaskController::TaskController(const DualArmModel& model, const TaskControllerCo
 void TaskController::start(const Plan& plan, const ArmStateView& first) {
   plan_ = plan;
   metrics_.reset();
-  law_->set_posture(first.q);
+  law_->set_posture(cfg_.grasp_posture ? grasp_posture(model_, plan_, first.q) : Vector14d(first.q));
   contact_posture_set_ = false;
   resume_tick_ = -1;
   resume_plan_ = plan_tick_ = 0;

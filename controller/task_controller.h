@@ -8,6 +8,7 @@
 #include <string>
 
 #include "controller/episode_metrics.h"
+#include "controller/grasp_posture.h"
 #include "controller/ic_controller.h"
 #include "controller/osc_ic_controller.h"
 #include "controller/qp_controller.h"
@@ -32,6 +33,10 @@ struct TaskControllerConfig {
   OscIcControllerConfig ic_osc;
   double dt = 0.001;
   StiffnessTankConfig tank;  // every law: K changes paid from an energy tank (stiffness_tank.h)
+  // The posture reference until the grasp closes: the grasp's own posture (grasp_posture.h), or
+  // the episode's first posture (false: as before issue 28). From the close on, the posture at
+  // contact either way.
+  bool grasp_posture = true;
 };
 
 // Throws std::invalid_argument naming the valid choices.
@@ -61,6 +66,7 @@ class TaskController {
   const StiffnessTank& tank(int a) const { return tanks_[a]; }
 
  private:
+  const DualArmModel& model_;
   TaskControllerConfig cfg_;
   std::array<ArmLimits, 2> limits_;  // for the metrics' joint columns
   std::unique_ptr<ControlLaw> law_;

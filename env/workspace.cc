@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "controller/grasp_posture.h"
 #include "trajectory/motion.h"
 
 namespace davil {
@@ -132,30 +133,7 @@ Pose Workspace::start(const std::string& object) { return scene(object).start; }
 // residual would fight convergence); joint limits less the margin are enforced by clamping
 // each step. True when within 0.5 mm and 0.005 rad.
 bool Workspace::ik(int arm, const Pose& target, Vector7d* q, int max_steps) const {
-  const RobotModel& rm = model_.arm(arm);
-  const ArmLimits& lim = rm.limits();
-  const Vector7d lo = lim.q_min.array() + kJointMargin, hi = lim.q_max.array() - kJointMargin;
-  Vector7d x = q->cwiseMax(lo).cwiseMin(hi);
-  ArmDynamics d;
-  for (int it = 0; it < max_steps; ++it) {
-    rm.compute(x, Vector7d::Zero(), 0.04, &d);
-    Vector6d e;
-    e.head<3>() = target.p - d.tool.translation();
-    e.tail<3>() = rotation_error(target.q, Eigen::Quaterniond(d.tool.linear()));
-    if (e.head<3>().norm() < 5e-4 && e.tail<3>().norm() < 5e-3) {
-      *q = x;
-      return true;
-    }
-    const double lambda = 0.05;
-    Matrix6d JJt = d.J * d.J.transpose() + lambda * lambda * Matrix6d::Identity();
-    Eigen::Matrix<double, 7, 6> Jp = d.J.transpose() * JJt.ldlt().solve(Matrix6d::Identity());
-    Vector7d step = Jp * e;
-    double n = step.cwiseAbs().maxCoeff();
-    if (n > 0.3) step *= 0.3 / n;
-    x = (x + step).cwiseMax(lo).cwiseMin(hi);
-  }
-  *q = x;
-  return false;
+  return inverse_kinematics(model_.arm(arm), target, kJointMargin, max_steps, q);
 }
 
 std::string Workspace::collision(ObjectScene& os, const Pose& pose, const Vector14d& q) const {
@@ -280,7 +258,14 @@ GoalDraw Workspace::sample(const std::string& object, int pair, const WorkspaceB
     d.goal.q = (Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())) * os.start.q).normalized();
     d.waypoint_z = os.start.p.z() + wz;
     // The goal alone first: most candidates fail there, and cheaply.
-    if (reachable(object, pair, d.goal).ok && path_reachable(object, pair, d.goal, d.waypoint_z).ok) return d;
+    const Reach at_goal = reachable(object, pair, d.goal);
+    if (!at_goal.ok) {
+      ++d.rejected["goal: " + at_goal.why];
+      continue;
+    }
+    const Reach path = path_reachable(object, pair, d.goal, d.waypoint_z);
+    if (path.ok) return d;
+    ++d.rejected[path.why];
   }
   throw std::runtime_error("no reachable goal for " + object + " grasp pair " + std::to_string(pair) +
                            " after 20000 candidates: is models/workspace.txt measured for this model?");

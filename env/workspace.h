@@ -45,6 +45,9 @@ struct GoalDraw {
   Pose goal;
   double waypoint_z = 0;  // absolute height of the waypoint
   int tries = 0;          // candidates drawn until one was accepted
+  // Why the tries - 1 rejected candidates failed: "goal: ...", "pick path: ..." or "place path:
+  // ..." and the first check that failed (Reach::why), with how many failed so.
+  std::map<std::string, int> rejected;
 };
 
 class Workspace {

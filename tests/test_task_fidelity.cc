@@ -204,6 +204,14 @@ TEST(TaskFidelity, SampledGoalsLieInTheMeasuredWorkspace) {
       ASSERT_TRUE(box.contains(start, d.goal)) << object << " goal " << i;
       ASSERT_GE(d.goal.p.z(), start.p.z() - 1e-12);
       ASSERT_GE(d.waypoint_z, start.p.z() + Workspace::kMinWaypointRise - 1e-12);
+      // Every rejected candidate is counted once, under the check that failed it.
+      int rejected = 0;
+      for (const auto& [why, n] : d.rejected) {
+        rejected += n;
+        ASSERT_TRUE(why.rfind("goal: ", 0) == 0 || why.rfind("pick path: ", 0) == 0 || why.rfind("place path: ", 0) == 0)
+            << why;
+      }
+      ASSERT_EQ(rejected, d.tries - 1) << object << " goal " << i;
       Reach r = ws.reachable(object, pair, d.goal);
       ASSERT_TRUE(r.ok) << object << " goal " << i << ": " << r.why;
       if (i < 50) {

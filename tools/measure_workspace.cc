@@ -17,12 +17,32 @@ int main(int argc, char** argv) {
   flags.add("seed", "1", "candidate draw seed");
   flags.add("out", default_workspace_path(), "workspace file to write");
   flags.add("points", "", "directory for per-object point CSVs (reachable candidates, 100 sampled goals)");
+  flags.add("draws", "0", "N > 0: measure nothing; draw N goals per object (seeds --seed ...) from the workspace file --out and report the share of candidates rejected, and why");
   int code = 0;
   if (!flags.parse(argc, argv, &code)) return code;
   try {
     Workspace ws;
     std::vector<std::string> objects =
         flags.str("object") == "all" ? ws.grasps().objects() : std::vector<std::string>{flags.str("object")};
+    if (const int64_t draws = flags.integer("draws", 0, 1000000); draws > 0) {
+      const auto boxes = load_workspace(flags.str("out"));
+      for (const auto& o : objects) {
+        auto box = boxes.find(o);
+        if (box == boxes.end()) throw std::invalid_argument("object '" + o + "' has no workspace in " + flags.str("out"));
+        long long tried = 0;
+        std::map<std::string, int> why;
+        for (int64_t i = 0; i < draws; ++i) {
+          const GoalDraw d = ws.sample(o, 0, box->second, uint64_t(flags.integer("seed") + i));
+          tried += d.tries;
+          for (const auto& [reason, n] : d.rejected) why[reason] += n;
+        }
+        std::printf("%-8s %lld goals from %lld candidates: %.1f %% rejected\n", o.c_str(), (long long)draws, tried,
+                    100.0 * double(tried - draws) / double(tried));
+        for (const auto& [reason, n] : why) std::printf("  %5.1f %%  %s\n", 100.0 * n / double(tried), reason.c_str());
+        std::fflush(stdout);
+      }
+      return 0;
+    }
     std::map<std::string, WorkspaceBox> boxes;
     // Measuring one object keeps the others' lines of an existing file.
     if (flags.str("object") != "all" && std::ifstream(flags.str("out")).good()) boxes = load_workspace(flags.str("out"));

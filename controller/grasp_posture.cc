@@ -1,0 +1,52 @@
+#include "controller/grasp_posture.h"
+
+#include <stdexcept>
+
+namespace davil {
+
+bool parse_posture(const std::string& value) {
+  if (value == "grasp") return true;
+  if (value == "start") return false;
+  throw std::invalid_argument("posture '" + value + "': choose grasp or start");
+}
+
+bool inverse_kinematics(const RobotModel& arm, const Pose& target, double margin, int max_steps, Vector7d* q) {
+  const ArmLimits& lim = arm.limits();
+  const Vector7d lo = lim.q_min.array() + margin, hi = lim.q_max.array() - margin;
+  Vector7d x = q->cwiseMax(lo).cwiseMin(hi);
+  ArmDynamics d;
+  for (int it = 0; it < max_steps; ++it) {
+    arm.compute(x, Vector7d::Zero(), 0.04, &d);
+    Vector6d e;
+    e.head<3>() = target.p - d.tool.translation();
+    e.tail<3>() = rotation_error(target.q, Eigen::Quaterniond(d.tool.linear()));
+    if (e.head<3>().norm() < 5e-4 && e.tail<3>().norm() < 5e-3) {
+      *q = x;
+      return true;
+    }
+    const double lambda = 0.05;
+    Matrix6d JJt = d.J * d.J.transpose() + lambda * lambda * Matrix6d::Identity();
+    Eigen::Matrix<double, 7, 6> Jp = d.J.transpose() * JJt.ldlt().solve(Matrix6d::Identity());
+    Vector7d step = Jp * e;
+    double n = step.cwiseAbs().maxCoeff();
+    if (n > 0.3) step *= 0.3 / n;  // at most 0.3 rad a step: stays on the branch it starts on
+    x = (x + step).cwiseMax(lo).cwiseMin(hi);
+  }
+  *q = x;
+  return false;
+}
+
+Vector14d grasp_posture(const DualArmModel& model, const Plan& plan, const Vector14d& first) {
+  Vector14d posture = first;
+  if (plan.phases.empty()) return posture;
+  const Pose& object = plan.phases.front().start;
+  for (int a = 0; a < 2; ++a) {
+    Vector7d q = first.segment<7>(7 * a);
+    if (inverse_kinematics(model.arm(a), object * (a == 0 ? plan.grasp.left : plan.grasp.right), kPostureMargin,
+                           kPostureIkSteps, &q))
+      posture.segment<7>(7 * a) = q;
+  }
+  return posture;
+}
+
+}  // namespace davil

@@ -1,0 +1,68 @@
+// The posture reference for the approach (controller/grasp_posture.h): both hands' grasp posture,
+// inside the joint margins, the same solution the workspace's reach check starts from; and in
+// closed loop, a stockpot grasp the start posture let drift onto a joint limit (dropped on the
+// pick) is placed with it.
+#include <gtest/gtest.h>
+
+#include "controller/grasp_posture.h"
+#include "env/episode_runner.h"
+#include "env/workspace.h"
+
+namespace davil {
+namespace {
+
+TEST(GraspPosture, HoldsEveryObjectsGraspInsideTheMarginsAsTheWorkspaceFindsIt) {
+  EpisodeRunner runner;
+  Workspace ws;
+  const DualArmModel& model = runner.model();
+  for (const auto& object : runner.grasps().objects()) {
+    const Task task = make_task(object, 1.0, 1);
+    const Plan plan = make_plan(task, runner.grasps(), {}, {});
+    Scene& sc = runner.scene(object, 1.0);
+    const Vector14d ready = sc.standard_start().q;
+    const Vector14d q = grasp_posture(model, plan, ready);
+    const Pose object_start = plan.phases.front().start;
+    for (int a = 0; a < 2; ++a) {
+      ArmDynamics d;
+      model.arm(a).compute(q.segment<7>(7 * a), Vector7d::Zero(), 0.04, &d);
+      const Pose want = object_start * (a == 0 ? plan.grasp.left : plan.grasp.right);
+      EXPECT_LT((want.p - d.tool.translation()).norm(), 5e-4) << object << " arm " << a;
+      EXPECT_LT(want.q.angularDistance(Eigen::Quaterniond(d.tool.linear())), 5e-3) << object << " arm " << a;
+      const ArmLimits& l = model.arm(a).limits();
+      for (int j = 0; j < 7; ++j) {
+        EXPECT_GE(q[7 * a + j], l.q_min[j] + kPostureMargin - 1e-12) << object << " joint " << j;
+        EXPECT_LE(q[7 * a + j], l.q_max[j] - kPostureMargin + 1e-12) << object << " joint " << j;
+      }
+    }
+    // The workspace checks reach from the same solution (one IK, one seed).
+    const Reach r = ws.reachable(object, task.grasp_pair, task.start);
+    ASSERT_TRUE(r.ok) << object << ": " << r.why;
+    EXPECT_EQ(r.q, q) << object;
+  }
+}
+
+// Measured (docs/controller.md): from the start posture the stockpot's grasp ends 0.007 rad from a
+// joint limit and the pick drops it (4583 infeasible ticks, 378 N); from the grasp posture it is
+// placed.
+TEST(GraspPosture, InClosedLoopAStockpotTheStartPostureDropsIsPlaced) {
+  EpisodeRunner runner;
+  Vector6d K;
+  K << 12800, 12800, 12800, 1280, 1280, 1280;
+  FixedStiffness stiff(K);
+  EpisodeConfig c;
+  c.task = make_task("stockpot", 5.0, 20002);
+  c.controller.grasp_posture = false;
+  const EpisodeMetrics from_start = runner.run(c, stiff).metrics;
+  c.controller.grasp_posture = true;
+  const EpisodeMetrics from_grasp = runner.run(c, stiff).metrics;
+  std::printf("start posture: tracking %.4f m, %s, infeasible %lld; grasp posture: %.4f m, %s, infeasible %lld\n",
+              from_start.tracking_error(), from_start.dropped() ? "dropped" : "placed",
+              (long long)from_start.infeasible_ticks(), from_grasp.tracking_error(),
+              from_grasp.dropped() ? "dropped" : "placed", (long long)from_grasp.infeasible_ticks());
+  EXPECT_TRUE(from_start.dropped());
+  EXPECT_TRUE(from_grasp.success());
+  EXPECT_LT(from_grasp.tracking_error(), 0.05);
+}
+
+}  // namespace
+}  // namespace davil
