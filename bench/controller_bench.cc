@@ -178,5 +178,16 @@ int main(int argc, char** argv) {
               "p50 %.1f us (p99 %.1f): %.2fx at the median, %.2fx at p99 (aim <= 1.2x)\n",
               pct(printed, 0.5), pct(printed, 0.99), pct(now, 0.5), pct(now, 0.99), pct(now, 0.5) / pct(printed, 0.5),
               pct(now, 0.99) / pct(printed, 0.99));
+
+  // 7. The posture reference's IK, once per episode at the plan's start (grasp_posture.h).
+  std::vector<double> ik_us;
+  for (int i = 0; i < 20; ++i) {
+    auto a = Clock::now();
+    const Vector14d q = grasp_posture(runner.model(), plan, first.q);
+    ik_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - a).count());
+    if (!q.allFinite()) return 1;
+  }
+  std::printf("grasp posture (IK of both hands' grasp, once per episode): p50 %.0f us, max %.0f us\n", pct(ik_us, 0.5),
+              pct(ik_us, 1.0));
   return 0;
 }

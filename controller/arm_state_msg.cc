@@ -1,6 +1,7 @@
 #include "controller/arm_state_msg.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace davil {
 
@@ -29,8 +30,31 @@ uint64_t state_hash(const arm_state_t& s) {
 bool usable(const arm_state_t& s) {
   if (s.num_joints != 14 || s.q.size() != 14 || s.qd.size() != 14) return false;
   if (!finite(s.q.data(), 14) || !finite(s.qd.data(), 14)) return false;
-  return finite(s.object_pose, 7) && finite(s.tool_pose[0], 7) && finite(s.tool_pose[1], 7) && finite(s.wrench[0], 6) &&
-         finite(s.wrench[1], 6) && finite(s.finger_width, 2) && s.tick >= 0 && s.episode >= 0;
+  return finite(s.object_pose, 7) && finite(s.tool_pose[0], 7) && finite(s.tool_pose[1], 7) &&
+         finite(s.wrench[0], 6, kWrenchBound) && finite(s.wrench[1], 6, kWrenchBound) && finite(s.finger_width, 2) &&
+         s.tick >= 0 && s.episode >= 0;
+}
+
+std::string unusable_why(const arm_state_t& s) {
+  if (s.num_joints != 14 || s.q.size() != 14 || s.qd.size() != 14) return "not 14 joints";
+  auto check = [](const char* name, const double* v, int n, double bound) -> std::string {
+    for (int k = 0; k < n; ++k)
+      if (!std::isfinite(v[k]) || std::abs(v[k]) > bound) {
+        char b[120];
+        std::snprintf(b, sizeof b, "%s[%d] = %g (not finite or beyond %g)", name, k, v[k], bound);
+        return b;
+      }
+    return "";
+  };
+  for (const std::string& why :
+       {check("q", s.q.data(), 14, 1e3), check("qd", s.qd.data(), 14, 1e3), check("object_pose", s.object_pose, 7, 1e3),
+        check("tool_pose[0]", s.tool_pose[0], 7, 1e3), check("tool_pose[1]", s.tool_pose[1], 7, 1e3),
+        check("wrench[0]", s.wrench[0], 6, kWrenchBound), check("wrench[1]", s.wrench[1], 6, kWrenchBound),
+        check("finger_width", s.finger_width, 2, 1e3)})
+    if (!why.empty()) return why;
+  if (s.tick < 0) return "negative tick";
+  if (s.episode < 0) return "negative episode";
+  return "";
 }
 
 ArmStateView view_of(const arm_state_t& s) {

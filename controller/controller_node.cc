@@ -186,7 +186,18 @@ class ControllerNode : public LcmNode {
 
   void on_state(const lcm::ReceiveBuffer*, const std::string&, const arm_state_t* s) {
     last_state_us_ = monotonic_us();
-    if (!usable(*s) || !ours(s->run_id)) return;
+    if (!usable(*s)) {
+      // Ours (never latched onto from an unusable message): said, not dropped in silence - in
+      // lockstep the sim waits for this state's answer.
+      if (s->run_id == 0 || s->run_id != run_.id()) return;
+      ++unusable_states_;
+      const std::string why = "ARM_STATE for tick " + std::to_string(s->tick) + " unusable: " + unusable_why(*s);
+      health_.warn(why);
+      if (unusable_states_ <= 10 || unusable_states_ % 1000 == 0)
+        std::fprintf(stderr, "controller: %s (%lld so far)\n", why.c_str(), (long long)unusable_states_);
+      return;
+    }
+    if (!ours(s->run_id)) return;
     const StateKey key{s->episode, s->tick, s->utime, state_hash(*s), last_state_us_};
     const StateVerdict v = stream_.classify(key);
     if (stream_.second_publisher() && !second_publisher_reported_) {
@@ -321,7 +332,7 @@ class ControllerNode : public LcmNode {
   torque_command_t cmd_{};
   controller_status_t status_{};
   int8_t last_stage_ = -1;
-  int64_t rejected_plans_ = 0, stale_plans_ = 0;
+  int64_t rejected_plans_ = 0, stale_plans_ = 0, unusable_states_ = 0;
   StateStream stream_;  // which ARM_STATEs are the next of our stream, which copies or strangers
   StateKey pending_key_;
   bool second_publisher_reported_ = false;

@@ -30,7 +30,15 @@ TaskController::TaskController(const DualArmModel& model, const TaskControllerCo
 void TaskController::start(const Plan& plan, const ArmStateView& first) {
   plan_ = plan;
   metrics_.reset();
-  law_->set_posture(cfg_.grasp_posture ? grasp_posture(model_, plan_, first.q) : Vector14d(first.q));
+  first_posture_ = first.q;
+  // The QP law's only: the conventional IC baselines keep the first posture (the crate's IC run
+  // is not placed toward the grasp posture: test_episodes).
+  aim_posture_ = cfg_.grasp_posture && cfg_.law == "qp";
+  grasp_posture_ = aim_posture_ ? grasp_posture(model_, plan_, first.q) : Vector14d(first.q);
+  grasp_close_s_ = 0;
+  for (const PlanPhase& p : plan_.phases)
+    if (p.stage == kGrasp && p.phase == kClose) grasp_close_s_ = p.t_start;
+  law_->set_posture(first_posture_);
   contact_posture_set_ = false;
   resume_tick_ = -1;
   resume_plan_ = plan_tick_ = 0;
@@ -65,6 +73,12 @@ void TaskController::step(const ArmStateView& s, const std::array<Vector6d, 2>& 
   if (rate < 1) {  // the reference moves at the ramped speed
     in_.ref.object.twist *= rate;
     for (auto& e : in_.ref.ee) e.twist *= rate;
+  }
+  if (aim_posture_ && !contact_posture_set_ && grasp_close_s_ > 0) {
+    // From the first posture to the grasp's, smoothly over the approach: a step would ask the
+    // posture task for k_null times the whole difference at once (100 rad/s^2 per rad on joint 1).
+    const double u = std::clamp(plan_tick_ * cfg_.dt / grasp_close_s_, 0.0, 1.0), s = u * u * (3 - 2 * u);
+    law_->set_posture(first_posture_ + s * (grasp_posture_ - first_posture_));
   }
   if (!contact_posture_set_ && in_.ref.stage == kGrasp && in_.ref.phase == kClose) {
     law_->set_posture(s.q);  // the posture at contact, kept while the object is carried

@@ -33,9 +33,9 @@ struct TaskControllerConfig {
   OscIcControllerConfig ic_osc;
   double dt = 0.001;
   StiffnessTankConfig tank;  // every law: K changes paid from an energy tank (stiffness_tank.h)
-  // The posture reference until the grasp closes: the grasp's own posture (grasp_posture.h), or
-  // the episode's first posture (false: as before issue 28). From the close on, the posture at
-  // contact either way.
+  // The QP law's posture reference until the grasp closes: moving smoothly from the episode's
+  // first posture to the grasp's own (grasp_posture.h), or the first posture throughout (false: as
+  // before issue 28, and always for the IC laws). From the close on, the posture at contact.
   bool grasp_posture = true;
 };
 
@@ -76,6 +76,10 @@ class TaskController {
   ControlInput in_;
   EpisodeMetrics metrics_;
   bool contact_posture_set_ = false;
+  // The posture reference until the close: from the first posture to the grasp's (grasp_posture.h).
+  bool aim_posture_ = false;
+  Vector14d first_posture_ = Vector14d::Zero(), grasp_posture_ = Vector14d::Zero();
+  double grasp_close_s_ = 0;  // plan time the grasp's close phase starts
   // Plan time = state tick until an outage; after one, resume_plan_ + the ramp (see above).
   int64_t resume_tick_ = -1;
   double resume_plan_ = 0, plan_tick_ = 0;

@@ -413,8 +413,9 @@ TEST(ProcessGroup, KilledControllerMakesTheSimFallBackWithin25ms) {
 // libfranka's hold gains) and within 0.02 rad of where
 // the hold began, the object sags less than 1 cm, and the episode completes when the controller
 // resumes. The plan waits for the held arms (TaskController::resume_after_outage), so after the
-// resume no joint is faster than 0.5 rad/s either: the carry goes on from where it stopped
-// instead of catching up 300 ms.
+// resume no joint is faster than 0.6 rad/s either: the carry goes on from where it stopped
+// instead of catching up 300 ms. (The carry itself moves the stool's joints at up to 0.51 rad/s
+// where the pause comes, since the approach aims at the grasp posture; 0.49 before.)
 TEST(ProcessGroup, AControllerPausedMidCarryIsHeldAndTheEpisodeCompletes) {
   const std::string url = "udpm://239.255.76.67:7854?ttl=0";
   Group g(url, false, "stool", 5.0);
@@ -460,10 +461,10 @@ TEST(ProcessGroup, AControllerPausedMidCarryIsHeldAndTheEpisodeCompletes) {
               max_qd_resume, c.status.success ? "placed" : "not placed", c.status.tracking_error);
   EXPECT_GT(held_ticks, 100);  // the pause really put the driver in its fallback (~280 ticks; the client may miss some)
   EXPECT_LT(z0 - z_min, 0.01);
-  EXPECT_LT(max_qd_held, 0.5);
+  EXPECT_LT(max_qd_held, 0.6);
   EXPECT_LT(max_qd_settled, 0.05);
   EXPECT_LT(max_drift, 0.02);
-  EXPECT_LT(max_qd_resume, 0.5);
+  EXPECT_LT(max_qd_resume, 0.6);
   EXPECT_FALSE(c.status.dropped);
 }
 
