@@ -169,15 +169,21 @@ int main(int argc, char** argv) {
   as_printed.qp.limit_rows = JointLimitRows::kPaper;
   as_printed.qp.task_space = TaskSpace::kPerHand;
   as_printed.tank.enabled = false;
-  std::vector<double> printed, now;
+  TaskControllerConfig delayed;  // the default on a loop with a tick of delay: the bandwidth cap on
+  delayed.loop_delay_ticks = 1;
+  std::vector<double> printed, now, capped;
   for (int round = 0; round < 3; ++round) {
     for (double u : replay_with(false, as_printed)) printed.push_back(u);
     for (double u : replay_with(false, TaskControllerConfig{})) now.push_back(u);
+    for (double u : replay_with(false, delayed)) capped.push_back(u);
   }
   std::printf("controller tick, the paper's controller p50 %.1f us (p99 %.1f), the default (braking, cooperative, tank) "
               "p50 %.1f us (p99 %.1f): %.2fx at the median, %.2fx at p99 (aim <= 1.2x)\n",
               pct(printed, 0.5), pct(printed, 0.99), pct(now, 0.5), pct(now, 0.99), pct(now, 0.5) / pct(printed, 0.5),
               pct(now, 0.99) / pct(printed, 0.99));
+  std::printf("controller tick, the default with a tick of loop delay (its bandwidth cap on) p50 %.1f us (p99 %.1f): "
+              "%.2fx the paper's controller at the median, %.2fx at p99 (aim <= 1.2x)\n",
+              pct(capped, 0.5), pct(capped, 0.99), pct(capped, 0.5) / pct(printed, 0.5), pct(capped, 0.99) / pct(printed, 0.99));
 
   // 7. The posture reference's IK, once per episode at the plan's start (grasp_posture.h).
   std::vector<double> ik_us;

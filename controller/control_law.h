@@ -30,6 +30,9 @@ struct ControlOutput {
   std::array<Vector6d, 2> ee_error{};    // position (m), orientation (rad)
   std::array<Vector6d, 2> ee_error_rate{};  // its rate: reference twist minus the hand's (m/s, rad/s)
   std::array<Matrix6d, 2> D{};           // damping used
+  // J M^-1 J' per hand: the task acceleration per unit wrench (Lambda^-1), what sets the
+  // bandwidth sqrt(K / Lambda) a stiffness asks for; 0 when the law does not compute it.
+  std::array<Matrix6d, 2> mobility{};
   int qp_status = -1;                    // 0 solved, 1 infeasible (fallback ran), 2 hand distance exceeded, -1 no QP
   int qp_iterations = 0;
   double qp_solve_us = 0;

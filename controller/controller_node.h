@@ -17,6 +17,7 @@
 #include "controller/control_mode.h"
 #include "controller/qp_controller.h"
 #include "controller/stiffness_source.h"
+#include "controller/task_controller.h"
 #include "node/lcm_node.h"
 
 namespace davil {
@@ -29,6 +30,8 @@ struct ControllerNodeOptions {
   TaskSpace task_space = TaskSpace::kCooperative;      // qp mode: the impedance task while held
   bool stiffness_tank = true;                          // K changes paid from an energy tank
   bool grasp_posture = true;                           // posture reference: the grasp's (or the start's)
+  int loop_delay_ticks = 0;                            // the driver's command delay (bandwidth auto)
+  double bandwidth_max = kBandwidthAuto;               // qp mode: the bandwidth cap (task_controller.h)
   Vector6d default_k = default_stiffness();
   double duration_s = 0;         // hold mode: stop after this much simulated time (0: until signalled)
   int64_t state_timeout_ms = 0;  // exit with an error if no state arrives for this long (0: wait)

@@ -2,6 +2,7 @@
 #include "controller/controller_node.h"
 #include "controller/grasp_posture.h"
 #include "controller/stiffness_tank.h"
+#include "controller/task_controller.h"
 #include "node/flags.h"
 #include "node/process.h"
 #include "node/realtime.h"
@@ -14,6 +15,8 @@ int main(int argc, char** argv) {
   flags.add("mode", "qp", "qp (QP variable impedance), ic (conventional impedance), ic-osc (impedance with operational-space damping) or hold (gravity compensation)");
   flags.add("solver", o.solver, "qp mode: dual (Goldfarb-Idnani, default) or slsqp (NLopt reference, slow)");
   flags.add("limit-rows", "braking", "qp mode: the joint limit rows - paper (one step or horizon ahead, as printed) or braking (plus each joint's braking bounds and the torque rate limit: docs/controller.md)");
+  flags.add("loop-delay-ticks", "0", "ticks between the state a command answers and its first tick of effect: 0 (ideal simulator) or 1 (libfranka; sim_server --condition real)");
+  flags.add("bandwidth", "auto", "qp mode, rad/s: K is scaled down until the impedance's fastest mode is at most this (docs/controller.md) - auto (160 with a loop delay, else none) or off");
   flags.add("task-space", "cooperative", "qp mode: the impedance task while the object is held - per-hand (the paper's, one impedance per hand) or cooperative (K on the object's motion, a soft capped impedance between the hands: docs/controller.md)");
   flags.add("posture", "grasp", "qp and ic modes: the posture reference until the grasp closes - grasp (both hands' grasp posture: docs/controller.md) or start (the episode's first posture)");
   flags.add("stiffness-tank", "on", "on: K changes are paid from an energy tank per arm, so no STIFFNESS stream injects energy beyond its budget (docs/controller.md) - off: the paper's controller");
@@ -35,6 +38,8 @@ int main(int argc, char** argv) {
     o.task_space = davil::parse_task_space(flags.str("task-space"));
     o.stiffness_tank = davil::parse_stiffness_tank(flags.str("stiffness-tank"));
     o.grasp_posture = davil::parse_posture(flags.str("posture"));
+    o.loop_delay_ticks = int(flags.integer("loop-delay-ticks", 0, 1000));
+    o.bandwidth_max = davil::parse_bandwidth(flags.str("bandwidth"));
     if (!flags.str("k").empty()) o.default_k = davil::parse_stiffness(flags.str("k"));
     o.duration_s = flags.num("duration", 0, 1e9);
     o.state_timeout_ms = flags.integer("state-timeout-ms", 0, 86400000);

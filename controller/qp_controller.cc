@@ -210,6 +210,7 @@ void QpController::compute(const ControlInput& in, ControlOutput* out) {
     Vector7d qdd = st == QpStatus::kSolved ? Vector7d(result_.x.segment<7>(7 * a)) : Vector7d::Zero();
     out->tau.segment<7>(7 * a) = d.M * qdd + d.h;
     out->D[a] = terms_[a].D;
+    out->mobility[a] = terms_[a].Lambda_inv;
     out->ee_error[a] = terms_[a].e;
     out->ee_error_rate[a] = terms_[a].ed;
     out->x[a] = Pose::from(d.tool);

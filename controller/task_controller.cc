@@ -1,8 +1,11 @@
 #include "controller/task_controller.h"
 
 #include <algorithm>
-
+#include <cmath>
+#include <cstdlib>
 #include <stdexcept>
+
+#include <Eigen/Eigenvalues>
 
 #include "controller/dual_active_set_solver.h"
 #include "controller/slsqp_solver.h"
@@ -20,9 +23,38 @@ std::unique_ptr<ControlLaw> make_control_law(const DualArmModel& model, const Ta
   return std::make_unique<QpController>(model, std::move(solver), c.qp);
 }
 
+double parse_bandwidth(const std::string& value) {
+  if (value == "off") return 0;
+  if (value == "auto") return kBandwidthAuto;
+  char* end = nullptr;
+  const double w = std::strtod(value.c_str(), &end);
+  if (value.empty() || *end != '\0' || !std::isfinite(w) || w <= 0)
+    throw std::invalid_argument("bandwidth '" + value + "': choose auto, off or a positive number of rad/s");
+  return w;
+}
+
+Vector6d bandwidth_capped(const Vector6d& K, const Matrix6d& mobility, double bandwidth) {
+  // The modes of qdd_x = -Lambda^-1 K x: the eigenvalues of K^1/2 Lambda^-1 K^1/2 (symmetric).
+  const Vector6d sk = K.cwiseSqrt();
+  const Matrix6d S = sk.asDiagonal() * mobility * sk.asDiagonal();
+  const double fastest = Eigen::SelfAdjointEigenSolver<Matrix6d>(S, Eigen::EigenvaluesOnly).eigenvalues()[5];
+  const double w2 = bandwidth * bandwidth;
+  return fastest > w2 ? Vector6d(K * (w2 / fastest)) : K;
+}
+
+namespace {
+// bandwidth_max auto: kDelayedLoopBandwidth when the loop has a tick of delay, else none.
+TaskControllerConfig resolved(TaskControllerConfig c) {
+  if (c.loop_delay_ticks < 0) throw std::invalid_argument("loop delay: a number of ticks >= 0");
+  if (c.bandwidth_max < 0) c.bandwidth_max = c.loop_delay_ticks > 0 ? kDelayedLoopBandwidth : 0;
+  if (c.law != "qp") c.bandwidth_max = 0;  // the paper's baselines stay as the paper has them
+  return c;
+}
+}  // namespace
+
 TaskController::TaskController(const DualArmModel& model, const TaskControllerConfig& config)
     : model_(model),
-      cfg_(config),
+      cfg_(resolved(config)),
       limits_(model.limits()),
       law_(make_control_law(model, config)),
       tanks_{StiffnessTank(config.tank), StiffnessTank(config.tank)} {}
@@ -47,6 +79,13 @@ void TaskController::start(const Plan& plan, const ArmStateView& first) {
   for (int a = 0; a < 2; ++a) {
     tanks_[a].reset();
     last_error_[a].setZero();
+    mobility_[a].setZero();
+  }
+  if (cfg_.bandwidth_max > 0) {  // the cap holds from the first tick on
+    std::array<ArmDynamics, 2> dyn;
+    model_.compute(first.q, first.qd, first.finger_width, &dyn);
+    for (int a = 0; a < 2; ++a)
+      mobility_[a] = dyn[a].J * dyn[a].M.llt().solve(dyn[a].J.transpose());
   }
 }
 
@@ -60,7 +99,10 @@ void TaskController::step(const ArmStateView& s, const std::array<Vector6d, 2>& 
   in_.q = s.q;
   in_.qd = s.qd;
   in_.finger_width = s.finger_width;
-  for (int a = 0; a < 2; ++a) in_.K[a] = tanks_[a].admit(K[a], last_error_[a]);
+  for (int a = 0; a < 2; ++a) {
+    const Vector6d k = cfg_.bandwidth_max > 0 ? bandwidth_capped(K[a], mobility_[a], cfg_.bandwidth_max) : K[a];
+    in_.K[a] = tanks_[a].admit(k, last_error_[a]);
+  }
   double rate = 1;
   if (resume_tick_ < 0) {
     plan_tick_ = double(s.tick);
@@ -89,6 +131,7 @@ void TaskController::step(const ArmStateView& s, const std::array<Vector6d, 2>& 
   for (int a = 0; a < 2; ++a) {
     tanks_[a].fill(out->ee_error_rate[a], out->D[a], cfg_.dt);
     last_error_[a] = out->ee_error[a];
+    mobility_[a] = out->mobility[a];
   }
   in_.tau_prev = out->tau;
   in_.has_tau_prev = true;

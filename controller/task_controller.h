@@ -25,6 +25,11 @@ struct ArmStateView {
   std::array<Vector6d, 2> wrench{};  // wrist F/T per hand, hand frame, force first
 };
 
+constexpr double kBandwidthAuto = -1;
+// rad/s: measured on 36 unseen goals a K, real condition: 175 drops 2 at 51200 N/m, 160 none up to
+// 100000 N/m, and costs 2 % of tracking at 25600 (docs/controller.md).
+constexpr double kDelayedLoopBandwidth = 160;
+
 struct TaskControllerConfig {
   std::string law = "qp";        // qp | ic (conventional impedance) | ic-osc (operational-space IC)
   std::string solver = "dual";   // qp only: dual (Goldfarb-Idnani) | slsqp (NLopt reference)
@@ -37,7 +42,24 @@ struct TaskControllerConfig {
   // first posture to the grasp's own (grasp_posture.h), or the first posture throughout (false: as
   // before issue 28, and always for the IC laws). From the close on, the posture at contact.
   bool grasp_posture = true;
+  // Ticks between the state a command answers and its first tick of effect: 0 in the ideal
+  // simulator, 1 with libfranka's exchange (and sim_server --condition real).
+  int loop_delay_ticks = 0;
+  // rad/s: the QP law's cap on the bandwidth a stiffness asks for (bandwidth_capped, below),
+  // applied before the tank admits K, so a rise of the cap as the posture changes is paid for
+  // like any raise. 0: none; kBandwidthAuto: kDelayedLoopBandwidth with a loop delay, else none.
+  // Why: with a tick of delay the loop goes unstable once its fastest mode nears ~170 rad/s - on
+  // the Panda's light wrist, K_rot above 2560 Nm/rad - and the arm then saturates, runs past
+  // its limits and drops the object (docs/controller.md, "The bandwidth cap").
+  double bandwidth_max = kBandwidthAuto;
 };
+
+// "auto", "off" (0) or a positive number of rad/s; throws std::invalid_argument naming them.
+double parse_bandwidth(const std::string& value);
+// K scaled down, all axes alike, until the fastest mode of the impedance qdd = -Lambda^-1 K e -
+// the largest eigenvalue of K^1/2 Lambda^-1 K^1/2 - is at most bandwidth^2 (mobility = Lambda^-1,
+// J M^-1 J'). A uniform scale keeps the ratios between axes the policy chose.
+Vector6d bandwidth_capped(const Vector6d& K, const Matrix6d& mobility, double bandwidth);
 
 // Throws std::invalid_argument naming the valid choices.
 std::unique_ptr<ControlLaw> make_control_law(const DualArmModel& model, const TaskControllerConfig& config);
@@ -72,6 +94,7 @@ class TaskController {
   std::unique_ptr<ControlLaw> law_;
   std::array<StiffnessTank, 2> tanks_;
   std::array<Vector6d, 2> last_error_{};  // the pose error of the last tick: what a raise costs
+  std::array<Matrix6d, 2> mobility_{};    // J M^-1 J' per hand at the last tick (the cap)
   Plan plan_;
   ControlInput in_;
   EpisodeMetrics metrics_;

@@ -57,6 +57,7 @@ EpisodeResult EpisodeRunner::run(const EpisodeConfig& config, StiffnessSource& s
   cc.mode = parse_control_mode(config.controller.law);
   if (cc.mode == ControlMode::kHold) throw std::invalid_argument("an episode needs a control law (qp, ic or ic-osc), not hold");
   cc.controller = config.controller;
+  cc.controller.loop_delay_ticks = config.condition.delay_ticks;  // the loop this runner closes
   ControllerCore core(model_, cc);
   TaskController& ctl = *core.task();
   if (config.input_hook) ctl.set_input_hook(config.input_hook);

@@ -41,6 +41,25 @@ TEST(GraspPosture, HoldsEveryObjectsGraspInsideTheMarginsAsTheWorkspaceFindsIt) 
   }
 }
 
+// The laptop's right hand grasps half a turn about its axis from the left's (tools/gen_models.py,
+// TOP_X_R): from the ready posture both wrists then turn alike, opposite ways, where the same
+// orientation for both took the right wrist +2.06 rad, to 0.05 rad of its limit and faster than
+// its speed limit on the approach (docs/controller.md, "The laptop's right wrist").
+TEST(GraspPosture, TheLaptopsWristsTurnAlikeFromTheReadyPosture) {
+  EpisodeRunner runner;
+  const Task task = make_task("laptop", 1.0, 1);
+  const Plan plan = make_plan(task, runner.grasps(), {}, {});
+  const Vector14d ready = runner.scene("laptop", 1.0).standard_start().q;
+  const Vector14d q = grasp_posture(runner.model(), plan, ready);
+  const double left = q[6] - ready[6], right = q[13] - ready[13];
+  std::printf("laptop grasp posture: left wrist turns %+.3f rad, right %+.3f rad\n", left, right);
+  EXPECT_NEAR(left, -right, 0.2);
+  EXPECT_LT(std::abs(right), 1.5);
+  const ArmLimits& l = runner.model().arm(1).limits();
+  EXPECT_GT(l.q_max[6] - q[13], 0.5);
+  EXPECT_GT(q[13] - l.q_min[6], 0.5);
+}
+
 // Measured (docs/controller.md): from the start posture the stockpot's grasp ends 0.007 rad from a
 // joint limit and the pick drops it (4583 infeasible ticks, 378 N); from the grasp posture it is
 // placed.

@@ -40,7 +40,9 @@ struct Group {
     if (lockstep) sim.push_back("--lockstep");
     procs.emplace_back(new ChildProcess(sim));
     procs.emplace_back(new ChildProcess({TRAJECTORY_BIN, "--lcm-url", url}));
-    std::vector<std::string> ctl{CONTROLLER_BIN, "--lcm-url", url, "--mode", "qp"};
+    // The controller is told the loop's delay, as pick_place.sh tells it (its bandwidth cap).
+    std::vector<std::string> ctl{CONTROLLER_BIN, "--lcm-url", url, "--mode", "qp", "--loop-delay-ticks",
+                                 condition == "real" ? "1" : "0"};
     ctl.insert(ctl.end(), controller_extra.begin(), controller_extra.end());
     controller = new ChildProcess(ctl);
     procs.emplace_back(controller);

@@ -318,10 +318,16 @@ def write_dual_panda():
 # Hand orientations used by the grasps:
 #   TOP_Y : pointing down, fingers closing along the object's y axis (pinch a wall normal to y);
 #           the hand's x axis along +x, as at the ready posture, so no half turn of joint 7
-#   TOP_X : pointing down, fingers closing along x (pinch a plate normal to x)
+#   TOP_X : pointing down, fingers closing along x (pinch a plate normal to x); TOP_X_R, the
+#           same grasp half a turn about the hand's axis (the gripper is symmetric). With TOP_X
+#           the right wrist turns +2.06 rad from the ready posture (the left's +1.08): on the
+#           plan's approach faster than joint 7's 2.61 rad/s, and to 0.05 rad of its limit. The
+#           laptop's right hand takes TOP_X_R (-1.08 rad); the stockpot and the monitor keep TOP_X,
+#           measured better there (docs/controller.md, "The laptop's right wrist")
 #   SIDE_L/SIDE_R : horizontal, pointing at the object from +y / -y, fingers closing along z
 TOP_Y = rot_x(math.pi)
 TOP_X = matmul(rot_x(math.pi), rot_z(math.pi / 2))
+TOP_X_R = matmul(rot_x(math.pi), rot_z(-math.pi / 2))
 SIDE_L = rot_x(math.pi / 2)
 SIDE_R = rot_x(-math.pi / 2)
 
@@ -382,11 +388,12 @@ _lid_dir = (math.sin(_lid_lean), math.cos(_lid_lean))  # (x, z) along the lid, h
 _lid_c = (-0.11 + _lid_dir[0] * _lid_h / 2, 0.02 + _lid_dir[1] * _lid_h / 2)
 _lid_top = (-0.11 + _lid_dir[0] * (_lid_h - RIM), 0.02 + _lid_dir[1] * (_lid_h - RIM))
 _lid_rot = matmul(rot_y(_lid_lean), TOP_X)
+_lid_rot_r = matmul(rot_y(_lid_lean), TOP_X_R)
 OBJECTS["laptop"] = dict(
     geoms=[box(0.22, 0.32, 0.02, 0, 0, 0.01, 0.55),
            ("box", (0.004, 0.16, _lid_h / 2), (_lid_c[0], 0, _lid_c[1]), (0, _lid_lean, 0), 0.45)],
-    grasps=[((_lid_top[0], 0.12, _lid_top[1]), _lid_rot, (_lid_top[0], -0.12, _lid_top[1]), _lid_rot),
-            ((_lid_top[0], 0.14, _lid_top[1]), _lid_rot, (_lid_top[0], -0.14, _lid_top[1]), _lid_rot)])
+    grasps=[((_lid_top[0], 0.12, _lid_top[1]), _lid_rot, (_lid_top[0], -0.12, _lid_top[1]), _lid_rot_r),
+            ((_lid_top[0], 0.14, _lid_top[1]), _lid_rot, (_lid_top[0], -0.14, _lid_top[1]), _lid_rot_r)])
 
 # Monitor: 0.55 x 0.33 m panel, 3 cm thick, on a neck and a foot; pinched at the panel's top edge.
 OBJECTS["monitor"] = dict(

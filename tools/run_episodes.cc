@@ -61,6 +61,7 @@ int main(int argc, char** argv) {
   flags.add("task-space", "cooperative", "QP impedance task while the object is held: per-hand (the paper's, one impedance per hand) | cooperative (K on the object's motion, a soft capped impedance between the hands: docs/controller.md)");
   flags.add("posture", "grasp", "posture reference until the grasp closes: grasp (both hands' grasp posture, 0.05 rad inside the joint limits: docs/controller.md) | start (the episode's first posture)");
   flags.add("stiffness-tank", "on", "on: K changes are paid from an energy tank per arm, so no K stream injects energy beyond its budget (docs/controller.md) | off (the paper's controller)");
+  flags.add("bandwidth", "auto", "rad/s: the QP law scales K down until the impedance's fastest mode is at most this (docs/controller.md) | auto (160 with the real condition's tick of delay, none in the ideal one) | off");
   flags.add("limit-rows", "braking", "QP joint limit rows: paper (one step/horizon ahead) | braking (plus each joint's braking bounds and the torque rate: docs/controller.md)");
   flags.add("condition", "ideal", "ideal (the paper's simulation) | real (friction, state noise, one tick of delay)");
   flags.add("k", "", "fixed stiffness kx,ky,kz,kphi,ktheta,kpsi (default: the controller default)");
@@ -111,6 +112,7 @@ int main(int argc, char** argv) {
       probe.qp.task_space = parse_task_space(flags.str("task-space"));
       parse_stiffness_tank(flags.str("stiffness-tank"));
       parse_posture(flags.str("posture"));
+      parse_bandwidth(flags.str("bandwidth"));
       DualArmModel model;
       make_control_law(model, probe);  // bad law or solver: fail now
     }
@@ -200,6 +202,7 @@ int main(int argc, char** argv) {
           c.controller.qp.task_space = parse_task_space(flags.str("task-space"));
           c.controller.tank.enabled = parse_stiffness_tank(flags.str("stiffness-tank"));
           c.controller.grasp_posture = parse_posture(flags.str("posture"));
+          c.controller.bandwidth_max = parse_bandwidth(flags.str("bandwidth"));
           std::vector<int> stages;  // the plan stage at each tick, for the K trace
           if (learned && !flags.str("k-trace").empty())
             c.on_command = [&](int64_t, const PlanSample& ref, ControlOutput&) { stages.push_back(ref.stage); };

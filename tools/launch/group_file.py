@@ -9,7 +9,7 @@ The file (docs/groups.md; examples in tools/launch/groups/):
   [group]                  # required: the bus, and any of the launcher's own options
   lcm_url = udpm://239.255.76.67:7667?ttl=0
   fast_url = ...           # optional: the sim_server/controller pair's 1 kHz bus
-  object = chair           # object mass seed grasp condition mode solver limit_rows task_space stiffness_tank posture k policy timeout
+  object = chair           # object mass seed grasp condition mode solver limit_rows task_space stiffness_tank posture bandwidth k policy timeout
   lockstep = true          # lockstep rt: true/false
   [sim_server]             # one section per process: sim_server trajectory controller
   host = robot             #   policy_server episode; host (default local) and extra flags
@@ -36,7 +36,7 @@ PROCESSES = {  # section -> binary under the build directory
     "policy_server": "policy_server/policy_server",
     "episode": "tools/episode",
 }
-OPTIONS = {"lcm_url", "fast_url", "object", "mass", "seed", "grasp", "condition", "mode", "solver", "limit_rows", "task_space", "stiffness_tank", "posture", "k", "policy",
+OPTIONS = {"lcm_url", "fast_url", "object", "mass", "seed", "grasp", "condition", "mode", "solver", "limit_rows", "task_space", "stiffness_tank", "posture", "bandwidth", "k", "policy",
            "timeout", "lockstep", "rt", "log"}
 BOOLEANS = {"lockstep", "rt"}
 LAUNCHER_FLAGS = {"--lcm-url", "--fast-url", "--run-id", "--lockstep", "--await-stiffness", "--wait-healthy"}

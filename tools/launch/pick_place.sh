@@ -4,7 +4,7 @@
 # process down - also on Ctrl-C, and at once if any process dies.
 # usage: tools/launch/pick_place.sh [--lockstep] [--object chair] [--mass 1] [--seed 1] [--grasp 0]
 #                            [--condition ideal|real] [--mode qp|ic|ic-osc] [--solver dual|slsqp] [--k kx,ky,kz,kr,kp,kyaw]
-#                            [--limit-rows paper|braking] [--task-space per-hand|cooperative] [--stiffness-tank on|off] [--posture grasp|start]
+#                            [--limit-rows paper|braking] [--task-space per-hand|cooperative] [--stiffness-tank on|off] [--posture grasp|start] [--bandwidth auto|off|RAD_S]
 #                            [--policy FILE|fixed|uniform] [--lcm-url URL] [--log FILE] [--timeout S] [--rt]
 # --policy FILE: the trained stiffness policy served by policy_server (with --lockstep the
 # controller waits for each decision, so the run equals run_episodes --policy FILE).
@@ -22,7 +22,7 @@ set -uo pipefail
 here="$(cd "$(dirname "$0")/../.." && pwd)"
 bin="${DAVIL_BUILD_DIR:-$here/build}"
 url="udpm://239.255.76.67:7667?ttl=0"
-object=chair mass=1 seed=1 grasp=0 condition=ideal mode=qp solver=dual limit_rows=braking task_space=cooperative stiffness_tank=on posture=grasp k="" log="" lockstep="" timeout=120 policy= rt=0
+object=chair mass=1 seed=1 grasp=0 condition=ideal mode=qp solver=dual limit_rows=braking task_space=cooperative stiffness_tank=on posture=grasp bandwidth=auto k="" log="" lockstep="" timeout=120 policy= rt=0
 fast_url="" group_split=0 group="" hosts="" view=0
 for p in sim_server trajectory controller policy_server episode; do eval "host_$p=local hostname_$p=local extra_$p=()"; done
 # The group file first, so that the command line's flags override its options.
@@ -52,6 +52,7 @@ while [ $# -gt 0 ]; do
     --task-space) task_space="$2"; shift 2 ;;
     --stiffness-tank) stiffness_tank="$2"; shift 2 ;;
     --posture) posture="$2"; shift 2 ;;
+    --bandwidth) bandwidth="$2"; shift 2 ;;
     --k) k="$2"; shift 2 ;;
     --policy) policy="$2"; shift 2 ;;
     --lcm-url) url="$2"; shift 2 ;;
@@ -200,7 +201,11 @@ if [ -n "$policy" ] && [ "$policy" != fixed ] && [ "$policy" != uniform ]; then
   [ -n "$rate" ] || { echo "pick_place.sh: '$policy' is not a policy file (no rate_hz line)" >&2; exit 2; }
   [ -n "$lockstep" ] && await=(--await-stiffness "$(awk -v r="$rate" 'BEGIN { printf "%d", 1000 / r + 0.5 }')")
 fi
-start controller "$bin/controller/controller" --run-id "$run_id" --lcm-url "$url" --mode "$mode" --solver "$solver" --limit-rows "$limit_rows" --task-space "$task_space" --stiffness-tank "$stiffness_tank" --posture "$posture" "${kflag[@]}" "${await[@]}" "${ctl_rt[@]}"
+# The real condition's sim applies each command a tick late, as libfranka does: the controller
+# is told, and its bandwidth cap (auto) follows (docs/controller.md, "The bandwidth cap").
+loop_delay=0
+[ "$condition" = real ] && loop_delay=1
+start controller "$bin/controller/controller" --run-id "$run_id" --lcm-url "$url" --mode "$mode" --solver "$solver" --limit-rows "$limit_rows" --task-space "$task_space" --stiffness-tank "$stiffness_tank" --posture "$posture" --loop-delay-ticks "$loop_delay" --bandwidth "$bandwidth" "${kflag[@]}" "${await[@]}" "${ctl_rt[@]}"
 healthy=sim_server,trajectory,controller
 if [ -n "$policy" ]; then
   if [ "$policy" = fixed ] || [ "$policy" = uniform ]; then
