@@ -23,7 +23,7 @@ done
 mkdir -p "$out"
 csv="$out/landscape.csv"
 
-levels=(100 200 400 800 1600 3200 6400 12800 25600 36200 51200)
+levels=(100 200 400 800 1600 3200 6400 12800 25600 36200 51200 72400 100000)
 objects=all masses=0.5,5 conditions=(ideal real) laws=(qp ic ic-osc)
 if [ "$quick" = 1 ]; then levels=(200 3200); objects=chair masses=5 conditions=(ideal) goals=1; fi
 ks=()
