@@ -195,5 +195,17 @@ int main(int argc, char** argv) {
   }
   std::printf("grasp posture (IK of both hands' grasp, once per episode): p50 %.0f us, max %.0f us\n", pct(ik_us, 0.5),
               pct(ik_us, 1.0));
+  // 8. The carry's posture path, once per episode too (carry_posture.h): 25 knots, both arms.
+  const Vector14d grasp = grasp_posture(runner.model(), plan, first.q);
+  std::vector<double> carry_us;
+  for (int i = 0; i < 20; ++i) {
+    CarryPosture carry;
+    auto a = Clock::now();
+    carry.solve(runner.model(), plan, grasp);
+    carry_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - a).count());
+    if (carry.empty()) return 1;
+  }
+  std::printf("carry posture (IK at %d knots of the pick and place, both arms, once per episode): p50 %.0f us, max %.0f us\n",
+              CarryPosture::kKnots, pct(carry_us, 0.5), pct(carry_us, 1.0));
   return 0;
 }

@@ -53,6 +53,11 @@ class ControlLaw {
   virtual const char* name() const = 0;
   // Posture reference for the posture task / null space (set at reset and at grasp contact).
   virtual void set_posture(const Vector14d& q_ref) = 0;
+  // A moving posture reference, its velocity and acceleration fed forward (the QP law's posture
+  // task; the IC laws take the posture only).
+  virtual void set_posture_motion(const Vector14d& q_ref, const Vector14d& /*qd_ref*/, const Vector14d& /*qdd_ref*/) {
+    set_posture(q_ref);
+  }
   virtual void compute(const ControlInput& in, ControlOutput* out) = 0;
 };
 

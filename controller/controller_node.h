@@ -29,7 +29,7 @@ struct ControllerNodeOptions {
   JointLimitRows limit_rows = JointLimitRows::kBraking;  // qp mode: the QP's joint limit rows
   TaskSpace task_space = TaskSpace::kCooperative;      // qp mode: the impedance task while held
   bool stiffness_tank = true;                          // K changes paid from an energy tank
-  bool grasp_posture = true;                           // posture reference: the grasp's (or the start's)
+  PostureReference posture = PostureReference::kPlan;  // posture reference: grasp_posture.h
   int loop_delay_ticks = 0;                            // the driver's command delay (bandwidth auto)
   double bandwidth_max = kBandwidthAuto;               // qp mode: the bandwidth cap (task_controller.h)
   Vector6d default_k = default_stiffness();

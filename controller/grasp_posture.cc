@@ -4,10 +4,11 @@
 
 namespace davil {
 
-bool parse_posture(const std::string& value) {
-  if (value == "grasp") return true;
-  if (value == "start") return false;
-  throw std::invalid_argument("posture '" + value + "': choose grasp or start");
+PostureReference parse_posture(const std::string& value) {
+  if (value == "plan") return PostureReference::kPlan;
+  if (value == "grasp") return PostureReference::kGrasp;
+  if (value == "start") return PostureReference::kStart;
+  throw std::invalid_argument("posture '" + value + "': choose plan, grasp or start");
 }
 
 bool inverse_kinematics(const RobotModel& arm, const Pose& target, double margin, int max_steps, Vector7d* q) {
@@ -34,6 +35,39 @@ bool inverse_kinematics(const RobotModel& arm, const Pose& target, double margin
   }
   *q = x;
   return false;
+}
+
+bool inverse_kinematics_near(const RobotModel& arm, const Pose& target, const Vector7d& preferred, double margin,
+                             int max_steps, Vector7d* q) {
+  const ArmLimits& lim = arm.limits();
+  const Vector7d lo = lim.q_min.array() + margin, hi = lim.q_max.array() - margin;
+  Vector7d x = q->cwiseMax(lo).cwiseMin(hi);
+  ArmDynamics d;
+  for (int it = 0; it < max_steps; ++it) {
+    arm.compute(x, Vector7d::Zero(), 0.04, &d);
+    Vector6d e;
+    e.head<3>() = target.p - d.tool.translation();
+    e.tail<3>() = rotation_error(target.q, Eigen::Quaterniond(d.tool.linear()));
+    const double lambda = 0.05;
+    const Matrix6d JJt = d.J * d.J.transpose() + lambda * lambda * Matrix6d::Identity();
+    const Eigen::Matrix<double, 7, 6> Jp = d.J.transpose() * JJt.ldlt().solve(Matrix6d::Identity());
+    // The exact null space (undamped): a damped one leaks the pull into the hand's pose.
+    const Eigen::Matrix<double, 7, 7> N =
+        Eigen::Matrix<double, 7, 7>::Identity() - d.J.transpose() * (d.J * d.J.transpose()).ldlt().solve(d.J);
+    const Vector7d pull = N * (0.5 * (preferred - x));
+    if (e.head<3>().norm() < 5e-4 && e.tail<3>().norm() < 5e-3 && pull.cwiseAbs().maxCoeff() < 1e-3) {
+      *q = x;
+      return true;
+    }
+    Vector7d step = Jp * e + pull;
+    const double n = step.cwiseAbs().maxCoeff();
+    if (n > 0.3) step *= 0.3 / n;  // as inverse_kinematics: stays on the branch it starts on
+    x = (x + step).cwiseMax(lo).cwiseMin(hi);
+  }
+  arm.compute(x, Vector7d::Zero(), 0.04, &d);
+  *q = x;
+  return (target.p - d.tool.translation()).norm() < 5e-4 &&
+         rotation_error(target.q, Eigen::Quaterniond(d.tool.linear())).norm() < 5e-3;
 }
 
 Vector14d grasp_posture(const DualArmModel& model, const Plan& plan, const Vector14d& first) {

@@ -58,7 +58,10 @@ void QpController::build(const ControlInput& in) {
     if (cooperative) c = coop_.xdd[a] - d.Jdqd;
     else c = it.Lambda_inv * it.f - d.Jdqd;
     // Posture task pulls toward the posture reference, critically damped.
-    Vector7d b = cfg_.k_null.cwiseProduct(q_ref_.segment<7>(7 * a) - q) - 2.0 * cfg_.k_null.cwiseSqrt().cwiseProduct(qd);
+    // A moving reference's velocity and acceleration are fed forward (zero for a held one: then
+    // this is k (q_r - q) - 2 sqrt(k) qd to the bit), else the pull lags it by ~2 qd_r / sqrt(k).
+    Vector7d b = qdd_ref_.segment<7>(7 * a) + cfg_.k_null.cwiseProduct(q_ref_.segment<7>(7 * a) - q) +
+                 2.0 * cfg_.k_null.cwiseSqrt().cwiseProduct(qd_ref_.segment<7>(7 * a) - qd);
     problem_.H.block<7, 7>(7 * a, 7 * a) =
         2.0 * (cfg_.w_imp * d.J.transpose() * d.J + cfg_.w_pos * Eigen::Matrix<double, 7, 7>::Identity());
     problem_.g.segment<7>(7 * a) = -2.0 * (cfg_.w_imp * d.J.transpose() * c + cfg_.w_pos * b);
@@ -73,8 +76,15 @@ void QpController::build(const ControlInput& in) {
         const double jerk = share * cfg_.torque_rate_max / m;
         BrakingCapacity up{jerk, share * std::max(t + d.h[j], 0.1 * t) / m};
         BrakingCapacity down{jerk, share * std::max(t - d.h[j], 0.1 * t) / m};
-        hi = std::min(hi, braking_upper_bound(q[j], qd[j], lim.q_max[j], lim.qd_max[j], up, dt));
-        lo = std::max(lo, braking_lower_bound(q[j], qd[j], lim.q_min[j], lim.qd_max[j], down, dt));
+        // A joint that can no longer stop inside its limit (past it, or too fast to) is asked to
+        // brake at its capacity, not at kBrakingSearch: the softened rung would otherwise chase an
+        // acceleration no torque gives, through the other joints' inertial coupling at their torque
+        // limits (measured: the monitor on landscape goal 102, its right wrist 1 mrad past its
+        // limit, 87 Nm commanded, dropped; docs/controller.md).
+        const double brake_hi = std::max(braking_upper_bound(q[j], qd[j], lim.q_max[j], lim.qd_max[j], up, dt), -up.decel);
+        const double brake_lo = std::min(braking_lower_bound(q[j], qd[j], lim.q_min[j], lim.qd_max[j], down, dt), down.decel);
+        hi = std::min(hi, brake_hi);
+        lo = std::max(lo, brake_lo);
       }
       problem_.A(i, i) = 1.0;
       problem_.b[i] = lo;

@@ -74,7 +74,16 @@ class QpController : public ControlLaw {
  public:
   QpController(const DualArmModel& model, std::unique_ptr<QpSolver> solver, const QpControllerConfig& config = {});
   const char* name() const override { return "QP variable impedance"; }
-  void set_posture(const Vector14d& q_ref) override { q_ref_ = q_ref; }
+  void set_posture(const Vector14d& q_ref) override {
+    q_ref_ = q_ref;
+    qd_ref_.setZero();
+    qdd_ref_.setZero();
+  }
+  void set_posture_motion(const Vector14d& q_ref, const Vector14d& qd_ref, const Vector14d& qdd_ref) override {
+    q_ref_ = q_ref;
+    qd_ref_ = qd_ref;
+    qdd_ref_ = qdd_ref;
+  }
   void compute(const ControlInput& in, ControlOutput* out) override;
 
   static constexpr int kMaxCuts = 4;
@@ -106,7 +115,7 @@ class QpController : public ControlLaw {
   const DualArmModel& model_;
   std::unique_ptr<QpSolver> solver_;
   QpControllerConfig cfg_;
-  Vector14d q_ref_ = Vector14d::Zero();
+  Vector14d q_ref_ = Vector14d::Zero(), qd_ref_ = Vector14d::Zero(), qdd_ref_ = Vector14d::Zero();
   std::array<ArmDynamics, 2> dyn_;
   std::array<ImpedanceTerms, 2> terms_;
   CooperativeTerms coop_;

@@ -65,8 +65,11 @@ void TaskController::start(const Plan& plan, const ArmStateView& first) {
   first_posture_ = first.q;
   // The QP law's only: the conventional IC baselines keep the first posture (the crate's IC run
   // is not placed toward the grasp posture: test_episodes).
-  aim_posture_ = cfg_.grasp_posture && cfg_.law == "qp";
+  aim_posture_ = cfg_.posture != PostureReference::kStart && cfg_.law == "qp";
   grasp_posture_ = aim_posture_ ? grasp_posture(model_, plan_, first.q) : Vector14d(first.q);
+  follow_carry_ = aim_posture_ && cfg_.posture == PostureReference::kPlan;
+  if (follow_carry_) carry_.begin(model_, plan_, grasp_posture_);  // its knots: one a tick (step)
+  follow_carry_ = follow_carry_ && !carry_.empty();
   grasp_close_s_ = 0;
   for (const PlanPhase& p : plan_.phases)
     if (p.stage == kGrasp && p.phase == kClose) grasp_close_s_ = p.t_start;
@@ -124,7 +127,17 @@ void TaskController::step(const ArmStateView& s, const std::array<Vector6d, 2>& 
   }
   if (!contact_posture_set_ && in_.ref.stage == kGrasp && in_.ref.phase == kClose) {
     law_->set_posture(s.q);  // the posture at contact, kept while the object is carried
+    contact_posture_ = s.q;
     contact_posture_set_ = true;
+  }
+  if (follow_carry_ && !carry_.complete()) {
+    carry_.solve_next();  // ~70 us a tick, over the approach's first 25 ticks
+    if (plan_tick_ * cfg_.dt > carry_.t_start())
+      while (!carry_.complete()) carry_.solve_next();  // a plan that picks that soon: the rest at once
+  }
+  if (follow_carry_ && contact_posture_set_ && plan_tick_ * cfg_.dt > carry_.t_start()) {
+    carry_.reference(plan_tick_ * cfg_.dt, contact_posture_, &posture_q_, &posture_qd_, &posture_qdd_);
+    law_->set_posture_motion(posture_q_, posture_qd_, posture_qdd_);
   }
   if (hook_) hook_(in_);
   law_->compute(in_, out);

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "controller/episode_metrics.h"
+#include "controller/carry_posture.h"
 #include "controller/grasp_posture.h"
 #include "controller/ic_controller.h"
 #include "controller/osc_ic_controller.h"
@@ -38,10 +39,11 @@ struct TaskControllerConfig {
   OscIcControllerConfig ic_osc;
   double dt = 0.001;
   StiffnessTankConfig tank;  // every law: K changes paid from an energy tank (stiffness_tank.h)
-  // The QP law's posture reference until the grasp closes: moving smoothly from the episode's
-  // first posture to the grasp's own (grasp_posture.h), or the first posture throughout (false: as
-  // before issue 28, and always for the IC laws). From the close on, the posture at contact.
-  bool grasp_posture = true;
+  // The QP law's posture reference (grasp_posture.h): until the close, moving smoothly from the
+  // episode's first posture to the grasp's own (plan, grasp) or the first posture (start); from
+  // the close on, the posture at contact moved along the plan's path to the goal's (plan:
+  // carry_posture.h) or held (grasp, start). The IC laws always take start.
+  PostureReference posture = PostureReference::kPlan;
   // Ticks between the state a command answers and its first tick of effect: 0 in the ideal
   // simulator, 1 with libfranka's exchange (and sim_server --condition real).
   int loop_delay_ticks = 0;
@@ -103,6 +105,10 @@ class TaskController {
   bool aim_posture_ = false;
   Vector14d first_posture_ = Vector14d::Zero(), grasp_posture_ = Vector14d::Zero();
   double grasp_close_s_ = 0;  // plan time the grasp's close phase starts
+  // From the close on: the contact posture moved along the plan's path (carry_posture.h).
+  bool follow_carry_ = false;
+  CarryPosture carry_;
+  Vector14d contact_posture_ = Vector14d::Zero(), posture_q_, posture_qd_, posture_qdd_;
   // Plan time = state tick until an outage; after one, resume_plan_ + the ramp (see above).
   int64_t resume_tick_ = -1;
   double resume_plan_ = 0, plan_tick_ = 0;

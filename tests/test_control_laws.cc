@@ -371,8 +371,10 @@ TEST(ControlLaws, EachRungOfTheFallbackLadder) {
 
 // With the braking rows, a joint that can no longer stop in time makes its box empty (lo > hi):
 // the full QP and the rung without cuts fail, and the softened rung - joint rows with slack under
-// hard torque rows - brakes that joint as hard as its torque allows (the paper ladder's second
-// rung keeps the torque rows only, so nothing would hold the joint).
+// hard torque rows - brakes that joint at the deceleration the bounds count on (the paper
+// ladder's second rung keeps the torque rows only, so nothing would hold the joint). Not at
+// kBrakingSearch: the QP would then chase it through the other joints at their torque limits
+// (the next test).
 TEST(ControlLaws, TheBrakingLadderSoftensTheJointRowsAndBrakesAtTheTorqueLimit) {
   DualArmModel model;
   std::mt19937 rng(3);
@@ -389,8 +391,28 @@ TEST(ControlLaws, TheBrakingLadderSoftensTheJointRowsAndBrakesAtTheTorqueLimit) 
   ctl.compute(in, &out);
   EXPECT_EQ(ctl.last_fallback_level(), 2);
   EXPECT_EQ(out.qp_status, kQpInfeasible);
-  EXPECT_NEAR(out.tau[3], -lim.tau_max[3], 1e-6);  // full braking torque on the joint
+  EXPECT_LT(out.tau[3], -0.5 * lim.tau_max[3]);  // braking hard (measured -63.7 of -87 Nm)
   for (int i = 0; i < 14; ++i) EXPECT_LE(std::abs(out.tau[i]), model.arm(i / 7).limits().tau_max[i % 7] * (1 + 1e-9));
+}
+
+// Landscape goal 102, the 0.5 kg monitor, 12800 N/m, ideal: at the end of the carry the object
+// pushes the right wrist 1 mrad past its limit. With the softened rung asking that joint for
+// kBrakingSearch the arms went to 87 Nm and dropped it; asked for its braking capacity, the
+// monitor is placed (docs/controller.md, "A joint limit at the end of a carry").
+TEST(ControlLaws, InClosedLoopAWristPushedPastItsLimitBrakesAtItsCapacityAndThePlaceHolds) {
+  EpisodeRunner runner;
+  FixedStiffness K(parse_stiffness("12800,12800,12800,1280,1280,1280"));
+  EpisodeConfig c;
+  c.task = make_task("monitor", 0.5, 102);
+  const EpisodeResult r = runner.run(c, K);
+  std::printf("monitor 0.5 kg, goal 102, 12800 N/m: tracking %.4f m, %lld infeasible ticks, %.1f N, %.1f Nm\n",
+              r.metrics.tracking_error(), (long long)r.metrics.infeasible_ticks(), r.metrics.max_internal_force(),
+              r.metrics.max_abs_torque());
+  EXPECT_FALSE(r.metrics.dropped());
+  EXPECT_TRUE(r.metrics.success());
+  EXPECT_LT(r.metrics.infeasible_ticks(), 50);  // 6 measured; 269 before
+  EXPECT_LT(r.metrics.max_internal_force(), 70.0);  // 46.9 N; 110 before
+  EXPECT_LT(r.metrics.tracking_error(), 0.003);  // 0.0014 m
 }
 
 TEST(ControlLaws, CuttingPlanesAreKeptCheckedAndTheLastFeasibleCutSurvivesAFailure) {

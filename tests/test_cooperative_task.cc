@@ -168,7 +168,7 @@ TEST(CooperativeTask, InClosedLoopTheStiffestKHoldsALaptopThePerHandLawDrops) {
   EpisodeConfig c;
   c.task = make_task("laptop", 0.5, 40001);
   c.controller.qp.limit_rows = JointLimitRows::kBraking;
-  c.controller.grasp_posture = false;  // the posture that episode was measured with
+  c.controller.posture = PostureReference::kStart;  // the posture that episode was measured with
   c.controller.qp.task_space = TaskSpace::kPerHand;
   const EpisodeMetrics per_hand = runner.run(c, stiff).metrics;
   c.controller.qp.task_space = TaskSpace::kCooperative;

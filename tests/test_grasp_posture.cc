@@ -70,9 +70,9 @@ TEST(GraspPosture, InClosedLoopAStockpotTheStartPostureDropsIsPlaced) {
   FixedStiffness stiff(K);
   EpisodeConfig c;
   c.task = make_task("stockpot", 5.0, 20002);
-  c.controller.grasp_posture = false;
+  c.controller.posture = PostureReference::kStart;
   const EpisodeMetrics from_start = runner.run(c, stiff).metrics;
-  c.controller.grasp_posture = true;
+  c.controller.posture = PostureReference::kGrasp;
   const EpisodeMetrics from_grasp = runner.run(c, stiff).metrics;
   std::printf("start posture: tracking %.4f m, %s, infeasible %lld; grasp posture: %.4f m, %s, infeasible %lld\n",
               from_start.tracking_error(), from_start.dropped() ? "dropped" : "placed",

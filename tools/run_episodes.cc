@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
   flags.add("law", "qp", "control law: qp | ic (conventional impedance) | ic-osc (impedance with operational-space damping)");
   flags.add("solver", "dual", "QP solver: dual | slsqp");
   flags.add("task-space", "cooperative", "QP impedance task while the object is held: per-hand (the paper's, one impedance per hand) | cooperative (K on the object's motion, a soft capped impedance between the hands: docs/controller.md)");
-  flags.add("posture", "grasp", "posture reference until the grasp closes: grasp (both hands' grasp posture, 0.05 rad inside the joint limits: docs/controller.md) | start (the episode's first posture)");
+  flags.add("posture", "plan", "QP law's posture reference: plan (the grasp's posture on the approach, 0.05 rad inside the joint limits, then the postures along the plan's path to the goal's: docs/controller.md) | grasp (the grasp's, then the posture at contact held) | start (the episode's first posture, then the contact's)");
   flags.add("stiffness-tank", "on", "on: K changes are paid from an energy tank per arm, so no K stream injects energy beyond its budget (docs/controller.md) | off (the paper's controller)");
   flags.add("bandwidth", "auto", "rad/s: the QP law scales K down until the impedance's fastest mode is at most this (docs/controller.md) | auto (160 with the real condition's tick of delay, none in the ideal one) | off");
   flags.add("limit-rows", "braking", "QP joint limit rows: paper (one step/horizon ahead) | braking (plus each joint's braking bounds and the torque rate: docs/controller.md)");
@@ -201,7 +201,7 @@ int main(int argc, char** argv) {
           c.controller.qp.limit_rows = parse_limit_rows(flags.str("limit-rows"));
           c.controller.qp.task_space = parse_task_space(flags.str("task-space"));
           c.controller.tank.enabled = parse_stiffness_tank(flags.str("stiffness-tank"));
-          c.controller.grasp_posture = parse_posture(flags.str("posture"));
+          c.controller.posture = parse_posture(flags.str("posture"));
           c.controller.bandwidth_max = parse_bandwidth(flags.str("bandwidth"));
           std::vector<int> stages;  // the plan stage at each tick, for the K trace
           if (learned && !flags.str("k-trace").empty())

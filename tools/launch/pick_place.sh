@@ -4,7 +4,7 @@
 # process down - also on Ctrl-C, and at once if any process dies.
 # usage: tools/launch/pick_place.sh [--lockstep] [--object chair] [--mass 1] [--seed 1] [--grasp 0]
 #                            [--condition ideal|real] [--mode qp|ic|ic-osc] [--solver dual|slsqp] [--k kx,ky,kz,kr,kp,kyaw]
-#                            [--limit-rows paper|braking] [--task-space per-hand|cooperative] [--stiffness-tank on|off] [--posture grasp|start] [--bandwidth auto|off|RAD_S]
+#                            [--limit-rows paper|braking] [--task-space per-hand|cooperative] [--stiffness-tank on|off] [--posture plan|grasp|start] [--bandwidth auto|off|RAD_S]
 #                            [--policy FILE|fixed|uniform] [--lcm-url URL] [--log FILE] [--timeout S] [--rt]
 # --policy FILE: the trained stiffness policy served by policy_server (with --lockstep the
 # controller waits for each decision, so the run equals run_episodes --policy FILE).
@@ -22,7 +22,7 @@ set -uo pipefail
 here="$(cd "$(dirname "$0")/../.." && pwd)"
 bin="${DAVIL_BUILD_DIR:-$here/build}"
 url="udpm://239.255.76.67:7667?ttl=0"
-object=chair mass=1 seed=1 grasp=0 condition=ideal mode=qp solver=dual limit_rows=braking task_space=cooperative stiffness_tank=on posture=grasp bandwidth=auto k="" log="" lockstep="" timeout=120 policy= rt=0
+object=chair mass=1 seed=1 grasp=0 condition=ideal mode=qp solver=dual limit_rows=braking task_space=cooperative stiffness_tank=on posture=plan bandwidth=auto k="" log="" lockstep="" timeout=120 policy= rt=0
 fast_url="" group_split=0 group="" hosts="" view=0
 for p in sim_server trajectory controller policy_server episode; do eval "host_$p=local hostname_$p=local extra_$p=()"; done
 # The group file first, so that the command line's flags override its options.

@@ -1,0 +1,124 @@
+// The posture reference through the carry (controller/carry_posture.h): knots that hold both hands
+// on the plan's path inside the joint margins, a spline whose velocity and acceleration are its
+// own derivatives, a reference that starts at the contact posture and ends on the path; and in
+// closed loop, the monitor a held contact posture let drift tracks several times better with it.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "controller/carry_posture.h"
+#include "controller/grasp_posture.h"
+#include "env/episode_runner.h"
+#include "env/workspace.h"
+
+namespace davil {
+namespace {
+
+struct Fixture {
+  EpisodeRunner runner;
+  Plan plan;
+  Vector14d grasp;
+  CarryPosture carry;
+  explicit Fixture(const std::string& object, int64_t seed) {
+    plan = make_plan(make_task(object, 1.0, seed), runner.grasps(), {}, {});
+    grasp = grasp_posture(runner.model(), plan, runner.scene(object, 1.0).standard_start().q);
+    carry.solve(runner.model(), plan, grasp);
+  }
+};
+
+TEST(CarryPosture, HoldsBothHandsOnThePlansPathInsideTheMargins) {
+  for (const std::string object : {"monitor", "stockpot", "chair"}) {
+    Fixture f(object, 40002);
+    ASSERT_FALSE(f.carry.empty());
+    PlanSample ref;
+    f.plan.sample(f.carry.t_start(), &ref);
+    EXPECT_EQ(ref.stage, kPick) << object;
+    const double h = (f.carry.t_end() - f.carry.t_start()) / (CarryPosture::kKnots - 1);
+    for (int k = 0; k < CarryPosture::kKnots; ++k) {
+      const double t = f.carry.t_start() + h * k;
+      Vector14d q;
+      f.carry.at(t, &q);
+      f.plan.sample(t, &ref);
+      for (int a = 0; a < 2; ++a) {
+        ArmDynamics d;
+        f.runner.model().arm(a).compute(q.segment<7>(7 * a), Vector7d::Zero(), 0.04, &d);
+        EXPECT_LT((ref.ee[a].pose.p - d.tool.translation()).norm(), 5e-4) << object << " knot " << k << " arm " << a;
+        EXPECT_LT(ref.ee[a].pose.q.angularDistance(Eigen::Quaterniond(d.tool.linear())), 5e-3)
+            << object << " knot " << k << " arm " << a;
+        const ArmLimits& l = f.runner.model().arm(a).limits();
+        for (int j = 0; j < 7; ++j) {
+          EXPECT_GE(q[7 * a + j], l.q_min[j] + kPostureMargin - 1e-9) << object << " knot " << k << " joint " << j;
+          EXPECT_LE(q[7 * a + j], l.q_max[j] - kPostureMargin + 1e-9) << object << " knot " << k << " joint " << j;
+        }
+      }
+    }
+  }
+}
+
+TEST(CarryPosture, FeedsForwardTheSplinesOwnVelocityAndAcceleration) {
+  Fixture f("monitor", 40002);
+  const double eps = 1e-5;
+  double moved = 0;
+  for (double t = f.carry.t_start() + 0.013; t < f.carry.t_end() - 0.01; t += 0.137) {
+    Vector14d q, qd, qdd, qm, qdm, qp, qdp;
+    f.carry.at(t, &q, &qd, &qdd);
+    f.carry.at(t - eps, &qm, &qdm);
+    f.carry.at(t + eps, &qp, &qdp);
+    EXPECT_LT((qd - (qp - qm) / (2 * eps)).cwiseAbs().maxCoeff(), 1e-6) << "t " << t;
+    EXPECT_LT((qdd - (qdp - qdm) / (2 * eps)).cwiseAbs().maxCoeff(), 1e-4) << "t " << t;
+    moved = std::max(moved, qd.cwiseAbs().maxCoeff());
+  }
+  EXPECT_GT(moved, 0.05);  // rad/s: the path does move
+  // At rest at both ends, as the plan is; clamped outside.
+  Vector14d q0, qd0, qdd0, q1, qd1, qdd1, qe;
+  f.carry.at(f.carry.t_start(), &q0, &qd0, &qdd0);
+  f.carry.at(f.carry.t_end(), &q1, &qd1, &qdd1);
+  EXPECT_EQ(qd0.norm() + qd1.norm() + qdd0.norm() + qdd1.norm(), 0.0);
+  f.carry.at(f.carry.t_end() + 5, &qe);
+  EXPECT_EQ(qe, q1);
+}
+
+TEST(CarryPosture, StartsAtTheContactPostureAndEndsOnThePath) {
+  Fixture f("monitor", 40002);
+  Vector14d contact = f.grasp;
+  contact[0] += 0.03;
+  contact[13] -= 0.02;
+  Vector14d q, qd, qdd, path;
+  f.carry.reference(f.carry.t_start(), contact, &q, &qd, &qdd);
+  EXPECT_LT((q - contact).cwiseAbs().maxCoeff(), 1e-3);  // the first knot is the grasp's, re-solved
+  f.carry.reference(f.carry.t_end(), contact, &q, &qd, &qdd);
+  f.carry.at(f.carry.t_end(), &path);
+  EXPECT_EQ(q, path);
+  // Halfway, half the offset is left (smoothstep at 1/2), and it fades at -1.5 offset/T.
+  const double T = f.carry.t_end() - f.carry.t_start(), mid = f.carry.t_start() + 0.5 * T;
+  f.carry.reference(mid, contact, &q, &qd, &qdd);
+  Vector14d pq, pqd;
+  f.carry.at(mid, &path, &pqd);
+  EXPECT_NEAR(q[0] - path[0], 0.5 * 0.03, 1e-3);
+  EXPECT_NEAR(q[13] - path[13], -0.5 * 0.02, 1e-3);
+  EXPECT_NEAR(qd[0] - pqd[0], -1.5 * 0.03 / T, 1e-6);
+}
+
+// The 0.5 kg monitor on goal 40002, 100000 N/m, ideal: with the contact posture held, the
+// redundancy lags the carry and the object tracks at 1.8 mm; along the plan's postures, 0.3 mm
+// (measured: docs/controller.md, "The posture through the carry").
+TEST(CarryPosture, InClosedLoopTheMonitorTracksFarBetterAlongThePlansPostures) {
+  EpisodeRunner runner;
+  FixedStiffness K(parse_stiffness("100000,100000,100000,10000,10000,10000"));
+  double e[2];
+  for (int i = 0; i < 2; ++i) {
+    EpisodeConfig c;
+    c.task = make_task("monitor", 0.5, 40002);
+    c.controller.posture = i == 0 ? PostureReference::kGrasp : PostureReference::kPlan;
+    const EpisodeResult r = runner.run(c, K);
+    EXPECT_FALSE(r.metrics.dropped());
+    EXPECT_EQ(r.metrics.infeasible_ticks(), 0);
+    e[i] = r.metrics.tracking_error();
+  }
+  std::printf("monitor 0.5 kg, goal 40002, 100000 N/m: tracking %.5f m with the contact posture held, %.5f m along the plan\n",
+              e[0], e[1]);
+  EXPECT_LT(e[1], 0.5 * e[0]);
+}
+
+}  // namespace
+}  // namespace davil
