@@ -11,63 +11,54 @@ PostureReference parse_posture(const std::string& value) {
   throw std::invalid_argument("posture '" + value + "': choose plan, grasp or start");
 }
 
-bool inverse_kinematics(const RobotModel& arm, const Pose& target, double margin, int max_steps, Vector7d* q) {
+namespace {
+
+// Damped least squares toward `target`, clamped `margin` inside the limits; with `preferred`, each
+// step also pulls the redundancy toward it in the exact (undamped) null space - a damped one leaks
+// the pull into the hand's pose - and convergence waits for that pull to settle.
+bool solve_ik(const RobotModel& arm, const Pose& target, const Vector7d* preferred, double margin, int max_steps,
+              Vector7d* q) {
   const ArmLimits& lim = arm.limits();
   const Vector7d lo = lim.q_min.array() + margin, hi = lim.q_max.array() - margin;
   Vector7d x = q->cwiseMax(lo).cwiseMin(hi);
   ArmDynamics d;
-  for (int it = 0; it < max_steps; ++it) {
+  for (int it = 0;; ++it) {
     arm.compute(x, Vector7d::Zero(), 0.04, &d);
     Vector6d e;
     e.head<3>() = target.p - d.tool.translation();
     e.tail<3>() = rotation_error(target.q, Eigen::Quaterniond(d.tool.linear()));
-    if (e.head<3>().norm() < 5e-4 && e.tail<3>().norm() < 5e-3) {
+    const bool reached = e.head<3>().norm() < 5e-4 && e.tail<3>().norm() < 5e-3;
+    if (it == max_steps) {
+      *q = x;
+      return reached;
+    }
+    Vector7d pull = Vector7d::Zero();
+    if (preferred)
+      pull = (Eigen::Matrix<double, 7, 7>::Identity() - d.J.transpose() * (d.J * d.J.transpose()).ldlt().solve(d.J)) *
+             (0.5 * (*preferred - x));
+    if (reached && pull.cwiseAbs().maxCoeff() < 1e-3) {
       *q = x;
       return true;
     }
     const double lambda = 0.05;
-    Matrix6d JJt = d.J * d.J.transpose() + lambda * lambda * Matrix6d::Identity();
-    Eigen::Matrix<double, 7, 6> Jp = d.J.transpose() * JJt.ldlt().solve(Matrix6d::Identity());
-    Vector7d step = Jp * e;
-    double n = step.cwiseAbs().maxCoeff();
+    const Matrix6d JJt = d.J * d.J.transpose() + lambda * lambda * Matrix6d::Identity();
+    const Eigen::Matrix<double, 7, 6> Jp = d.J.transpose() * JJt.ldlt().solve(Matrix6d::Identity());
+    Vector7d step = Jp * e + pull;
+    const double n = step.cwiseAbs().maxCoeff();
     if (n > 0.3) step *= 0.3 / n;  // at most 0.3 rad a step: stays on the branch it starts on
     x = (x + step).cwiseMax(lo).cwiseMin(hi);
   }
-  *q = x;
-  return false;
+}
+
+}  // namespace
+
+bool inverse_kinematics(const RobotModel& arm, const Pose& target, double margin, int max_steps, Vector7d* q) {
+  return solve_ik(arm, target, nullptr, margin, max_steps, q);
 }
 
 bool inverse_kinematics_near(const RobotModel& arm, const Pose& target, const Vector7d& preferred, double margin,
                              int max_steps, Vector7d* q) {
-  const ArmLimits& lim = arm.limits();
-  const Vector7d lo = lim.q_min.array() + margin, hi = lim.q_max.array() - margin;
-  Vector7d x = q->cwiseMax(lo).cwiseMin(hi);
-  ArmDynamics d;
-  for (int it = 0; it < max_steps; ++it) {
-    arm.compute(x, Vector7d::Zero(), 0.04, &d);
-    Vector6d e;
-    e.head<3>() = target.p - d.tool.translation();
-    e.tail<3>() = rotation_error(target.q, Eigen::Quaterniond(d.tool.linear()));
-    const double lambda = 0.05;
-    const Matrix6d JJt = d.J * d.J.transpose() + lambda * lambda * Matrix6d::Identity();
-    const Eigen::Matrix<double, 7, 6> Jp = d.J.transpose() * JJt.ldlt().solve(Matrix6d::Identity());
-    // The exact null space (undamped): a damped one leaks the pull into the hand's pose.
-    const Eigen::Matrix<double, 7, 7> N =
-        Eigen::Matrix<double, 7, 7>::Identity() - d.J.transpose() * (d.J * d.J.transpose()).ldlt().solve(d.J);
-    const Vector7d pull = N * (0.5 * (preferred - x));
-    if (e.head<3>().norm() < 5e-4 && e.tail<3>().norm() < 5e-3 && pull.cwiseAbs().maxCoeff() < 1e-3) {
-      *q = x;
-      return true;
-    }
-    Vector7d step = Jp * e + pull;
-    const double n = step.cwiseAbs().maxCoeff();
-    if (n > 0.3) step *= 0.3 / n;  // as inverse_kinematics: stays on the branch it starts on
-    x = (x + step).cwiseMax(lo).cwiseMin(hi);
-  }
-  arm.compute(x, Vector7d::Zero(), 0.04, &d);
-  *q = x;
-  return (target.p - d.tool.translation()).norm() < 5e-4 &&
-         rotation_error(target.q, Eigen::Quaterniond(d.tool.linear())).norm() < 5e-3;
+  return solve_ik(arm, target, &preferred, margin, max_steps, q);
 }
 
 Vector14d grasp_posture(const DualArmModel& model, const Plan& plan, const Vector14d& first) {
