@@ -207,5 +207,26 @@ int main(int argc, char** argv) {
   }
   std::printf("carry posture (IK at %d knots of the pick and place, both arms, once per episode): p50 %.0f us, max %.0f us\n",
               CarryPosture::kKnots, pct(carry_us, 0.5), pct(carry_us, 1.0));
+  // 9. One knot, as the 1 kHz loop solves them (one a tick over the approach's first ticks), on
+  // plans whose path holds a joint on its margin (the monitor, the stockpot) or ends at a knot
+  // that is not found (the stool, goal 102): the worst knot bounds those ticks.
+  std::vector<double> knot_us;
+  const std::pair<const char*, int> hard[] = {{"chair", 1}, {"monitor", 103}, {"stockpot", 102}, {"stool", 102}};
+  for (const auto& [object, seed] : hard) {
+    Scene& hs = runner.scene(object, 1.0);
+    const Plan hp = make_plan(make_task(object, 1.0, seed), runner.grasps(), {}, c.timing);  // the carry needs no start pose
+    const Vector14d hg = grasp_posture(runner.model(), hp, hs.standard_start().q);
+    for (int i = 0; i < 5; ++i) {
+      CarryPosture carry;
+      carry.begin(runner.model(), hp, hg);
+      while (!carry.complete()) {
+        auto a = Clock::now();
+        carry.solve_next();
+        knot_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - a).count());
+      }
+    }
+  }
+  std::printf("carry knot (one a tick; chair 1, monitor 103, stockpot 102, stool 102): p50 %.0f us, p99 %.0f us, max %.0f us\n",
+              pct(knot_us, 0.5), pct(knot_us, 0.99), pct(knot_us, 1.0));
   return 0;
 }

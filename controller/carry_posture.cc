@@ -37,7 +37,7 @@ void CarryPosture::solve_next() {
     // shape it grasped with (a sequence of plain least-squares steps let the crate's left elbow
     // wander into the crate), except where a joint margin bends it.
     if (inverse_kinematics_near(model_->arm(a), ref.ee[a].pose, grasp_.segment<7>(7 * a), kPostureMargin,
-                                kPostureIkSteps, &qa))
+                                kKnotIkSteps, &qa))
       q.segment<7>(7 * a) = qa;
   }
   q_[solved_++] = q;

@@ -19,6 +19,10 @@ namespace davil {
 class CarryPosture {
  public:
   static constexpr int kKnots = 25;
+  // IK steps a knot: each starts from the last knot, 0.25 s of the plan away, and converges in
+  // under 25 (78 plans of the landscape's and the tests' goals). The cap bounds the tick that
+  // solves a knot that is not found: 300 steps took 2.4 ms, past the 1 ms tick.
+  static constexpr int kKnotIkSteps = 40;
   // Solves the knots from `grasp` (the posture at the plan's grasp, grasp_posture.h); allocates
   // nothing. An arm whose knot is not found keeps its last one. All at once (solve: ~1.7 ms,
   // controller_bench), or one knot per call to solve_next after begin, so the 1 kHz loop spreads

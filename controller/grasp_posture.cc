@@ -13,6 +13,35 @@ PostureReference parse_posture(const std::string& value) {
 
 namespace {
 
+// With the posture pull, a joint on its bound that the step pushes further out is locked: the
+// hand's step and the pull are solved again over the other joints. Without it the clamp undoes
+// that joint's part of every step, the hand's error it leaves is never corrected, and the solve
+// fails where a solution exists (measured: the monitor's right wrist, held on its bound, failed
+// 17-18 of the 25 carry knots on 5 of 13 goals, so the posture path stopped there). `step` and
+// `pull` are unchanged when no joint is so pushed; else `pull` is the free joints' part.
+void locked_step(const Eigen::Matrix<double, 6, 7>& J, const Vector6d& e, const Vector7d& preferred, const Vector7d& x,
+                 const Vector7d& lo, const Vector7d& hi, double lambda, Vector7d* step, Vector7d* pull) {
+  Eigen::Matrix<double, 6, 7> Js = J;
+  Vector7d want = 0.5 * (preferred - x);
+  bool free[7];
+  for (int j = 0; j < 7; ++j) free[j] = true;
+  for (int pass = 0; pass < 7; ++pass) {
+    bool more = false;
+    for (int j = 0; j < 7; ++j)
+      if (free[j] && ((x[j] <= lo[j] && (*step)[j] < 0) || (x[j] >= hi[j] && (*step)[j] > 0))) {
+        free[j] = false;
+        Js.col(j).setZero();
+        want[j] = 0;
+        more = true;
+      }
+    if (!more) return;
+    const Matrix6d JJt = Js * Js.transpose() + lambda * lambda * Matrix6d::Identity();
+    // The pull in the free joints' exact null space (Js may have lost rank: a pseudo-inverse).
+    *pull = want - Js.completeOrthogonalDecomposition().pseudoInverse() * (Js * want);
+    *step = Js.transpose() * JJt.ldlt().solve(e) + *pull;
+  }
+}
+
 // Damped least squares toward `target`, clamped `margin` inside the limits; with `preferred`, each
 // step also pulls the redundancy toward it in the exact (undamped) null space - a damped one leaks
 // the pull into the hand's pose - and convergence waits for that pull to settle.
@@ -36,14 +65,16 @@ bool solve_ik(const RobotModel& arm, const Pose& target, const Vector7d* preferr
     if (preferred)
       pull = (Eigen::Matrix<double, 7, 7>::Identity() - d.J.transpose() * (d.J * d.J.transpose()).ldlt().solve(d.J)) *
              (0.5 * (*preferred - x));
-    if (reached && pull.cwiseAbs().maxCoeff() < 1e-3) {
-      *q = x;
-      return true;
-    }
     const double lambda = 0.05;
     const Matrix6d JJt = d.J * d.J.transpose() + lambda * lambda * Matrix6d::Identity();
     const Eigen::Matrix<double, 7, 6> Jp = d.J.transpose() * JJt.ldlt().solve(Matrix6d::Identity());
     Vector7d step = Jp * e + pull;
+    // Settled when what the pull can still move has come to rest (a locked joint's push is not).
+    if (preferred) locked_step(d.J, e, *preferred, x, lo, hi, lambda, &step, &pull);
+    if (reached && pull.cwiseAbs().maxCoeff() < 1e-3) {
+      *q = x;
+      return true;
+    }
     const double n = step.cwiseAbs().maxCoeff();
     if (n > 0.3) step *= 0.3 / n;  // at most 0.3 rad a step: stays on the branch it starts on
     x = (x + step).cwiseMax(lo).cwiseMin(hi);

@@ -27,8 +27,13 @@ struct Fixture {
 };
 
 TEST(CarryPosture, HoldsBothHandsOnThePlansPathInsideTheMargins) {
-  for (const std::string object : {"monitor", "stockpot", "chair"}) {
-    Fixture f(object, 40002);
+  // Landscape goals 103 and 102 turn the monitor's and the stockpot's right wrist onto its margin
+  // for most of the carry: the solve must reach the hand's pose with that joint held on its bound.
+  const std::pair<std::string, int64_t> goals[] = {
+      {"monitor", 40002}, {"stockpot", 40002}, {"chair", 40002}, {"monitor", 103}, {"stockpot", 102}};
+  for (const auto& [object, seed] : goals) {
+    Fixture f(object, seed);
+    int on_bound = 0;
     ASSERT_FALSE(f.carry.empty());
     PlanSample ref;
     f.plan.sample(f.carry.t_start(), &ref);
@@ -49,8 +54,12 @@ TEST(CarryPosture, HoldsBothHandsOnThePlansPathInsideTheMargins) {
         for (int j = 0; j < 7; ++j) {
           EXPECT_GE(q[7 * a + j], l.q_min[j] + kPostureMargin - 1e-9) << object << " knot " << k << " joint " << j;
           EXPECT_LE(q[7 * a + j], l.q_max[j] - kPostureMargin + 1e-9) << object << " knot " << k << " joint " << j;
+          on_bound += q[7 * a + j] > l.q_max[j] - kPostureMargin - 1e-6 || q[7 * a + j] < l.q_min[j] + kPostureMargin + 1e-6;
         }
       }
+    }
+    if (seed < 200) {
+      EXPECT_GE(on_bound, 10) << object << " " << seed << ": a joint on its margin bound";
     }
   }
 }
