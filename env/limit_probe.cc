@@ -8,7 +8,7 @@ namespace davil {
 
 void hurry(PlanTiming* t, double f) {
   t->move /= f, t->approach /= f, t->close /= f;
-  t->pick /= f, t->place /= f, t->settle /= f;
+  t->pick /= f, t->place /= f, t->settle /= f, t->lift_time /= f;
 }
 
 LimitProbe::LimitProbe(const DualArmModel& model, EpisodeConfig* c) : model_(model) {

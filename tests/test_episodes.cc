@@ -91,7 +91,7 @@ TEST_F(Episodes, FiveKgGraspsDoNotSlipAndNeedBothHands) {
     EpisodeConfig c = config(object, 5.0);
     Plan plan = make_plan(c.task, runner_->grasps(), {}, c.timing);
     const int64_t t0 = std::llround((plan.phases[3].t_start + 1.0) / 0.001);
-    const int64_t t1 = std::llround((plan.phases[4].t_end - 0.5) / 0.001);
+    const int64_t t1 = std::llround((plan.phases[plan.phases.size() - 2].t_end - 0.5) / 0.001);  // the place's end
     std::array<Pose, 2> rel0, rel1;
     std::array<double, 2> load{0, 0};
     auto carry_load = [&](int64_t tick, const Scene& s, std::array<double, 2>& sum) {

@@ -62,7 +62,8 @@ TEST(GraspPosture, TheLaptopsWristsTurnAlikeFromTheReadyPosture) {
 
 // Measured (docs/controller.md): from the start posture the stockpot's grasp ends 0.007 rad from a
 // joint limit and the pick drops it (4583 infeasible ticks, 378 N); from the grasp posture it is
-// placed.
+// placed. On the paper's one-phase pick (lift 0): the pick's lift-off (plan.h) also keeps this
+// pot, so with it the start posture's grasp is no longer tested.
 TEST(GraspPosture, InClosedLoopAStockpotTheStartPostureDropsIsPlaced) {
   EpisodeRunner runner;
   Vector6d K;
@@ -70,6 +71,7 @@ TEST(GraspPosture, InClosedLoopAStockpotTheStartPostureDropsIsPlaced) {
   FixedStiffness stiff(K);
   EpisodeConfig c;
   c.task = make_task("stockpot", 5.0, 20002);
+  c.timing.lift = 0;
   c.controller.posture = PostureReference::kStart;
   const EpisodeMetrics from_start = runner.run(c, stiff).metrics;
   c.controller.posture = PostureReference::kGrasp;

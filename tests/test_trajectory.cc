@@ -85,9 +85,10 @@ TEST_F(PlanTest, StagesInOrderAndEndsWhereTheTaskSays) {
   EXPECT_TRUE(s.done);
   EXPECT_LT((s.object.pose.p - task.goal.p).norm(), 1e-12);
   EXPECT_LT(s.object.pose.q.angularDistance(task.goal.q), 1e-9);
-  // Waypoint: x, y midway, z raised within the stated range.
-  const PlanPhase& pick = plan.phases[3];
+  // Waypoint (the pick's end, after its lift): x, y midway, z raised within the stated range.
+  const PlanPhase& pick = plan.phases[4];
   ASSERT_EQ(pick.stage, kPick);
+  ASSERT_EQ(pick.phase, kToWaypoint);
   EXPECT_NEAR(pick.end.p.x(), 0.475, 1e-12);
   EXPECT_NEAR(pick.end.p.y(), 0.05, 1e-12);
   EXPECT_GE(pick.end.p.z(), 0.10);
@@ -134,12 +135,46 @@ TEST_F(PlanTest, TwistAndAccelerationAreTheDerivativesOfThePose) {
   }
 }
 
+TEST_F(PlanTest, ThePickLiftsTheObjectStraightUpBeforeItMovesOn) {
+  const PlanTiming timing;
+  Plan plan = make_plan(task, grasps, start_tool, timing);
+  ASSERT_EQ(plan.phases.size(), 7u);
+  const PlanPhase &lift = plan.phases[3], &on = plan.phases[4];
+  EXPECT_EQ(lift.stage, kPick);
+  EXPECT_EQ(lift.phase, kLift);
+  EXPECT_NEAR(lift.t_end - lift.t_start, timing.lift_time, 1e-12);
+  EXPECT_NEAR(on.t_end - lift.t_start, timing.pick, 1e-12);  // the pick's length is the paper's
+  PlanSample s;
+  for (double f : {0.1, 0.5, 0.9, 1.0}) {
+    plan.sample(lift.t_start + f * timing.lift_time, &s);
+    EXPECT_LT((s.object.pose.p.head<2>() - task.start.p.head<2>()).norm(), 1e-12) << f;  // straight up
+    EXPECT_LT(s.object.pose.q.angularDistance(task.start.q), 1e-12) << f;
+    EXPECT_GT(s.object.pose.p.z(), task.start.p.z()) << f;
+  }
+  EXPECT_NEAR(s.object.pose.p.z(), task.start.p.z() + timing.lift, 1e-12);
+  plan.sample(on.t_start + 0.5 * (on.t_end - on.t_start), &s);
+  EXPECT_GT((s.object.pose.p.head<2>() - task.start.p.head<2>()).norm(), 0.01);  // then on
+  // No lift: the paper's single pick phase, start to waypoint.
+  PlanTiming paper = timing;
+  paper.lift = 0;
+  Plan one = make_plan(task, grasps, start_tool, paper);
+  ASSERT_EQ(one.phases.size(), 6u);
+  EXPECT_EQ(one.phases[3].end.p, on.end.p);
+  EXPECT_NEAR(one.duration(), plan.duration(), 1e-12);
+  PlanTiming bad = timing;
+  bad.lift_time = timing.pick;
+  EXPECT_THROW(make_plan(task, grasps, start_tool, bad), std::invalid_argument);
+  bad = timing;
+  bad.lift = -0.01;
+  EXPECT_THROW(make_plan(task, grasps, start_tool, bad), std::invalid_argument);
+}
+
 TEST_F(PlanTest, DeterministicForASeed) {
   Plan a = make_plan(task, grasps, start_tool), b = make_plan(task, grasps, start_tool);
-  EXPECT_EQ(a.phases[3].end.p, b.phases[3].end.p);
+  EXPECT_EQ(a.phases[4].end.p, b.phases[4].end.p);
   Task other = task;
   other.seed = 43;
-  EXPECT_NE(make_plan(other, grasps, start_tool).phases[3].end.p.z(), a.phases[3].end.p.z());
+  EXPECT_NE(make_plan(other, grasps, start_tool).phases[4].end.p.z(), a.phases[4].end.p.z());
   EXPECT_THROW(make_plan([&] { Task t = task; t.object = "sofa"; return t; }(), grasps, start_tool),
                std::invalid_argument);
 }

@@ -1,5 +1,6 @@
 #include "trajectory/plan.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -37,6 +38,8 @@ Plan make_plan(const Task& task, const GraspTable& grasps, const std::array<Pose
   if (!(task.mass > 0)) throw std::invalid_argument("task mass must be positive");
   if (std::isinf(task.waypoint_z) || std::abs(task.waypoint_z - task.start.p.z()) > 2.0)
     throw std::invalid_argument("task waypoint_z must be NaN (drawn) or within 2 m of the start height");
+  if (!(timing.lift >= 0) || !(timing.lift_time >= 0) || !(timing.lift_time < timing.pick))
+    throw std::invalid_argument("plan timing: lift (m) and lift_time (s) must be >= 0, and lift_time shorter than the pick");
   Plan plan;
   plan.episode = task.episode;
   plan.object = task.object;
@@ -75,7 +78,15 @@ Plan make_plan(const Task& task, const GraspTable& grasps, const std::array<Pose
   add(kGrasp, kMove, timing.move, task.start, task.start, open);
   add(kGrasp, kApproach, timing.approach, task.start, task.start, open);
   add(kGrasp, kClose, timing.close, task.start, task.start, closed);
-  add(kPick, 0, timing.pick, task.start, waypoint, closed);
+  const double lift = std::min(timing.lift, waypoint.p.z() - task.start.p.z());
+  if (lift > 0 && timing.lift_time > 0) {
+    Pose lifted = task.start;
+    lifted.p.z() += lift;
+    add(kPick, kLift, timing.lift_time, task.start, lifted, closed);
+    add(kPick, kToWaypoint, timing.pick - timing.lift_time, lifted, waypoint, closed);
+  } else {
+    add(kPick, kLift, timing.pick, task.start, waypoint, closed);
+  }
   add(kPlace, 0, timing.place, waypoint, task.goal, closed);
   add(kSettle, 0, timing.settle, task.goal, task.goal, closed);
   return plan;
