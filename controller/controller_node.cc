@@ -100,6 +100,9 @@ class ControllerNode : public LcmNode {
                    "(of which the control law: p50 %.0f us, p99 %.0f us; the rest is the TORQUE_CMD publish)\n",
                    (unsigned long long)run_compute_.count(), run_compute_.percentile(0.5), run_compute_.percentile(0.99),
                    run_compute_.percentile(0.999), run_compute_.max(), run_law_.percentile(0.5), run_law_.percentile(0.99));
+    if (stream_.stale() + stream_.implausible() + stream_.contradicting() > 0)
+      std::fprintf(stderr, "controller: ARM_STATE dropped: %lld replayed or republished, %lld stale, %lld ahead of the publisher's clock, %lld contradicting\n",
+                   (long long)stream_.replayed(), (long long)stream_.stale(), (long long)stream_.implausible(), (long long)stream_.contradicting());
     if (resent_ > 0)
       std::fprintf(stderr, "controller: %lld TORQUE_CMD sent again for a state sent again (a lockstep republish after a lost answer, or a copy)\n", (long long)resent_);
     // A decision handled before its own state (both buses ready at once) has no arrival to
@@ -244,6 +247,14 @@ class ControllerNode : public LcmNode {
     }
     pending_.reset();
     stream_.accept(key);
+    if (stream_.clock_steps() > clock_steps_reported_) {
+      clock_steps_reported_ = stream_.clock_steps();
+      char b[200];
+      std::snprintf(b, sizeof b, "ARM_STATE: the publisher's clock stepped by %+.1f ms; its stream goes on from tick %lld (%lld steps so far)",
+                    1e-3 * double(stream_.last_clock_step_us()), (long long)s.tick, (long long)clock_steps_reported_);
+      health_.warn(b);
+      std::fprintf(stderr, "controller: %s\n", b);
+    }
     answer(s);
   }
 
@@ -318,6 +329,7 @@ class ControllerNode : public LcmNode {
     last_stage_ = st.stage;
   }
 
+  int64_t clock_steps_reported_ = 0;
   static constexpr int64_t kAwaitStiffnessMs = 2000;
   int64_t pending_since_us_ = 0, stiffness_timeouts_ = 0;
   bool policy_alive_ = true;

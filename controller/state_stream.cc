@@ -50,7 +50,7 @@ StateVerdict StateStream::classify(const StateKey& s) {
   if (s.episode > head_.episode) {  // a new episode starts at any tick, later in time
     if (s.utime > head_.utime && !from_future(s)) return StateVerdict::kNext;
     ++implausible_;
-    return not_ours(s, StateVerdict::kImplausible, "a later episode at an earlier or future time");
+    return clock_step_link(s, not_ours(s, StateVerdict::kImplausible, "a later episode at an earlier or future time"));
   }
   if (s.episode == head_.episode && s.tick == head_.tick) {
     if (s.values == head_.values) {
@@ -60,6 +60,7 @@ StateVerdict StateStream::classify(const StateKey& s) {
       // episode or tick bytes flipped, its utime a real, recent one - would pass for the next
       // state (measured: a policy_server "joined" episode 44 at start-up and stopped deciding).
       if (s.utime > head_.utime && !from_future(s)) head_.utime = s.utime;
+      step_run_ = 0;  // the publisher still waits on our head: nothing ahead of it is real yet
       return StateVerdict::kRepublished;
     }
     ++contradicting_;
@@ -70,8 +71,7 @@ StateVerdict StateStream::classify(const StateKey& s) {
     const int64_t elapsed_ms = (s.utime - head_.utime) / 1000;  // the publisher's own clock
     if (s.utime > head_.utime && !from_future(s) && (gap == 1 || gap <= elapsed_ms + 5)) return StateVerdict::kNext;
     ++implausible_;
-    not_ours(s, StateVerdict::kImplausible, "ticks ahead of the publisher's clock");
-    return StateVerdict::kImplausible;
+    return clock_step_link(s, not_ours(s, StateVerdict::kImplausible, "ticks ahead of the publisher's clock"));
   }
   // Behind: an older tick of this episode, or an older episode.
   if (const Seen* seen = find(s.episode, s.tick)) {
@@ -89,10 +89,48 @@ StateVerdict StateStream::classify(const StateKey& s) {
   return not_ours(s, StateVerdict::kStale, "behind this stream, never seen");
 }
 
+StateVerdict StateStream::clock_step_link(const StateKey& s, StateVerdict refused) {
+  const int64_t delay = s.received_us - s.utime;
+  // The chain starts where our stream would be by now: the head's next ticks by our own clock
+  // (a forged jump is far ahead of it), or a new episode's first ticks.
+  const bool starts = s.episode > head_.episode ? s.tick <= kReanchorChain
+                                                : s.tick - head_.tick <= (s.received_us - head_.received_us) / 1000 + 5;
+  const StateKey& p = step_last_;
+  const int64_t gap = s.tick - p.tick;
+  const bool links = step_run_ > 0 && s.episode == p.episode && gap >= 0 && (gap > 0 || s.values == p.values) &&
+                     s.utime > p.utime && gap <= (s.utime - p.utime) / 1000 + 5 && gap <= (s.received_us - p.received_us) / 1000 + 5 &&
+                     delay >= step_min_delay_us_ - kClockSlackUs;
+  if (links) {
+    ++step_run_;
+    step_min_delay_us_ = std::min(step_min_delay_us_, delay);
+  } else if (starts) {
+    step_run_ = 1;
+    step_min_delay_us_ = delay;
+  } else {
+    step_run_ = 0;
+    return refused;
+  }
+  step_last_ = s;
+  if (step_run_ < kReanchorChain) return refused;
+  reanchor_ = true;
+  return StateVerdict::kNext;
+}
+
 void StateStream::accept(const StateKey& s) {
   if (has_head_ && s.episode == head_.episode && s.tick == head_.tick) return;
   const int64_t delay = s.received_us - s.utime;
-  min_delay_us_ = has_head_ ? std::min(min_delay_us_, delay) : delay;
+  if (reanchor_ && s.episode == step_last_.episode && s.tick == step_last_.tick && s.utime == step_last_.utime) {
+    // The publisher's clock stepped: its offset to ours is learned again, from the chain.
+    const int64_t learned = std::min(step_min_delay_us_, delay);
+    last_clock_step_us_ = min_delay_us_ - learned;
+    ++clock_steps_;
+    min_delay_us_ = learned;
+    live_run_ = 0;  // the chain was ours, not another publisher's
+  } else {
+    min_delay_us_ = has_head_ ? std::min(min_delay_us_, delay) : delay;
+  }
+  reanchor_ = false;
+  step_run_ = 0;
   has_head_ = true;
   head_ = s;
   if (episodes_.empty() || episodes_.back().first != s.episode) {

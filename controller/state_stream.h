@@ -19,6 +19,14 @@
 //   (utime within kFreshUs of our newest state) and forming their own advancing tick stream.
 //   kLiveChain of them in a row make second_publisher() true. A single corrupted copy, however
 //   its bytes were flipped, never does.
+// - The publisher's clock stepped (NTP, a VM resumed): utime is its wall clock, so after a step
+//   of more than kClockSlackUs every next state looks ahead of its clock or from the future, and
+//   the controller would answer none of them again. kReanchorChain states in a row that are
+//   refused only by their utime, with nothing accepted meanwhile, and that continue the head's
+//   tick (by our clock) and each other's (by theirs; a lockstep republish counts), are our
+//   stream on its new clock: the last is the next state and the clock offset is learned again
+//   (clock_steps()). Our own states keep coming beside a second publisher's, so its chain never
+//   grows.
 //
 // Knows no LCM: the controller node feeds it what it decoded; tests feed it directly.
 #pragma once
@@ -48,9 +56,11 @@ class StateStream {
   static constexpr int kEpisodesKept = 3;      // replays of the last episodes stay recognisable
   static constexpr int64_t kClockSlackUs = 5000;
   static constexpr int64_t kMaxRecordedTick = 200000;  // 200 s of ticks per episode (4.8 MB)
+  static constexpr int kReanchorChain = 5;  // 5 ms in real time; 250 ms of lockstep republishes
 
   // What s is. Records nothing (call accept(s) once the state is answered), but the sender time
-  // of the head when it is republished: what supersedes the head must be later than that.
+  // of the head when it is republished (what supersedes the head must be later than that), and
+  // the chains of second-publisher and clock-step evidence.
   StateVerdict classify(const StateKey& s);
   // s is the stream's new head (answered): remembered for recognising later copies.
   void accept(const StateKey& s);
@@ -63,6 +73,9 @@ class StateStream {
   int64_t stale() const { return stale_; }
   int64_t implausible() const { return implausible_; }
   int64_t contradicting() const { return contradicting_; }
+  int64_t clock_steps() const { return clock_steps_; }
+  // The last step of the publisher's clock learned (us; > 0: its clock went forward).
+  int64_t last_clock_step_us() const { return last_clock_step_us_; }
 
  private:
   struct Seen {
@@ -76,6 +89,9 @@ class StateStream {
 
   // utime that s's receipt allows, given the publisher's clock offset seen so far.
   bool from_future(const StateKey& s) const;
+  // s was refused only by its utime: one more link of a clock-step chain? kNext once it is long
+  // enough (then accept(s) learns the new offset).
+  StateVerdict clock_step_link(const StateKey& s, StateVerdict refused);
 
   bool has_head_ = false;
   StateKey head_;
@@ -87,6 +103,12 @@ class StateStream {
   bool second_publisher_ = false;
   std::string evidence_;
   int64_t replayed_ = 0, stale_ = 0, implausible_ = 0, contradicting_ = 0;
+  // The clock-step chain: its length, its last link, and the smallest receive delay in it.
+  int step_run_ = 0;
+  StateKey step_last_;
+  int64_t step_min_delay_us_ = 0;
+  bool reanchor_ = false;  // classify() said kNext by the chain: accept() learns its offset
+  int64_t clock_steps_ = 0, last_clock_step_us_ = 0;
 };
 
 }  // namespace davil

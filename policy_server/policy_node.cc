@@ -150,6 +150,11 @@ class PolicyNode : public LcmNode {
     if (v == StateVerdict::kRepublished) resend_decision(*s);
     if (v != StateVerdict::kNext) return;
     stream_.accept(key);
+    if (stream_.clock_steps() > clock_steps_reported_) {
+      clock_steps_reported_ = stream_.clock_steps();
+      std::fprintf(stderr, "policy_server: ARM_STATE: the publisher's clock stepped by %+.1f ms; its stream goes on from tick %lld\n",
+                   1e-3 * double(stream_.last_clock_step_us()), (long long)s->tick);
+    }
     if (s->episode != episode_) {
       episode_ = s->episode;
       plans_.drop_older_than(s->episode, s->utime, decided_episode_);  // a copy of an older plan
@@ -229,7 +234,7 @@ class PolicyNode : public LcmNode {
   int64_t period_ = 20, episode_ = -1, last_tick_ = -1, seq_ = 0;
   StateSpacing spacing_;
   std::string fatal_;  // a reason to stop, set in a handler (which must not throw into LCM)
-  int64_t stale_ = 0;
+  int64_t stale_ = 0, clock_steps_reported_ = 0;
   StateStream stream_;
   stiffness_t msg_{};
   int64_t status_utime_ = 0, status_episode_ = -1;

@@ -115,6 +115,106 @@ TEST(StateStream, AJumpTheClockDoesNotAllowIsRefusedEvenWithAForgedFutureUtime) 
   run(&s, 1001, 1010);
 }
 
+// The publisher's wall clock steps (NTP, a VM resumed) mid-episode: its utime jumps against
+// our receive clock while its ticks go on one by one. Before, every later state was refused
+// (ahead of its clock, or from the future) and the controller never answered again: a real-time
+// episode stalled with the sim in fallback. After kReanchorChain states the stream goes on and
+// the offset is learned again, so a forged future utime is still refused afterwards.
+TEST(StateStream, TheStreamGoesOnAfterThePublishersClockSteps) {
+  for (int64_t step_us : {int64_t(50000), int64_t(1000000), int64_t(-50000), int64_t(-1000000), int64_t(3600000000LL)}) {
+    StateStream s;
+    run(&s, 0, 3000);
+    auto stepped = [&](int64_t t) {
+      StateKey k = ours(t);
+      k.utime += step_us;  // received when it would have been: only the sender's clock moved
+      return k;
+    };
+    for (int64_t t = 3001; t < 3001 + StateStream::kReanchorChain - 1; ++t)
+      EXPECT_NE(s.classify(stepped(t)), StateVerdict::kNext) << "step " << step_us << " tick " << t;
+    StateKey k = stepped(3000 + StateStream::kReanchorChain);
+    ASSERT_EQ(s.classify(k), StateVerdict::kNext) << "step " << step_us;
+    s.accept(k);
+    EXPECT_EQ(s.clock_steps(), 1);
+    EXPECT_NEAR(double(s.last_clock_step_us()), double(step_us), 1.0);
+    for (int64_t t = k.tick + 1; t <= 4000; ++t) {
+      StateKey n = stepped(t);
+      ASSERT_EQ(s.classify(n), StateVerdict::kNext) << "step " << step_us << " tick " << t;
+      s.accept(n);
+    }
+    StateKey forged = stepped(4400);  // 400 ticks on by a utime 400 ms later, received 1 ms later
+    forged.received_us = stepped(4001).received_us;
+    EXPECT_EQ(s.classify(forged), StateVerdict::kImplausible) << "step " << step_us;
+    EXPECT_FALSE(s.second_publisher()) << "step " << step_us << ": " << s.evidence();
+    // The next episode starts on the new clock.
+    StateKey e2 = ours(0, 2);
+    e2.utime += step_us;
+    EXPECT_EQ(s.classify(e2), StateVerdict::kNext) << "step " << step_us;
+  }
+}
+
+// In lockstep the sim publishes the next tick once and then republishes it every 50 ms while it
+// waits: after a step of its clock the chain is made of those republishes (250 ms), and the
+// episode goes on. A step at an episode's start is learned from its first ticks as well.
+TEST(StateStream, ALockstepPublisherWaitingOnAStateAfterItsClockSteppedIsAnsweredWithin250ms) {
+  StateStream s;
+  run(&s, 0, 500);
+  StateKey k = ours(501);
+  k.utime -= 2000000;
+  int copies = 0;
+  StateVerdict v = s.classify(k);
+  while (v != StateVerdict::kNext && copies < 20) {
+    k.utime += 50000;
+    k.received_us += 50000;
+    v = s.classify(k);
+    ++copies;
+  }
+  EXPECT_EQ(v, StateVerdict::kNext);
+  EXPECT_EQ(copies, StateStream::kReanchorChain - 1);
+  s.accept(k);
+  StateKey e2 = ours(0, 2);
+  e2.utime = k.utime - 5000000;  // the clock steps back again, before the next episode
+  e2.received_us = k.received_us + 1000;
+  StateVerdict v2 = s.classify(e2);
+  for (int64_t t = 1; t < StateStream::kReanchorChain; ++t) {
+    EXPECT_NE(v2, StateVerdict::kNext);
+    e2.tick = t;
+    e2.values += 1;
+    e2.utime += 1000;
+    e2.received_us += 1000;
+    v2 = s.classify(e2);
+  }
+  EXPECT_EQ(v2, StateVerdict::kNext);
+  EXPECT_FALSE(s.second_publisher());
+}
+
+// What a clock step looks like, forged: copies ahead of the head with future utimes while our
+// stream goes on (each of ours breaks their chain), or far ahead of where our clock says the
+// stream is. Neither is ever the next state.
+TEST(StateStream, ForgedStepsNeverCaptureTheStream) {
+  StateStream s;
+  run(&s, 0, 1000);
+  for (int64_t t = 1001; t <= 1100; ++t) {
+    for (int i = 0; i < 3; ++i) {  // three forged states between two of ours
+      StateKey f = ours(t + 1 + i);
+      f.utime += 3000000 + i;
+      f.values ^= 0x55;
+      EXPECT_NE(s.classify(f), StateVerdict::kNext) << "tick " << t;
+    }
+    StateKey k = ours(t);
+    ASSERT_EQ(s.classify(k), StateVerdict::kNext) << "tick " << t;
+    s.accept(k);
+  }
+  // Far ahead: 2000 ticks on, received 1 ms after the head, ten of them in a row.
+  for (int i = 0; i < 10; ++i) {
+    StateKey f = ours(3100 + i);
+    f.utime += 2000000;
+    f.received_us = ours(1101).received_us + i * 1000;
+    EXPECT_NE(s.classify(f), StateVerdict::kNext) << i;
+  }
+  EXPECT_EQ(s.clock_steps(), 0);
+  run(&s, 1101, 1110);
+}
+
 TEST(StateStream, CorruptedCopiesNeverStopTheGroup) {
   // Copies of our packets with flipped bytes: same tick, other values; or other ticks. Old by the
   // publisher's clock: counted and dropped, however many.
