@@ -42,6 +42,7 @@ set(DAVIL_MODELS_DIR "${CMAKE_SOURCE_DIR}/models")
 enable_testing()
 
 add_subdirectory(lcmtypes)
+add_subdirectory(robot)
 add_subdirectory(node)
 add_subdirectory(sim_server)
 add_subdirectory(trajectory)

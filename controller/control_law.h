@@ -8,9 +8,6 @@
 
 namespace davil {
 
-using Vector6d = Eigen::Matrix<double, 6, 1>;
-using Matrix6d = Eigen::Matrix<double, 6, 6>;
-using Vector7d = Eigen::Matrix<double, 7, 1>;
 
 struct ControlInput {
   Vector14d q = Vector14d::Zero(), qd = Vector14d::Zero();

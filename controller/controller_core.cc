@@ -60,7 +60,7 @@ void ControllerCore::tick(int64_t episode, const ArmStateView& v, const DriverRe
     hold_tick(v, driver, out);
     return;
   }
-  if (missed > kHeldTicks) ctl_->resume_after_outage(v.tick);
+  if (missed > kStaleTicks) ctl_->resume_after_outage(v.tick);  // the driver has held the arms meanwhile
   ctl_->step(v, k_, out);
 }
 

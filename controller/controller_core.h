@@ -15,8 +15,8 @@
 #include <string>
 
 #include "controller/control_mode.h"
-#include "controller/plan_book.h"
-#include "controller/state_stream.h"
+#include "trajectory/plan_book.h"
+#include "node/state_stream.h"
 #include "controller/stiffness_source.h"
 #include "controller/task_controller.h"
 
@@ -57,7 +57,7 @@ class ControllerCore {
 
   // The plan of `episode`, sent at sender time `sent_utime` (the in-process wiring's plans are
   // trusted: kTrusted). False: not taken - a repeat, a copy, one of an episode before the running
-  // one (the rules against corrupted copies: controller/plan_book.h).
+  // one (the rules against corrupted copies: trajectory/plan_book.h).
   static constexpr int64_t kTrusted = PlanBook::kTrusted;
   bool add_plan(int64_t episode, Plan plan, int64_t sent_utime = kTrusted) {
     return plans_.add(episode, std::move(plan), sent_utime, started_ ? episode_ : -1);
@@ -106,8 +106,6 @@ class ControllerCore {
   HoldReport hold_report() const;
   bool finished() const { return finished_; }  // hold: its duration is over
 
-  // Beyond this many missed states the driver has held the arms (sim_server --stale-ms default).
-  static constexpr int64_t kHeldTicks = 20;
   // A decision may come from a state this far ahead of the newest we have seen.
   static constexpr int64_t kAheadTicks = 100;
 

@@ -1,6 +1,6 @@
 #include "controller/controller_node.h"
 
-#include "controller/arm_state_msg.h"
+#include "node/arm_state_msg.h"
 
 #include <davil/arm_state_t.hpp>
 #include <davil/controller_status_t.hpp>
@@ -17,7 +17,7 @@
 #include <stdexcept>
 
 #include "controller/controller_core.h"
-#include "controller/state_stream.h"
+#include "node/state_stream.h"
 #include "controller/status_msg.h"
 #include "node/bus.h"
 #include "node/run_id.h"

@@ -7,7 +7,6 @@
 
 namespace davil {
 
-using Vector14d = Eigen::Matrix<double, 14, 1>;
 
 class DualArmModel {
  public:

@@ -98,7 +98,7 @@ struct RobotModel::Impl {
     lumped_width = width;
   }
 
-  void load(const Vector7& qv, const Vector7& qdv) {
+  void load(const Vector7d& qv, const Vector7d& qdv) {
     for (int i = 0; i < 7; ++i) {
       q(i) = qv[i];
       qd(i) = qdv[i];
@@ -184,45 +184,45 @@ RobotModel& RobotModel::operator=(RobotModel&&) noexcept = default;
 const ArmLimits& RobotModel::limits() const { return impl_->limits; }
 const Eigen::Isometry3d& RobotModel::base() const { return impl_->base; }
 
-Eigen::Isometry3d RobotModel::tool_pose(const Vector7& q) const {
+Eigen::Isometry3d RobotModel::tool_pose(const Vector7d& q) const {
   Impl& m = *impl_;
-  m.load(q, Vector7::Zero());
+  m.load(q, Vector7d::Zero());
   m.fk->JntToCart(m.q, m.frame);
   return m.base * to_eigen(m.frame);
 }
 
-Eigen::Isometry3d RobotModel::link_pose(const Vector7& q, const std::string& link) const {
+Eigen::Isometry3d RobotModel::link_pose(const Vector7d& q, const std::string& link) const {
   Impl& m = *impl_;
   for (size_t s = 0; s < m.segment_links.size(); ++s) {
     if (m.segment_links[s] != link) continue;
-    m.load(q, Vector7::Zero());
+    m.load(q, Vector7d::Zero());
     m.fk->JntToCart(m.q, m.frame, int(s) + 1);
     return m.base * to_eigen(m.frame);
   }
   throw std::invalid_argument("link '" + link + "' is not on the arm chain");
 }
 
-RobotModel::Vector7 RobotModel::gravity(const Vector7& q, double finger_width) const {
+Vector7d RobotModel::gravity(const Vector7d& q, double finger_width) const {
   Impl& m = *impl_;
   m.set_fingers(finger_width);
-  m.load(q, Vector7::Zero());
+  m.load(q, Vector7d::Zero());
   m.dyn->JntToGravity(m.q, m.tau);
-  Vector7 g;
+  Vector7d g;
   for (int i = 0; i < 7; ++i) g[i] = m.tau(i);
   return g;
 }
 
-RobotModel::Vector7 RobotModel::bias(const Vector7& q, const Vector7& qd, double finger_width) const {
+Vector7d RobotModel::bias(const Vector7d& q, const Vector7d& qd, double finger_width) const {
   Impl& m = *impl_;
   m.set_fingers(finger_width);
   m.load(q, qd);
   m.rne->CartToJnt(m.q, m.qd, m.qdd, m.wrenches, m.tau);
-  Vector7 h;
+  Vector7d h;
   for (int i = 0; i < 7; ++i) h[i] = m.tau(i);
   return h;
 }
 
-void RobotModel::compute(const Vector7& q, const Vector7& qd, double finger_width, ArmDynamics* out) const {
+void RobotModel::compute(const Vector7d& q, const Vector7d& qd, double finger_width, ArmDynamics* out) const {
   Impl& m = *impl_;
   m.set_fingers(finger_width);
   m.load(q, qd);

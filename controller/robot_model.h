@@ -13,6 +13,8 @@
 #include <memory>
 #include <string>
 
+#include "robot/types.h"
+
 namespace davil {
 
 struct ArmLimits {
@@ -29,7 +31,6 @@ struct ArmDynamics {
 
 class RobotModel {
  public:
-  using Vector7 = Eigen::Matrix<double, 7, 1>;
   // Reflected rotor inertia per joint, kg m^2 (the MJCF uses the same; a test checks it).
   static constexpr double kArmature = 0.1;
 
@@ -41,13 +42,13 @@ class RobotModel {
   RobotModel& operator=(RobotModel&&) noexcept;
 
   // Everything at once (what the controller needs each tick).
-  void compute(const Vector7& q, const Vector7& qd, double finger_width, ArmDynamics* out) const;
-  Eigen::Isometry3d tool_pose(const Vector7& q) const;
+  void compute(const Vector7d& q, const Vector7d& qd, double finger_width, ArmDynamics* out) const;
+  Eigen::Isometry3d tool_pose(const Vector7d& q) const;
   // Pose of the frame at the end of joint `n` (1..7) or of any chain link by name.
-  Eigen::Isometry3d link_pose(const Vector7& q, const std::string& link) const;
-  Vector7 gravity(const Vector7& q, double finger_width) const;
+  Eigen::Isometry3d link_pose(const Vector7d& q, const std::string& link) const;
+  Vector7d gravity(const Vector7d& q, double finger_width) const;
   // h = C(q, qd) qd + g(q) alone (one Newton-Euler pass), as compute() gives it.
-  Vector7 bias(const Vector7& q, const Vector7& qd, double finger_width) const;
+  Vector7d bias(const Vector7d& q, const Vector7d& qd, double finger_width) const;
 
   const ArmLimits& limits() const;
   const Eigen::Isometry3d& base() const;

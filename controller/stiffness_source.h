@@ -4,15 +4,12 @@
 #pragma once
 #include <array>
 #include <cstdint>
-#include <optional>
-#include <string>
 
-#include "controller/control_law.h"
-#include "controller/stiffness_bins.h"
+#include "robot/stiffness.h"
+#include "robot/stiffness_bins.h"
 
 namespace davil {
 
-using StiffnessPair = std::array<Vector6d, 2>;
 struct ArmStateView;
 class TaskController;
 
@@ -47,19 +44,7 @@ class UniformStiffness : public StiffnessSource {
   StiffnessPair k_{};
 };
 
-// The stiffness used when nothing else is said (controller config default, fixed-K demo).
-Vector6d default_stiffness();
-// The largest stiffness any source may ask for (N/m and Nm/rad alike): the top of the policy's
-// extended translational bins (stiffness_bins.h), and a sanity bound on anything else.
-constexpr double kMaxStiffness = 1e5;
-// The one range check of a stiffness, wherever it enters (a --k flag, a STIFFNESS message, the
-// in-process sources): why k is not six finite numbers in [0, kMaxStiffness] ("axis 2 is nan,
-// outside [0, 100000]"), or nothing when it is.
-std::optional<std::string> stiffness_fault(const Vector6d& k);
-// "kx,ky,kz,kphi,ktheta,kpsi" -> K; throws std::invalid_argument naming the text unless it is
-// six numbers that pass stiffness_fault.
-Vector6d parse_stiffness(const std::string& text);
-// The OIC baseline: each axis uniform over the policy's bins (StiffnessBins::policy()).
+// The OIC baseline: each axis uniform over StiffnessBins::oic() (the first set).
 UniformStiffness oic_stiffness();
 
 }  // namespace davil

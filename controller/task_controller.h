@@ -14,17 +14,9 @@
 #include "controller/osc_ic_controller.h"
 #include "controller/qp_controller.h"
 #include "controller/stiffness_tank.h"
+#include "robot/arm_state.h"
 
 namespace davil {
-
-struct ArmStateView {
-  int64_t tick = 0;
-  Vector14d q = Vector14d::Zero(), qd = Vector14d::Zero();
-  std::array<double, 2> finger_width{};
-  Pose object;                      // true object pose (metrics only; the laws never read it)
-  std::array<Pose, 2> tool;         // tool poses as the driver reports them
-  std::array<Vector6d, 2> wrench{};  // wrist F/T per hand, hand frame, force first
-};
 
 constexpr double kBandwidthAuto = -1;
 // rad/s: measured on 36 unseen goals a K, real condition: 175 drops 2 at 51200 N/m, 160 none up to

@@ -28,7 +28,7 @@ LimitProbe::LimitProbe(const DualArmModel& model, EpisodeConfig* c) : model_(mod
     }
   };
   c->on_tick = [this](int64_t, const PlanSample&, const Scene& s) {
-    const Vector14 q = s.joint_positions(), qd = s.joint_velocities();
+    const Vector14d q = s.joint_positions(), qd = s.joint_velocities();
     for (int a = 0; a < 2; ++a) {
       const ArmLimits& l = model_.arm(a).limits();
       for (int j = 0; j < 7; ++j) {

@@ -13,7 +13,7 @@
 #include <mutex>
 #include <thread>
 
-#include "controller/stiffness_bins.h"
+#include "robot/stiffness_bins.h"
 #include "env/policy_stiffness.h"
 #include "env/workspace.h"
 

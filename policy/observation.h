@@ -14,7 +14,8 @@
 #pragma once
 #include <Eigen/Dense>
 
-#include "controller/task_controller.h"
+#include "robot/arm_state.h"
+#include "trajectory/plan.h"
 
 namespace davil {
 

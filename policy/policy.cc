@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "controller/stiffness_bins.h"
+#include "robot/stiffness_bins.h"
 #include "policy/train_config.h"
 
 namespace davil {

@@ -1,6 +1,6 @@
 #include "policy/policy_core.h"
 
-#include "controller/stiffness_bins.h"
+#include "robot/stiffness_bins.h"
 
 namespace davil {
 

@@ -10,7 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "controller/stiffness_bins.h"
+#include "robot/stiffness_bins.h"
 
 namespace davil {
 

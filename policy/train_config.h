@@ -43,7 +43,7 @@ struct TrainConfig {
   // That middle bin, translational N/m (rotational: a fifth of it). Absent from a config: 1600,
   // the middle of the first set; policies/ppo.conf centres on the extended set's middle.
   double init_bin_center = 1600;
-  // The stiffness bins the policy acts in (controller/stiffness_bins.h): "first" (100 ... 25600
+  // The stiffness bins the policy acts in (robot/stiffness_bins.h): "first" (100 ... 25600
   // N/m; the committed policies' configs, which do not name it) or "extended" (to 100000 N/m).
   std::string stiffness_bins = "first";
   // How far the K in force may move per decision, in bins per axis (0: anywhere, the first

@@ -14,9 +14,9 @@
 #include <optional>
 #include <stdexcept>
 
-#include "controller/arm_state_msg.h"
-#include "controller/plan_book.h"
-#include "controller/state_stream.h"
+#include "node/arm_state_msg.h"
+#include "trajectory/plan_book.h"
+#include "node/state_stream.h"
 #include "policy/policy_core.h"
 #include "node/bus.h"
 #include "node/health.h"
@@ -91,7 +91,7 @@ class PolicyNode : public LcmNode {
   }
 
   void on_plan(const lcm::ReceiveBuffer*, const std::string&, const plan_t* m) {
-    // The controller's rules (controller/plan_book.h): never one of an earlier episode (a
+    // The controller's rules (trajectory/plan_book.h): never one of an earlier episode (a
     // replay), a later-sent one until its episode's first decision, then fixed.
     if (!run_.accept(m->run_id, "policy_server") || !policy_) return;
     if (decided_episode_ >= 0 && m->episode <= decided_episode_) {

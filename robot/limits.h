@@ -9,6 +9,10 @@
 
 namespace davil {
 
+constexpr int kNumArms = 2;  // 0 = left, 1 = right
+constexpr int kArmDof = 7;
+constexpr int kDof = kNumArms * kArmDof;
+
 constexpr double kMaxFingerWidth = 0.08;  // m, the hand fully open
 constexpr double kMaxGripForce = 70.0;    // N per finger, the hand's continuous force
 // Nm, joint torque: joints 1-4 and 5-7 (the model's actuators carry the same figures).

@@ -23,11 +23,11 @@ ArmCondition ArmCondition::by_name(const std::string& name) {
   return c;
 }
 
-Vector7 gaz_friction(const Vector7& qd) {
+Vector7d gaz_friction(const Vector7d& qd) {
   static const double phi1[7] = {0.54615, 0.87224, 0.64068, 1.2794, 0.83904, 0.30301, 0.56489};
   static const double phi2[7] = {5.1181, 9.0657, 10.136, 5.5903, 8.3469, 17.133, 10.336};
   static const double phi3[7] = {0.039533, 0.025882, -0.04607, 0.036194, 0.026226, -0.021047, 0.0035526};
-  Vector7 tau;
+  Vector7d tau;
   for (int j = 0; j < 7; ++j)
     tau[j] = phi1[j] / (1.0 + std::exp(-phi2[j] * (qd[j] + phi3[j]))) - phi1[j] / (1.0 + std::exp(-phi2[j] * phi3[j]));
   return tau;

@@ -31,7 +31,7 @@ struct ArmCondition {
 
 // Gaz et al. 2019 friction torque of the seven Panda joints at velocity qd, N·m: the torque a
 // motor spends on friction (it opposes motion; zero at rest by construction of the model).
-Vector7 gaz_friction(const Vector7& qd);
+Vector7d gaz_friction(const Vector7d& qd);
 
 // Measurement noise of the reported state: seeded per episode, one draw per published tick.
 class MeasurementNoise {

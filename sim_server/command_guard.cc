@@ -80,7 +80,7 @@ Verdict CommandGuard::submit(const TorqueCommand& cmd, int64_t current_tick) {
   return v;
 }
 
-SimInput CommandGuard::input(int64_t tick, const Vector14& bias, const Vector14& q, const Vector14& qd) {
+SimInput CommandGuard::input(int64_t tick, const Vector14d& bias, const Vector14d& q, const Vector14d& qd) {
   SimInput in;
   // The command in effect: the newest one answering a state at least delay_ticks old.
   const int64_t newest = tick - limits_.delay_ticks;
@@ -88,7 +88,7 @@ SimInput CommandGuard::input(int64_t tick, const Vector14& bias, const Vector14&
                   : prev_cmd_.valid && prev_cmd_.state_tick <= newest ? &prev_cmd_
                                                                       : nullptr;
   fallback_ = c == nullptr || tick - c->state_tick > limits_.stale_ticks;
-  Vector14 want;
+  Vector14d want;
   if (fallback_) {
     if (!holding_) {  // the posture, and the load the commands carried, when they stopped
       q_hold_ = q;

@@ -31,19 +31,19 @@ struct TorqueCommand {
 enum class Verdict { kAccepted, kWrongSize, kNotFinite, kOutOfRange, kFromFuture };
 const char* to_string(Verdict v);
 
-inline Vector14 default_tau_max() {
-  Vector14 t;
+inline Vector14d default_tau_max() {
+  Vector14d t;
   for (int i = 0; i < kDof; ++i) t[i] = kJointTorqueMax[size_t(i % kArmDof)];
   return t;
 }
 
 struct GuardLimits {
-  Vector14 tau_max = default_tau_max();         // Nm, per joint (Scene: from the model's actuators)
+  Vector14d tau_max = default_tau_max();         // Nm, per joint (Scene: from the model's actuators)
   double tau_rate_max = kTorqueRateMax;         // Nm/s
   double dt = kTickSeconds;                     // s per tick
   int64_t stale_ticks = kStaleTicks;            // the driver's fallback beyond this command age
-  Vector14 hold_stiffness = Vector14::Zero();    // Nm/rad, fallback PD about the held posture
-  Vector14 hold_damping = Vector14::Zero();      // Nm s/rad
+  Vector14d hold_stiffness = Vector14d::Zero();    // Nm/rad, fallback PD about the held posture
+  Vector14d hold_damping = Vector14d::Zero();      // Nm s/rad
   int delay_ticks = 0;                           // 0 or 1
   static GuardLimits for_scene(const Scene& scene);
 };
@@ -56,12 +56,12 @@ class CommandGuard {
   Verdict submit(const TorqueCommand& cmd, int64_t current_tick);
   // The input to apply at `tick`: the last accepted command or the fallback, then clamped.
   // `bias` is C qd + g at the current state, `q` and `qd` the joint positions and velocities.
-  SimInput input(int64_t tick, const Vector14& bias, const Vector14& q, const Vector14& qd);
+  SimInput input(int64_t tick, const Vector14d& bias, const Vector14d& q, const Vector14d& qd);
   // Forget the last command and the torque history (episode reset).
   void reset();
 
   bool fallback() const { return fallback_; }
-  const Vector14& held_posture() const { return q_hold_; }  // valid while in fallback
+  const Vector14d& held_posture() const { return q_hold_; }  // valid while in fallback
   int64_t applied() const { return applied_; }
   int64_t rejected() const { return rejected_; }
   int64_t clamped() const { return clamped_; }
@@ -72,7 +72,7 @@ class CommandGuard {
   struct Held {
     bool valid = false;
     int64_t state_tick = 0;
-    Vector14 tau = Vector14::Zero();
+    Vector14d tau = Vector14d::Zero();
     std::array<double, 2> width{kMaxFingerWidth, kMaxFingerWidth};
     std::array<double, 2> force{kMaxGripForce, kMaxGripForce};
   };
@@ -81,9 +81,9 @@ class CommandGuard {
   std::array<double, 2> last_width_{kMaxFingerWidth, kMaxFingerWidth};
   std::array<double, 2> last_force_{kMaxGripForce, kMaxGripForce};
   bool has_prev_ = false;
-  Vector14 prev_tau_ = Vector14::Zero();
+  Vector14d prev_tau_ = Vector14d::Zero();
   bool fallback_ = true, holding_ = false;
-  Vector14 q_hold_ = Vector14::Zero(), ff_ = Vector14::Zero(), ff_hold_ = Vector14::Zero();
+  Vector14d q_hold_ = Vector14d::Zero(), ff_ = Vector14d::Zero(), ff_hold_ = Vector14d::Zero();
   int64_t applied_ = 0, rejected_ = 0, clamped_ = 0;
 };
 

@@ -153,7 +153,7 @@ void Scene::reset(const StartState& start) {
   mj_forward(model_, data_);
 }
 
-void Scene::set_arm_state(const Vector14& q, const Vector14& qd, const std::array<double, 2>& finger_width) {
+void Scene::set_arm_state(const Vector14d& q, const Vector14d& qd, const std::array<double, 2>& finger_width) {
   for (int a = 0; a < kNumArms; ++a) {
     for (int j = 0; j < kArmDof; ++j) {
       data_->qpos[arm_qpos_[a][j]] = q[a * kArmDof + j];
@@ -182,9 +182,9 @@ void Scene::step(const SimInput& in) {
   }
   if (config_.joint_friction) {
     for (int a = 0; a < kNumArms; ++a) {
-      Vector7 qd;
+      Vector7d qd;
       for (int j = 0; j < kArmDof; ++j) qd[j] = data_->qvel[arm_dof_[a][j]];
-      Vector7 f = gaz_friction(qd);
+      Vector7d f = gaz_friction(qd);
       for (int j = 0; j < kArmDof; ++j) {
         friction_[a * kArmDof + j] = -f[j];
         data_->qfrc_applied[arm_dof_[a][j]] = -f[j];
@@ -197,22 +197,22 @@ void Scene::step(const SimInput& in) {
   ++tick_;
 }
 
-Vector14 Scene::bias() const {
-  Vector14 b;
+Vector14d Scene::bias() const {
+  Vector14d b;
   for (int a = 0; a < kNumArms; ++a)
     for (int j = 0; j < kArmDof; ++j) b[a * kArmDof + j] = data_->qfrc_bias[arm_dof_[a][j]];
   return b;
 }
 
-Vector14 Scene::joint_velocities() const {
-  Vector14 qd;
+Vector14d Scene::joint_velocities() const {
+  Vector14d qd;
   for (int a = 0; a < kNumArms; ++a)
     for (int j = 0; j < kArmDof; ++j) qd[a * kArmDof + j] = data_->qvel[arm_dof_[a][j]];
   return qd;
 }
 
-Vector14 Scene::joint_positions() const {
-  Vector14 q;
+Vector14d Scene::joint_positions() const {
+  Vector14d q;
   for (int a = 0; a < kNumArms; ++a)
     for (int j = 0; j < kArmDof; ++j) q[a * kArmDof + j] = data_->qpos[arm_qpos_[a][j]];
   return q;

@@ -13,16 +13,9 @@
 #include <vector>
 
 #include "robot/limits.h"
+#include "robot/types.h"
 
 namespace davil {
-
-using Vector7 = Eigen::Matrix<double, 7, 1>;
-using Vector14 = Eigen::Matrix<double, 14, 1>;
-using Vector6 = Eigen::Matrix<double, 6, 1>;
-
-constexpr int kNumArms = 2;  // 0 = left, 1 = right
-constexpr int kArmDof = 7;
-constexpr int kDof = kNumArms * kArmDof;
 
 // Object masses the scene offers (the paper's set), kg.
 const std::vector<double>& object_masses();
@@ -41,7 +34,7 @@ struct SceneConfig {
 
 // What the simulator applies for one tick.
 struct SimInput {
-  Vector14 tau = Vector14::Zero();                    // Nm, [left | right]
+  Vector14d tau = Vector14d::Zero();                    // Nm, [left | right]
   std::array<double, 2> finger_width{kMaxFingerWidth, kMaxFingerWidth};  // m
   std::array<double, 2> finger_force{kMaxGripForce, kMaxGripForce};      // N
 };
@@ -49,19 +42,19 @@ struct SimInput {
 struct SimState {
   int64_t tick = 0;
   double time = 0.0;
-  Vector14 q = Vector14::Zero();
-  Vector14 qd = Vector14::Zero();
-  Vector14 tau = Vector14::Zero();  // torque applied during the last tick
+  Vector14d q = Vector14d::Zero();
+  Vector14d qd = Vector14d::Zero();
+  Vector14d tau = Vector14d::Zero();  // torque applied during the last tick
   std::array<double, 2> finger_width{};
   std::array<Eigen::Matrix<double, 7, 1>, 2> tool_pose{};  // tool site per arm: p, qw qx qy qz
-  std::array<Vector6, 2> wrench{};  // F/T sensor, hand frame
+  std::array<Vector6d, 2> wrench{};  // F/T sensor, hand frame
   Eigen::Matrix<double, 7, 1> object_pose = Eigen::Matrix<double, 7, 1>::Zero();  // p, qw qx qy qz
-  Vector6 object_twist = Vector6::Zero();  // world frame, linear then angular
+  Vector6d object_twist = Vector6d::Zero();  // world frame, linear then angular
   int contacts = 0;
 };
 
 struct StartState {
-  Vector14 q;                                 // arm posture
+  Vector14d q;                                 // arm posture
   std::array<double, 2> finger_width{kMaxFingerWidth, kMaxFingerWidth};
   Eigen::Matrix<double, 7, 1> object_pose;    // object frame in world, p then wxyz
 };
@@ -87,11 +80,11 @@ class Scene {
 
   // C(q, qd) qd + g(q) of the arm joints, as MuJoCo computes it for the current state: what a
   // driver's own gravity compensation would use.
-  Vector14 bias() const;
+  Vector14d bias() const;
   // Just the arm joint velocities and positions (what the guard's fallback needs), without building
   // a whole SimState.
-  Vector14 joint_velocities() const;
-  Vector14 joint_positions() const;
+  Vector14d joint_velocities() const;
+  Vector14d joint_positions() const;
 
   const SceneConfig& config() const { return config_; }
   double timestep() const { return model_->opt.timestep; }
@@ -109,9 +102,9 @@ class Scene {
   int object_body() const { return object_body_; }
   int tcp_site(int a) const { return tcp_site_[a]; }
   // Friction torque on the arm joints during the last step (zero without joint friction).
-  const Vector14& friction() const { return friction_; }
+  const Vector14d& friction() const { return friction_; }
   // Writes q, qd and finger widths directly and recomputes derived quantities (mj_forward).
-  void set_arm_state(const Vector14& q, const Vector14& qd, const std::array<double, 2>& finger_width);
+  void set_arm_state(const Vector14d& q, const Vector14d& qd, const std::array<double, 2>& finger_width);
 
  private:
   int id(int type, const std::string& name) const;
@@ -120,8 +113,8 @@ class Scene {
   mjModel* model_ = nullptr;
   mjData* data_ = nullptr;
   int64_t tick_ = 0;
-  Vector14 last_tau_ = Vector14::Zero();
-  Vector14 friction_ = Vector14::Zero();
+  Vector14d last_tau_ = Vector14d::Zero();
+  Vector14d friction_ = Vector14d::Zero();
   int arm_qpos_[2][7]{}, arm_dof_[2][7]{}, arm_act_[2][7]{};
   int finger_qpos_[2][2]{}, finger_act_[2][2]{};
   int object_qpos_ = 0, object_dof_ = 0, object_body_ = 0;

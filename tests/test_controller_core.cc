@@ -6,6 +6,7 @@
 // compensation; the mode is a choice among four, named when wrong.
 #include <gtest/gtest.h>
 
+#include "robot/limits.h"
 #include "controller/controller_core.h"
 #include "env/episode_runner.h"
 #include "env/workspace.h"
@@ -152,12 +153,12 @@ TEST(ControllerCore, ThePlanWaitsThroughAnOutageTheDriverHeld) {
   f.run(a, 0, 400);  // no outage: the plan runs with the ticks
   EXPECT_DOUBLE_EQ(a.task()->plan_tick(), 399);
   b.add_plan(0, f.plan());
-  f.run(b, 0, 400, 100, 100 + ControllerCore::kHeldTicks + 30);  // 50 states missed
+  f.run(b, 0, 400, 100, 100 + kStaleTicks + 30);  // 50 states missed
   EXPECT_EQ(b.last_tick(), 399);
   EXPECT_LT(b.task()->plan_tick(), 399 - 40);  // resumed from where it stopped, ramping up
   ControllerCore c(f.runner.model(), {});
   c.add_plan(0, f.plan());
-  f.run(c, 0, 400, 100, 100 + ControllerCore::kHeldTicks);  // within the staleness limit: no hold
+  f.run(c, 0, 400, 100, 100 + kStaleTicks);  // within the staleness limit: no hold
   EXPECT_DOUBLE_EQ(c.task()->plan_tick(), 399);
 }
 

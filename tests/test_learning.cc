@@ -8,7 +8,7 @@
 #include <fstream>
 #include <set>
 
-#include "controller/stiffness_bins.h"
+#include "robot/stiffness_bins.h"
 #include "controller/stiffness_source.h"
 #include "policy/observation.h"
 #include "env/policy_stiffness.h"

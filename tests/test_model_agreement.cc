@@ -21,7 +21,7 @@ TEST(ModelAgreement, KdlMatchesMujocoAtRandomStates) {
   std::vector<mjtNum> jacp(3 * m->nv), jacr(3 * m->nv), M(m->nv * m->nv);
   double worst_pose = 0, worst_J = 0, worst_M = 0, worst_h = 0;
   for (int trial = 0; trial < 100; ++trial) {
-    Vector14 q, qd;
+    Vector14d q, qd;
     for (int a = 0; a < 2; ++a) {
       const ArmLimits& l = model.arm(a).limits();
       for (int j = 0; j < 7; ++j) {

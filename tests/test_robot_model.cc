@@ -9,10 +9,9 @@
 namespace davil {
 namespace {
 
-using Vector7 = RobotModel::Vector7;
 
-Vector7 random_q(std::mt19937& rng, const ArmLimits& l) {
-  Vector7 q;
+Vector7d random_q(std::mt19937& rng, const ArmLimits& l) {
+  Vector7d q;
   for (int i = 0; i < 7; ++i) q[i] = std::uniform_real_distribution<double>(l.q_min[i], l.q_max[i])(rng);
   return q;
 }
@@ -25,12 +24,12 @@ Eigen::Vector3d rotation_delta(const Eigen::Matrix3d& a, const Eigen::Matrix3d& 
 
 TEST(RobotModel, FlangeAtZeroPosture) {
   RobotModel m(default_urdf_path(), Eigen::Isometry3d::Identity());
-  Eigen::Isometry3d flange = m.link_pose(Vector7::Zero(), "panda_link8");
+  Eigen::Isometry3d flange = m.link_pose(Vector7d::Zero(), "panda_link8");
   EXPECT_NEAR(flange.translation().x(), 0.088, 1e-6);
   EXPECT_NEAR(flange.translation().y(), 0.0, 1e-6);
   EXPECT_NEAR(flange.translation().z(), 0.926, 1e-6);
   // The tool point is 0.1034 m further along the flange's z axis, which points down at q = 0.
-  Eigen::Vector3d tcp = m.tool_pose(Vector7::Zero()).translation();
+  Eigen::Vector3d tcp = m.tool_pose(Vector7d::Zero()).translation();
   EXPECT_NEAR((tcp - Eigen::Vector3d(0.088, 0, 0.926 - 0.1034)).norm(), 0.0, 1e-6);
 }
 
@@ -55,11 +54,11 @@ TEST(RobotModel, JacobianMatchesFiniteDifferences) {
   std::mt19937 rng(7);
   const double eps = 1e-6;
   for (int trial = 0; trial < 50; ++trial) {
-    Vector7 q = random_q(rng, m.limits());
+    Vector7d q = random_q(rng, m.limits());
     ArmDynamics d;
-    m.compute(q, Vector7::Zero(), 0.04, &d);
+    m.compute(q, Vector7d::Zero(), 0.04, &d);
     for (int c = 0; c < 7; ++c) {
-      Vector7 dq = Vector7::Zero();
+      Vector7d dq = Vector7d::Zero();
       dq[c] = eps;
       Eigen::Isometry3d tp = m.tool_pose(q + dq), tm = m.tool_pose(q - dq);
       Eigen::Vector3d v = (tp.translation() - tm.translation()) / (2 * eps);
@@ -76,7 +75,7 @@ TEST(RobotModel, JdotQdotMatchesFiniteDifferenceOfJacobian) {
   std::uniform_real_distribution<double> u(-1.5, 1.5);
   const double eps = 1e-6;
   for (int trial = 0; trial < 50; ++trial) {
-    Vector7 q = random_q(rng, m.limits()), qd;
+    Vector7d q = random_q(rng, m.limits()), qd;
     for (int i = 0; i < 7; ++i) qd[i] = u(rng);
     ArmDynamics d, dp, dm;
     m.compute(q, qd, 0.0, &d);
@@ -92,7 +91,7 @@ TEST(RobotModel, MassMatrixSymmetricPositiveDefinite) {
   std::mt19937 rng(3);
   for (int trial = 0; trial < 20; ++trial) {
     ArmDynamics d;
-    m.compute(random_q(rng, m.limits()), Vector7::Zero(), 0.02, &d);
+    m.compute(random_q(rng, m.limits()), Vector7d::Zero(), 0.02, &d);
     EXPECT_LT((d.M - d.M.transpose()).norm(), 1e-12);
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 7, 7>> eig(d.M);
     EXPECT_GT(eig.eigenvalues().minCoeff(), 0.0);

@@ -80,7 +80,7 @@ TEST(SimCore, TheRealConditionsNoiseIsSeededPerEpisode) {
     sim.step();
     return sim.state().q;
   };
-  const Vector14 a = first_q(3), b = first_q(3), c = first_q(4);
+  const Vector14d a = first_q(3), b = first_q(3), c = first_q(4);
   EXPECT_EQ(a, b);
   EXPECT_NE(a, c);
   EXPECT_NE(a, sim.scene().joint_positions());  // reported with noise, not the true posture
@@ -88,7 +88,7 @@ TEST(SimCore, TheRealConditionsNoiseIsSeededPerEpisode) {
 
 TEST(SimCore, ACommandReachesThePhysicsOnlyThroughTheGuard) {
   SimCore sim({default_models_dir(), "crate", 1.0}, ArmCondition::by_name("ideal"));
-  Vector14 tau = sim.scene().bias();
+  Vector14d tau = sim.scene().bias();
   tau[0] = std::nan("");
   TorqueCommand c;
   c.state_tick = sim.state().tick;

@@ -1,7 +1,7 @@
 // StateStream: what the controller answers, what it drops quietly, and what stops the group.
 #include <gtest/gtest.h>
 
-#include "controller/state_stream.h"
+#include "node/state_stream.h"
 
 namespace davil {
 namespace {

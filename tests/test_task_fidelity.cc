@@ -80,9 +80,9 @@ TEST(TaskFidelity, RealConditionDelaysCommandsByOneTick) {
   GuardLimits l;
   l.delay_ticks = 1;
   CommandGuard g(l);
-  Vector14 zero = Vector14::Zero();
-  std::array<Vector14, 3> tau;
-  for (int t = 0; t < 3; ++t) tau[t] = Vector14::Constant(0.5 * (t + 1));
+  Vector14d zero = Vector14d::Zero();
+  std::array<Vector14d, 3> tau;
+  for (int t = 0; t < 3; ++t) tau[t] = Vector14d::Constant(0.5 * (t + 1));
   TorqueCommand c;
   c.num_joints = kDof;
   c.finger_width = {0.08, 0.08};
@@ -111,14 +111,14 @@ TEST(TaskFidelity, RealConditionDelaysCommandsByOneTick) {
 }
 
 TEST(TaskFidelity, FrictionOpposesMotionAndOnlyInTheRealScene) {
-  Vector7 still = Vector7::Zero();
+  Vector7d still = Vector7d::Zero();
   EXPECT_LT(gaz_friction(still).cwiseAbs().maxCoeff(), 1e-12);  // zero at rest by construction
-  Vector7 moving = Vector7::Constant(0.5);
-  Vector7 f = gaz_friction(moving);
+  Vector7d moving = Vector7d::Constant(0.5);
+  Vector7d f = gaz_friction(moving);
   for (int j = 0; j < 7; ++j) EXPECT_GT(f[j], 0.05) << j;  // the motor spends torque on it
   for (bool on : {false, true}) {
     Scene sc({default_models_dir(), "crate", 1.0, on});
-    Vector14 qd = Vector14::Constant(0.3);
+    Vector14d qd = Vector14d::Constant(0.3);
     sc.set_arm_state(sc.standard_start().q, qd, {0.08, 0.08});
     SimInput in;
     in.tau = sc.bias();
@@ -126,7 +126,7 @@ TEST(TaskFidelity, FrictionOpposesMotionAndOnlyInTheRealScene) {
     if (!on) {
       EXPECT_EQ(sc.friction().cwiseAbs().maxCoeff(), 0.0);
     } else {
-      Vector7 expect = -gaz_friction(qd.head<7>());
+      Vector7d expect = -gaz_friction(qd.head<7>());
       EXPECT_LT((sc.friction().head<7>() - expect).cwiseAbs().maxCoeff(), 1e-12);
     }
   }

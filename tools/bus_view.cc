@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "controller/arm_state_msg.h"
+#include "node/arm_state_msg.h"
 #include "trajectory/plan_msg.h"
 
 namespace davil {

@@ -12,7 +12,7 @@
 #include <set>
 #include <sstream>
 
-#include "controller/arm_state_msg.h"
+#include "node/arm_state_msg.h"
 #include "controller/episode_end.h"
 #include "env/episode_runner.h"
 #include "env/workspace.h"

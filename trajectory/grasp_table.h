@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "trajectory/pose.h"
+#include "robot/pose.h"
 
 namespace davil {
 

@@ -1,7 +1,7 @@
 // Motion of a frame along a reference: pose, twist and acceleration, all in the world frame
 // (linear velocity of the frame origin, angular velocity; their time derivatives).
 #pragma once
-#include "trajectory/pose.h"
+#include "robot/pose.h"
 
 namespace davil {
 

@@ -14,7 +14,7 @@
 #include <set>
 #include <stdexcept>
 
-#include "controller/arm_state_msg.h"
+#include "node/arm_state_msg.h"
 #include "env/tick_trace.h"
 #include "node/bus.h"
 #include "tools/log/log_file.h"

@@ -1,4 +1,4 @@
-#include "controller/plan_book.h"
+#include "trajectory/plan_book.h"
 
 #include "node/sender_time.h"
 

@@ -1,4 +1,4 @@
-#include "controller/state_stream.h"
+#include "node/state_stream.h"
 
 #include <algorithm>
 #include <cstdio>

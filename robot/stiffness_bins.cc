@@ -1,4 +1,4 @@
-#include "controller/stiffness_bins.h"
+#include "robot/stiffness_bins.h"
 
 #include <cmath>
 

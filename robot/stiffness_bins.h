@@ -12,7 +12,7 @@
 #include <array>
 #include <vector>
 
-#include "controller/control_law.h"
+#include "robot/types.h"
 
 namespace davil {
 

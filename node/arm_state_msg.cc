@@ -1,4 +1,4 @@
-#include "controller/arm_state_msg.h"
+#include "node/arm_state_msg.h"
 
 #include <cmath>
 #include <cstdio>

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "controller/task_controller.h"
+#include "robot/arm_state.h"
 
 namespace davil {
 
