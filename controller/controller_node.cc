@@ -318,7 +318,7 @@ class ControllerNode : public LcmNode {
     }
     ref.object.pose.to7(st.object_ref);
     for (int k = 0; k < 7; ++k) st.object[k] = s.object_pose[k];
-    st.object_error = (ref.object.pose.p - Eigen::Vector3d(s.object_pose[0], s.object_pose[1], s.object_pose[2])).norm();
+    st.object_error = object_error(ref, Eigen::Vector3d(s.object_pose[0], s.object_pose[1], s.object_pose[2]));
     st.qp_status = int8_t(out.qp_status);
     st.qp_iterations = out.qp_iterations;
     st.qp_solve_us = out.qp_solve_us;

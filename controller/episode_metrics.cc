@@ -48,7 +48,7 @@ void EpisodeMetrics::add(const PlanSample& ref, const Pose& object, double inter
   std::memcpy(bytes, out.tau.data(), sizeof(bytes));
   for (unsigned char b : bytes) digest_ = (digest_ ^ b) * 1099511628211ULL;
   max_tau_ = std::max(max_tau_, out.tau.cwiseAbs().maxCoeff());
-  double err = (ref.object.pose.p - object.p).norm();
+  double err = object_error(ref, object.p);
   sum_track_ += err;
   for (int a = 0; a < 2; ++a) sum_ee_[a] += out.ee_error[a].head<3>().norm();
   if (ref.stage < kPick) return;

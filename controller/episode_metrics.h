@@ -16,6 +16,10 @@
 
 namespace davil {
 
+// One tick's object error, the paper's metric before its mean: |p_ref - p_object|, metres (the
+// episode's metrics, the per-tick trace and CONTROLLER_STATUS all report this one).
+inline double object_error(const PlanSample& ref, const Eigen::Vector3d& object_p) { return (ref.object.pose.p - object_p).norm(); }
+
 // Squeeze (> 0) or stretch (< 0) force between the hands along the axis joining them, N: half
 // the difference of the two wrist forces projected on that axis. `wrench` is each wrist's F/T
 // reading in its hand frame (force first), as ARM_STATE carries it.

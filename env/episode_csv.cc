@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
 
@@ -127,6 +129,15 @@ std::vector<EpisodeRow> read_episode_csv(const std::string& path) {
     if (!l.empty()) rows.push_back(parse_csv_row(l, n));
   }
   return rows;
+}
+
+void drop_partial_line(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return;
+  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  size_t keep = content.rfind('\n');
+  keep = keep == std::string::npos ? 0 : keep + 1;
+  if (keep != content.size()) std::filesystem::resize_file(path, keep);
 }
 
 }  // namespace davil

@@ -42,5 +42,8 @@ EpisodeRow parse_csv_row(const std::string& line, int line_number = 0);
 // All rows of a file (header checked); a missing file is an empty list; a truncated last line
 // (an interrupted write) is dropped.
 std::vector<EpisodeRow> read_episode_csv(const std::string& path);
+// Cuts a CSV back to its last newline, so that a run killed mid-write resumes by appending after
+// whole rows only. A missing file is left missing.
+void drop_partial_line(const std::string& path);
 
 }  // namespace davil

@@ -51,7 +51,7 @@ void record_trace(EpisodeConfig& c, const Scene& scene, std::vector<TraceRow>* o
     row->stage = ref.stage;
     row->tau = o.tau;
     const double* p = scene.data()->qpos + scene.object_qpos();
-    row->object_error = (ref.object.pose.p - Eigen::Vector3d(p[0], p[1], p[2])).norm();
+    row->object_error = object_error(ref, Eigen::Vector3d(p[0], p[1], p[2]));
     row->qp_status = o.qp_status;
     const SimState st = scene.state();
     const std::array<Pose, 2> tool{Pose::from7(st.tool_pose[0].data()), Pose::from7(st.tool_pose[1].data())};

@@ -22,15 +22,6 @@ using namespace davil;
 namespace fs = std::filesystem;
 
 namespace {
-// Cuts the file back to its last newline (a run killed mid-write).
-void drop_partial_line(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  size_t keep = content.rfind('\n');
-  keep = keep == std::string::npos ? 0 : keep + 1;
-  if (keep != content.size()) fs::resize_file(path, keep);
-}
-
 std::string read_file(const std::string& path) {
   std::ifstream in(path);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -42,14 +42,6 @@ std::vector<double> parse_masses(const std::string& text) {
   }
   return out;
 }
-// Cuts the file back to its last newline.
-void drop_partial_line(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  size_t keep = content.rfind('\n');
-  keep = keep == std::string::npos ? 0 : keep + 1;
-  if (keep != content.size()) std::filesystem::resize_file(path, keep);
-}
 }  // namespace
 
 int main(int argc, char** argv) {
