@@ -4,7 +4,7 @@ target_include_directories(davil_controller PUBLIC ${CMAKE_SOURCE_DIR} ${orocos_
 target_compile_definitions(davil_controller PRIVATE DAVIL_MODELS_DIR="${DAVIL_MODELS_DIR}")
 target_link_libraries(davil_controller PUBLIC davil_robot davil_trajectory davil_runtime Eigen3::Eigen ${orocos_kdl_LIBRARIES} ${urdfdom_LIBRARIES} NLopt::nlopt)
 
-add_library(davil_controller_node STATIC controller_node.cc status_msg.cc episode_end.cc)
+add_library(davil_controller_node STATIC controller_node.cc status_msg.cc)
 target_link_libraries(davil_controller_node PUBLIC davil_controller davil_trajectory_node davil_node)
 
 add_executable(controller main.cc)

@@ -43,7 +43,7 @@ davil_gtest(test_flags 60 davil_runtime)
 davil_gtest(test_safe_decode 60 davil_node)
 davil_gtest(test_handler_guard 60 davil_node)
 davil_gtest(test_state_stream 60 davil_controller davil_node)
-davil_gtest(test_episode_end 60 davil_controller_node)
+davil_gtest(test_episode_end 60 davil_episode)
 # A task request acts on its second copy; the trajectory node on its own port (7877).
 davil_gtest(test_task_confirmation 60 davil_trajectory_node davil_env)
 davil_gtest(test_bus_url 60 davil_node)

@@ -1,10 +1,10 @@
-// The episode tool's end of an episode (controller/episode_end.h): corrupted copies of the
+// The episode tool's end of an episode (episode/episode_end.h): corrupted copies of the
 // controller's statuses neither end the episode early nor keep it from ending.
 #include <gtest/gtest.h>
 
 #include <davil/controller_status_t.hpp>
 
-#include "controller/episode_end.h"
+#include "episode/episode_end.h"
 #include "node/rt_clock.h"
 #include "trajectory/plan.h"
 

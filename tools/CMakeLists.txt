@@ -5,7 +5,7 @@ find_package(Threads REQUIRED)
 target_link_libraries(run_episodes PRIVATE davil_env davil_runtime Threads::Threads)
 
 add_executable(episode episode.cc)
-target_link_libraries(episode PRIVATE davil_env davil_trajectory_node davil_controller_node davil_node)
+target_link_libraries(episode PRIVATE davil_episode davil_env davil_trajectory_node davil_controller_node davil_node)
 
 # Frames of an episode (off-screen OpenGL through GLFW).
 find_package(glfw3 REQUIRED)

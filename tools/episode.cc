@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "node/arm_state_msg.h"
-#include "controller/episode_end.h"
+#include "episode/episode_end.h"
 #include "env/episode_runner.h"
 #include "env/workspace.h"
 #include "node/bus.h"
@@ -53,7 +53,7 @@ struct Listener {
     if (s->episode == episode) reset_seen = true;
   }
   void on_status(const lcm::ReceiveBuffer*, const std::string&, const controller_status_t* s) {
-    if (run.accept(s->run_id)) end.offer(*s);  // replays and corrupted copies: controller/episode_end.h
+    if (run.accept(s->run_id)) end.offer(*s);  // replays and corrupted copies: episode/episode_end.h
   }
 };
 }  // namespace

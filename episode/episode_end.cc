@@ -1,4 +1,4 @@
-#include "controller/episode_end.h"
+#include "episode/episode_end.h"
 
 #include "node/sender_time.h"
 #include "trajectory/plan.h"
