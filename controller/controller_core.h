@@ -17,7 +17,7 @@
 #include "controller/control_mode.h"
 #include "trajectory/plan_book.h"
 #include "node/state_stream.h"
-#include "controller/stiffness_source.h"
+#include "robot/stiffness.h"
 #include "controller/task_controller.h"
 
 namespace davil {

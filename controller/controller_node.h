@@ -16,7 +16,7 @@
 
 #include "controller/control_mode.h"
 #include "controller/qp_controller.h"
-#include "controller/stiffness_source.h"
+#include "robot/stiffness.h"
 #include "controller/task_controller.h"
 #include "node/lcm_node.h"
 

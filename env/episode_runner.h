@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "controller/stiffness_source.h"
+#include "policy/stiffness_source.h"
 #include "controller/task_controller.h"
 #include "sim_server/sim_core.h"
 

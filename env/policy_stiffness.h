@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-#include "controller/stiffness_source.h"
+#include "policy/stiffness_source.h"
 #include "env/decision_observer.h"
 #include "policy/policy_core.h"
 

@@ -4,7 +4,7 @@
 // a constant K and a policy get the same return for the same K trace. It answers "which of
 // these would PPO's objective prefer?" (tools/reward_audit).
 #pragma once
-#include "controller/stiffness_source.h"
+#include "policy/stiffness_source.h"
 #include "env/reward.h"
 
 namespace davil {

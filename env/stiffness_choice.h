@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "controller/stiffness_source.h"
+#include "policy/stiffness_source.h"
 #include "env/policy_stiffness.h"
 
 namespace davil {

@@ -15,7 +15,7 @@
 #include <atomic>
 #include <string>
 
-#include "controller/stiffness_source.h"
+#include "policy/stiffness_source.h"
 
 namespace davil {
 

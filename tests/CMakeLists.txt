@@ -42,7 +42,7 @@ davil_gtest(test_histogram 60 davil_runtime)
 davil_gtest(test_flags 60 davil_runtime)
 davil_gtest(test_safe_decode 60 davil_node)
 davil_gtest(test_handler_guard 60 davil_node)
-davil_gtest(test_state_stream 60 davil_controller davil_node)
+davil_gtest(test_state_stream 60 davil_runtime)
 davil_gtest(test_episode_end 60 davil_episode)
 # A task request acts on its second copy; the trajectory node on its own port (7877).
 davil_gtest(test_task_confirmation 60 davil_trajectory_node davil_env)
@@ -148,7 +148,7 @@ target_compile_definitions(test_process_group PRIVATE SIM_SERVER_BIN="$<TARGET_F
 add_dependencies(test_process_group sim_server trajectory controller policy_server)
 gtest_discover_tests(test_process_group PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE LABELS integration)
 
-davil_gtest(test_stiffness 60 davil_controller)
+davil_gtest(test_stiffness 60 davil_policy)
 
 add_executable(test_plan_msg test_plan_msg.cc)
 target_link_libraries(test_plan_msg PRIVATE davil_trajectory_node GTest::gtest_main)

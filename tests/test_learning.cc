@@ -9,7 +9,7 @@
 #include <set>
 
 #include "robot/stiffness_bins.h"
-#include "controller/stiffness_source.h"
+#include "policy/stiffness_source.h"
 #include "policy/observation.h"
 #include "env/policy_stiffness.h"
 #include "env/reward.h"

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <set>
 
-#include "controller/stiffness_source.h"
+#include "policy/stiffness_source.h"
 
 namespace davil {
 namespace {

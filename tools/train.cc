@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "controller/stiffness_source.h"
+#include "policy/stiffness_source.h"
 #include "env/trainer.h"
 #include "node/flags.h"
 

@@ -1,8 +1,8 @@
-#include "controller/stiffness_source.h"
+#include "policy/stiffness_source.h"
 
 #include <random>
 
-#include "controller/task_controller.h"
+#include "robot/arm_state.h"
 
 namespace davil {
 

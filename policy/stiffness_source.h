@@ -11,6 +11,8 @@
 namespace davil {
 
 struct ArmStateView;
+// Only named here: a source that reads the episode so far (the policy, the reward audit) gets it
+// from the in-process runner (env/). Issue 30's second step makes this decide(state, plan).
 class TaskController;
 
 class StiffnessSource {
