@@ -1,8 +1,12 @@
 // The stop rule "converged": validation tracking (lower is better) has not improved by more
-// than `fraction` over the last quarter of the run. With v_1..v_n the validation scores so far
-// (n >= min_points), the best of the last ceil(n/4) is compared with the best before them; the
-// run has plateaued when best_last > (1 - fraction) * best_before. The same rule for every
-// variant (Ours, Ours w/o EMA, RL+IC), up to the run's --steps cap.
+// than `fraction`. With v_1..v_n the validation scores so far (n >= min_points):
+//  - window 0 (the v4 runs'): the best of the last ceil(n/4) is compared with the best before
+//    them; plateaued when best_last > (1 - fraction) * best_before. One lucky score ends it;
+//  - window W > 0: the mean of the last W scores against the best mean of any W in a row
+//    before them (non-overlapping with the last); plateaued when mean_last > (1 - fraction) *
+//    best_mean_before. Means of W paired scores see a 2 % change through noise that single
+//    scores cannot (docs/learning.md, "Pilots").
+// The same rule for every variant (Ours, Ours w/o EMA, RL+IC), up to the run's --steps cap.
 #pragma once
 #include <vector>
 
@@ -13,6 +17,7 @@ struct PlateauRule {
   // At eval_every 10: 160 updates, ~187k decisions, before the rule may stop a run. 8 stopped the
   // chair at 93k decisions with its validation and mean K still moving (docs/learning.md ("Trained policies")).
   int min_points = 16;
+  int window = 0;
 };
 
 bool plateaued(const std::vector<double>& validation, const PlateauRule& rule);

@@ -249,7 +249,7 @@ std::vector<std::string> Trainer::objects() const {
 }
 
 double Trainer::validation_tracking(const StiffnessChoice& choice) {
-  const int n = opt_.eval_episodes;
+  const int n = validation_goals();
   std::vector<double> err(size_t(n), 0);
   const std::vector<std::string> objs = objects();
   parallel_episodes(n, [&](Slot& s, int i) {
@@ -274,11 +274,13 @@ UpdateRow Trainer::run(const std::function<void(const UpdateRow&)>& progress) {
   if (fresh_) std::ofstream(paths_.log, std::ios::trunc) << kLogHeader << "\n";
   fresh_ = false;
   if (opt_.eval_every > 0 && std::isnan(oic_tracking_)) oic_tracking_ = validation_tracking(StiffnessChoice::uniform());
-  const PlateauRule rule{opt_.until_plateau, PlateauRule().min_points};
+  const PlateauRule rule{opt_.until_plateau, cfg_.plateau_min_points, cfg_.plateau_window};
   auto stop_if_plateaued = [&] {
     if (opt_.until_plateau > 0 && plateaued(validation_, rule))
       stopped_by_ = "plateau: validation tracking did not improve by " + std::to_string(opt_.until_plateau) +
-                    " over the last quarter of " + std::to_string(validation_.size()) + " validations";
+                    (rule.window > 0 ? " in the mean of the last " + std::to_string(rule.window) + " of "
+                                     : " over the last quarter of ") +
+                    std::to_string(validation_.size()) + " validations";
     return !stopped_by_.empty();
   };
   stop_if_plateaued();  // a finished run resumed (killed before its manifest) goes no further

@@ -35,7 +35,7 @@ struct TrainOptions {
   bool no_ema = false;           // the ablation: the EMA term's weight set to 0
   int jobs = 2;
   int eval_every = 10;           // updates between validation scores (0: never)
-  int eval_episodes = 8;         // validation episodes (spread over the masses)
+  int eval_episodes = 0;         // validation episodes; 0: the config's validation_goals
   // > 0: stop before --steps once validation has plateaued (env/plateau.h, this fraction);
   // the cap stays --steps. 0: run to --steps.
   double until_plateau = 0;
@@ -72,6 +72,7 @@ class Trainer {
   // eval_tracking scores for the greedy policy, and oic_tracking for OIC). Writes nothing.
   double validation_tracking(const StiffnessChoice& choice);
   int64_t update() const { return update_; }
+  int validation_goals() const { return opt_.eval_episodes > 0 ? opt_.eval_episodes : cfg_.validation_goals; }
 
  private:
   struct Slot;

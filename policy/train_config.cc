@@ -93,6 +93,16 @@ Field sub_int(S TrainConfig::*part, int S::*m, int lo, int hi) {
           }};
 }
 
+Field int_field(int TrainConfig::*m, int lo, int hi) {
+  return {[m](const TrainConfig& c) { return std::to_string(c.*m); },
+          [m, lo, hi](TrainConfig& c, const std::string& s) {
+            double v = to_num(s);
+            if (v < lo || v > hi || v != std::floor(v))
+              throw std::invalid_argument("must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+            c.*m = int(v);
+          }};
+}
+
 const std::map<std::string, Field>& fields() {
   using R = RewardConfig;
   using P = rl::PpoConfig;
@@ -134,6 +144,12 @@ const std::map<std::string, Field>& fields() {
                                           c.stiffness_step_bins = int(v);
                                         }},
                                        [](const TrainConfig& c) { return c.stiffness_step_bins == 0; })},
+      {"validation_goals", optional(int_field(&TrainConfig::validation_goals, 1, 10000),
+                                    [](const TrainConfig& c) { return c.validation_goals == 8; })},
+      {"plateau_window", optional(int_field(&TrainConfig::plateau_window, 0, 1000),
+                                  [](const TrainConfig& c) { return c.plateau_window == 0; })},
+      {"plateau_min_points", optional(int_field(&TrainConfig::plateau_min_points, 2, 100000),
+                                      [](const TrainConfig& c) { return c.plateau_min_points == 16; })},
       {"learning_rate", sub(&TrainConfig::ppo, &P::learning_rate, 1e-7, 1)},
       {"epochs", sub_int(&TrainConfig::ppo, &P::epochs, 1, 100)},
       {"minibatch", sub_int(&TrainConfig::ppo, &P::minibatch, 2, 100000)},

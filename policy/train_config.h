@@ -51,6 +51,13 @@ struct TrainConfig {
   // more at stiff K make the QP infeasible and drop the object, so a policy exploring near the
   // stiff end drops nearly everything without the limit (docs/learning.md, "Stiffness steps").
   int stiffness_step_bins = 0;
+  // Validation: this many fixed goals (seeds 900000+, the masses in turn), the same at every
+  // validation, so successive scores are paired. Absent: 8 (the v4 runs').
+  int validation_goals = 8;
+  // The plateau rule's (env/plateau.h) window of validations, 0: the last quarter (the v4
+  // runs'), and the fewest validations before it may stop a run (absent: 16).
+  int plateau_window = 0;
+  int plateau_min_points = 16;
   rl::PpoConfig ppo;
   RewardConfig reward;
 

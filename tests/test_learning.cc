@@ -165,6 +165,23 @@ TEST(TrainConfigFile, KeysTheFirstPoliciesLackKeepTheirOldMeaning) {
   EXPECT_THROW(TrainConfig::parse(v1.canonical() + "stiffness_bins = huge\n", "cfg"), std::runtime_error);
 }
 
+TEST(TrainConfigFile, ValidationAndThePlateauWindowAreConfigKeysTheV4RunsLack) {
+  // Absent: 8 validation goals and the last-quarter rule, so the v4 configs' hashes stand.
+  const TrainConfig v4 = TrainConfig::load(std::string(DAVIL_SOURCE_DIR) + "/policies/ppo_v4.conf");
+  EXPECT_EQ(v4.validation_goals, 8);
+  EXPECT_EQ(v4.plateau_window, 0);
+  EXPECT_EQ(v4.plateau_min_points, 16);
+  EXPECT_EQ(v4.canonical().find("validation_goals"), std::string::npos);
+  const TrainConfig c = TrainConfig::parse(v4.canonical() + "validation_goals = 32\nplateau_window = 6\nplateau_min_points = 12\n", "cfg");
+  EXPECT_EQ(c.validation_goals, 32);
+  EXPECT_EQ(c.plateau_window, 6);
+  EXPECT_EQ(c.plateau_min_points, 12);
+  EXPECT_NE(c.canonical().find("validation_goals = 32"), std::string::npos);
+  EXPECT_EQ(TrainConfig::parse(c.canonical(), "x").canonical(), c.canonical());
+  EXPECT_THROW(TrainConfig::parse(v4.canonical() + "validation_goals = 0\n", "cfg"), std::runtime_error);
+  EXPECT_THROW(TrainConfig::parse(v4.canonical() + "plateau_window = 2.5\n", "cfg"), std::runtime_error);
+}
+
 TEST(TrainConfigFile, StrictAndCanonical) {
   TrainConfig c = TrainConfig::load(default_train_config_path());
   EXPECT_EQ(TrainConfig::parse(c.canonical(), "x").canonical(), c.canonical());

@@ -37,6 +37,30 @@ TEST(Plateau, TooFewScoresOrUnscoredUpdatesNeverStop) {
   EXPECT_TRUE(plateaued(v, r));
 }
 
+TEST(Plateau, AWindowComparesMeansSoOneLuckyScoreDoesNotStopARun) {
+  PlateauRule r{0.02, 8, 4};
+  // Noisy but improving 1 % a validation: single scores would call a plateau (the last quarter's
+  // best is no better than an early lucky one), the means of 4 do not.
+  std::vector<double> v;
+  for (int i = 0; i < 16; ++i) v.push_back(0.01 * std::pow(0.99, i) * (i % 2 ? 1.03 : 0.97));
+  v[1] = 0.0085;  // one lucky early score
+  EXPECT_TRUE(plateaued(v, PlateauRule{0.02, 8, 0}));
+  EXPECT_FALSE(plateaued(v, r));
+  // Flat in the mean: the last 4 against the best 4 in a row before them.
+  std::vector<double> flat(16, 0.01);
+  for (int i = 0; i < 16; ++i) flat[size_t(i)] *= i % 2 ? 1.03 : 0.97;
+  EXPECT_TRUE(plateaued(flat, r));
+  // The window's mean 1.9 % lower is a plateau at 2 %, 2.1 % lower is not.
+  std::vector<double> w(12, 0.01);
+  for (int i = 8; i < 12; ++i) w[size_t(i)] = 0.01 * (1 - 0.019);
+  EXPECT_TRUE(plateaued(w, r));
+  for (int i = 8; i < 12; ++i) w[size_t(i)] = 0.01 * (1 - 0.021);
+  EXPECT_FALSE(plateaued(w, r));
+  // Fewer than two windows of scores: go on.
+  EXPECT_FALSE(plateaued(std::vector<double>(7, 0.01), PlateauRule{0.02, 2, 4}));
+  EXPECT_TRUE(plateaued(std::vector<double>(8, 0.01), PlateauRule{0.02, 2, 4}));
+}
+
 TEST(Plateau, TheExportedNetworkIsTheNewestWithinTheFractionOfTheBest) {
   // The v4 real crate's validations: a dropped goal late in the run makes the last the worst.
   const std::vector<double> crate = {0.0129, 0.0264, 0.00102, 0.00107, 0.0166, 0.0138, 0.000911, 0.000882,

@@ -26,8 +26,8 @@ int main(int argc, char** argv) {
   flags.add("config", "", "training config (default policies/ppo.conf)");
   flags.add("jobs", "2", "episodes at a time");
   flags.add("eval-every", "10", "updates between validation scores (0: never)");
-  flags.add("validate-k", "", "instead of training: print the mean tracking error of this fixed K (kx,ky,kz,kphi,ktheta,kpsi) on the run's 8 validation goals, the goals the log's eval_tracking scores, and exit");
-  flags.add("until-plateau", "0", "stop before --steps once validation tracking has not improved by this fraction over the last quarter of the run (0: off)");
+  flags.add("validate-k", "", "instead of training: print the mean tracking error of this fixed K (kx,ky,kz,kphi,ktheta,kpsi) on the run's validation goals (the config's validation_goals), the goals the log's eval_tracking scores, and exit");
+  flags.add("until-plateau", "0", "stop before --steps once validation tracking has not improved by this fraction (env/plateau.h: the config's plateau_window; 0: off)");
   int code = 0;
   if (!flags.parse(argc, argv, &code)) return code;
   try {
@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
       const Vector6d k = parse_stiffness(flags.str("validate-k"));
       std::printf("validation tracking: %.6f m (%s %s, K %s, %d goals)\n",
                   trainer.validation_tracking(StiffnessChoice::fixed(k)), o.object.c_str(), o.condition.c_str(),
-                  flags.str("validate-k").c_str(), o.eval_episodes);
+                  flags.str("validate-k").c_str(), trainer.validation_goals());
       return 0;
     }
     if (flags.str("out").empty()) throw std::invalid_argument("--out FILE is required");
