@@ -186,12 +186,12 @@ rl::PolicyFile new_policy_file(const TrainConfig& cfg, uint64_t seed) {
   const StiffnessBins& bins = cfg.stiffness_bins == "extended" ? StiffnessBins::policy() : StiffnessBins::first();
   rl::PolicyFile f;
   f.kind = "checkpoint";
-  f.shape = {kObsDim, cfg.extractor, cfg.head, {}};
+  f.shape = {observation_size(cfg.observe_goal != 0), cfg.extractor, cfg.head, {}};
   for (int a = 0; a < 6; ++a) f.shape.bins.push_back(bins.count(a));
   f.bin_values.assign(bins.values.begin(), bins.values.end());
   f.rate_hz = cfg.policy_rate_hz;
   f.config_text = cfg.canonical();
-  f.norm = rl::RunningNorm(kObsDim, cfg.obs_clip);
+  f.norm = rl::RunningNorm(f.shape.obs_dim, cfg.obs_clip);
   f.net = rl::ActorCritic(f.shape, seed);
   if (cfg.init_bin_spread > 0) {
     Eigen::VectorXd& b = f.net.mlps()[1]->layers().back().b;
@@ -326,7 +326,7 @@ UpdateRow Trainer::run(const std::function<void(const UpdateRow&)>& progress) {
       row.mean_k_trans += o.mean_kt / E;
       row.mean_k_rot += o.mean_kr / E;
     }
-    Eigen::MatrixXd rawm(kObsDim, Eigen::Index(raw.size()));
+    Eigen::MatrixXd rawm(file_.shape.obs_dim, Eigen::Index(raw.size()));
     for (size_t i = 0; i < raw.size(); ++i) rawm.col(Eigen::Index(i)) = raw[i];
     row.stats = rl::ppo_update(file_.net, file_.adam, batch, cfg_.ppo, mix(opt_.seed, uint64_t(u), 0x5eed),
                                double(env_steps_) / double(opt_.steps));

@@ -23,8 +23,8 @@ void sinusoidal_embedding(double pos, double* out8) {
 }
 
 void build_observation(const ArmStateView& s, const Plan& plan, double dt, const Vector6d& k_prev, int64_t decision,
-                       Eigen::VectorXd* obs) {
-  obs->resize(kObsDim);
+                       Eigen::VectorXd* obs, bool with_goal) {
+  obs->resize(observation_size(with_goal));
   double* o = obs->data();
   PlanSample ref;
   plan.sample(double(s.tick) * dt, &ref);
@@ -42,6 +42,10 @@ void build_observation(const ArmStateView& s, const Plan& plan, double dt, const
   for (int k = 0; k < 6; ++k) o[47 + k] = std::log(k_prev[k]);
   sinusoidal_embedding(double(decision), o + 53);
   sinusoidal_embedding(plan.mass, o + 61);
+  if (!with_goal) return;
+  const Pose goal = plan.phases.empty() ? s.object : plan.phases.back().end;
+  for (int k = 0; k < 3; ++k) o[kObsDim + k] = goal.p[k] - s.object.p[k];
+  put_quat(s.object.q.conjugate() * goal.q, o + kObsDim + 3);
 }
 
 }  // namespace davil

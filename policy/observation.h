@@ -11,6 +11,9 @@
 //   53-60  sinusoidal embedding of the time (position = decision index)
 //   61-68  sinusoidal embedding of the mass (position = mass in kg)
 // Embeddings as Vaswani et al.: sin(pos / 10000^(2i/8)), cos(...) for i = 0..3.
+// "Ours + goal" (issue 29; our extension beyond the paper, config key observe_goal) appends:
+//   69-71  the plan's goal for the object minus the object's position, world frame
+//   72-75  the object's turn to its goal, q_object⁻¹ q_goal (w >= 0)
 #pragma once
 #include <Eigen/Dense>
 
@@ -19,12 +22,15 @@
 
 namespace davil {
 
-constexpr int kObsDim = 69;
+constexpr int kObsDim = 69;      // the paper's observation
+constexpr int kGoalObsDim = 7;   // what "Ours + goal" adds
+inline int observation_size(bool with_goal) { return kObsDim + (with_goal ? kGoalObsDim : 0); }
 
 void sinusoidal_embedding(double pos, double* out8);
 
-// The observation for state s, with the plan's reference sampled at s.tick * dt.
+// The observation for state s, with the plan's reference sampled at s.tick * dt; with_goal adds
+// the plan's goal (its last phase's end) relative to the object.
 void build_observation(const ArmStateView& s, const Plan& plan, double dt, const Vector6d& k_prev, int64_t decision,
-                       Eigen::VectorXd* obs);
+                       Eigen::VectorXd* obs, bool with_goal = false);
 
 }  // namespace davil

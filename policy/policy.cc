@@ -18,8 +18,15 @@ Vector6d Policy::initial_k() const {
 
 void Policy::check_matches_build(const rl::PolicyFile& f, const std::string& origin) {
   auto bad = [&](const std::string& why) { throw std::runtime_error("policy file '" + origin + "' does not match this build: " + why); };
-  if (f.shape.obs_dim != kObsDim)
-    bad("observation size " + std::to_string(f.shape.obs_dim) + ", this build's is " + std::to_string(kObsDim));
+  bool goal = false;
+  try {
+    goal = TrainConfig::parse(f.config_text, "its config").observe_goal != 0;
+  } catch (const std::exception& e) {
+    bad(e.what());
+  }
+  if (f.shape.obs_dim != davil::observation_size(goal))
+    bad("observation size " + std::to_string(f.shape.obs_dim) + ", this build's is " +
+        std::to_string(davil::observation_size(goal)) + (goal ? " (with the goal)" : ""));
   if (f.bin_values.size() != 6) bad(std::to_string(f.bin_values.size()) + " action axes, this build has 6");
   std::array<std::vector<double>, 6> values;
   for (int a = 0; a < 6; ++a) values[a] = f.bin_values[a];
@@ -42,11 +49,12 @@ Policy::Policy(rl::PolicyFile file) : file_(std::move(file)) {
   file_.norm.clip = cfg.obs_clip;
   prior_center_ = cfg.init_bin_center;
   step_bins_ = cfg.stiffness_step_bins;
+  observe_goal_ = cfg.observe_goal != 0;
 }
 
 PolicyDecision Policy::decide(const ArmStateView& s, const Plan& plan, const Vector6d& k_prev, int64_t decision,
                               std::mt19937_64& rng, bool greedy, Eigen::VectorXd* raw_obs) const {
-  build_observation(s, plan, 0.001, k_prev, decision, raw_obs);
+  build_observation(s, plan, 0.001, k_prev, decision, raw_obs, observe_goal_);
   PolicyDecision d = act(*raw_obs, rng, greedy);
   if (step_bins_ > 0)
     for (int a = 0; a < 6; ++a) {

@@ -1,5 +1,6 @@
 // Policy: a trained stiffness policy loaded from its weights file (policy/policy_file.h) and checked
-// against this build - the observation size (kObsDim), the action's bin table
+// against this build - the observation size (kObsDim, + kGoalObsDim for its config's
+// observe_goal), the action's bin table
 // (StiffnessBins::policy()) and the policy rate - so a file from another build is refused with
 // the mismatch named. act() normalises a raw observation with the file's statistics and picks
 // K: sampled (training) or each axis' most likely bin (evaluation, the server).
@@ -34,6 +35,8 @@ class Policy {
                         std::mt19937_64& rng, bool greedy, Eigen::VectorXd* raw_obs) const;
   int period_ticks() const { return period_; }
   int step_bins() const { return step_bins_; }  // 0: no limit
+  bool observes_goal() const { return observe_goal_; }  // "Ours + goal"
+  int observation_size() const { return davil::observation_size(observe_goal_); }
   void set_step_bins(int bins) { step_bins_ = bins; }  // what-if audits (tools/reward_audit); training uses its config's
   const rl::PolicyFile& file() const { return file_; }
   rl::PolicyFile& file() { return file_; }
@@ -44,6 +47,7 @@ class Policy {
   int period_ = 50;
   double prior_center_ = 1600;  // the config's init_bin_center
   int step_bins_ = 0;           // the config's stiffness_step_bins
+  bool observe_goal_ = false;   // the config's observe_goal
 };
 
 }  // namespace davil

@@ -144,6 +144,8 @@ const std::map<std::string, Field>& fields() {
                                           c.stiffness_step_bins = int(v);
                                         }},
                                        [](const TrainConfig& c) { return c.stiffness_step_bins == 0; })},
+      {"observe_goal", optional(int_field(&TrainConfig::observe_goal, 0, 1),
+                                [](const TrainConfig& c) { return c.observe_goal == 0; })},
       {"validation_goals", optional(int_field(&TrainConfig::validation_goals, 1, 10000),
                                     [](const TrainConfig& c) { return c.validation_goals == 8; })},
       {"plateau_window", optional(int_field(&TrainConfig::plateau_window, 0, 1000),

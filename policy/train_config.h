@@ -51,6 +51,9 @@ struct TrainConfig {
   // more at stiff K make the QP infeasible and drop the object, so a policy exploring near the
   // stiff end drops nearly everything without the limit (docs/learning.md, "Stiffness steps").
   int stiffness_step_bins = 0;
+  // "Ours + goal" (issue 29; our extension beyond the paper): the observation adds the plan's
+  // goal relative to the object (policy/observation.h). Absent: 0, the paper's observation.
+  int observe_goal = 0;
   // Validation: this many fixed goals (seeds 900000+, the masses in turn), the same at every
   // validation, so successive scores are paired. Absent: 8 (the v4 runs').
   int validation_goals = 8;

@@ -66,6 +66,49 @@ TEST(Observation, LayoutAsThePaper) {
   for (int i = 0; i < 8; ++i) EXPECT_EQ(o[53 + i], emb[i]);
   sinusoidal_embedding(2.5, emb);
   for (int i = 0; i < 8; ++i) EXPECT_EQ(o[61 + i], emb[i]);
+  // "Ours + goal": the same 69, then the goal relative to the object.
+  Eigen::VectorXd g;
+  build_observation(s, plan, 0.001, k, 80, &g, true);
+  ASSERT_EQ(g.size(), kObsDim + kGoalObsDim);
+  EXPECT_EQ(g.head(kObsDim), o);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(g[69 + i], task.goal.p[i] - s.object.p[i], 1e-12);
+  Eigen::Quaterniond turn = s.object.q.conjugate() * task.goal.q;
+  if (turn.w() < 0) turn.coeffs() = -turn.coeffs();
+  EXPECT_NEAR(g[72], turn.w(), 1e-12);
+  EXPECT_NEAR(g[75], turn.z(), 1e-12);
+  EXPECT_GE(g[72], 0);
+}
+
+TEST(Observation, AGoalPolicyObservesTheGoalAndAFileWhoseSizeDisagreesWithItsConfigIsRefused) {
+  TrainConfig cfg = TrainConfig::load(default_train_config_path());
+  cfg.observe_goal = 1;
+  rl::PolicyFile f = new_policy_file(cfg, 1);
+  EXPECT_EQ(f.shape.obs_dim, kObsDim + kGoalObsDim);
+  EXPECT_NE(f.config_text.find("observe_goal = 1"), std::string::npos);
+  Policy::check_matches_build(f, "goal.bin");
+  const Policy p(f);
+  EXPECT_TRUE(p.observes_goal());
+  Task task = make_task("chair", 1, 3);
+  GraspTable grasps = GraspTable::load(GraspTable::default_path());
+  std::array<Pose, 2> start{Pose{{0.4, 0.3, 0.5}, Eigen::Quaterniond::Identity()}, Pose{{0.4, -0.3, 0.5}, Eigen::Quaterniond::Identity()}};
+  Plan plan = make_plan(task, grasps, start, PlanTiming());
+  ArmStateView s;
+  s.object = task.start;
+  std::mt19937_64 rng(1);
+  Eigen::VectorXd raw;
+  p.decide(s, plan, p.initial_k(), 0, rng, true, &raw);
+  EXPECT_EQ(raw.size(), kObsDim + kGoalObsDim);
+  // The paper's observation size under a config that asks for the goal, and the reverse.
+  rl::PolicyFile wrong = new_policy_file(TrainConfig::load(default_train_config_path()), 1);
+  wrong.config_text = f.config_text;
+  try {
+    Policy::check_matches_build(wrong, "wrong.bin");
+    ADD_FAILURE() << "a 69-value file whose config observes the goal was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("observation size 69, this build's is 76 (with the goal)"), std::string::npos) << e.what();
+  }
+  f.config_text = TrainConfig::load(default_train_config_path()).canonical();  // 76 values, the paper's config
+  EXPECT_THROW(Policy::check_matches_build(f, "wrong.bin"), std::runtime_error);
 }
 
 // Metrics of `n` ticks in the pick stage with the object `err` metres off its reference.
