@@ -27,8 +27,9 @@ struct Fixture {
 };
 
 TEST(CarryPosture, HoldsBothHandsOnThePlansPathInsideTheMargins) {
-  // Landscape goals 103 and 102 turn the monitor's and the stockpot's right wrist onto its margin
-  // for most of the carry: the solve must reach the hand's pose with that joint held on its bound.
+  // Landscape goal 103 turns the monitor's right wrist onto its margin for most of the carry: the
+  // solve must reach the hand's pose with that joint held on its bound. (Goal 102 did so to the
+  // stockpot's before its right hand's half turn; now it keeps its margins as the others do.)
   const std::pair<std::string, int64_t> goals[] = {
       {"monitor", 40002}, {"stockpot", 40002}, {"chair", 40002}, {"monitor", 103}, {"stockpot", 102}};
   for (const auto& [object, seed] : goals) {
@@ -58,7 +59,7 @@ TEST(CarryPosture, HoldsBothHandsOnThePlansPathInsideTheMargins) {
         }
       }
     }
-    if (seed < 200) {
+    if (object == "monitor" && seed < 200) {
       EXPECT_GE(on_bound, 10) << object << " " << seed << ": a joint on its margin bound";
     }
   }

@@ -15,6 +15,7 @@
 #include "env/episode_runner.h"
 #include "env/limit_probe.h"
 #include "env/workspace.h"
+#include "tests/old_stockpot_grasp.h"
 #include "tests/random_control_input.h"
 #include "trajectory/motion.h"
 
@@ -215,10 +216,11 @@ TEST(ControlLaws, EverySolvedQpOfAStiffFiveKgEpisodeMeetsItsLimits) {
 // The paper's rows run with the paper's per-hand impedance task (the paper's controller as
 // printed); the braking bounds with the task asked for (cooperative unless asked otherwise).
 LimitReport run_hurried(const std::string& object, int seed, JointLimitRows rows,
-                        TaskSpace task = TaskSpace::kCooperative) {
-  EpisodeRunner runner;
+                        TaskSpace task = TaskSpace::kCooperative, const std::string& models = default_models_dir()) {
+  EpisodeRunner runner(models);
   EpisodeConfig c;
-  c.task = make_task(object, 5.0, seed);
+  Workspace ws(models);  // the goal as these models' grasps draw it
+  c.task = make_task(ws, load_workspace(models + "/workspace.txt").at(object), object, 5.0, seed);
   c.controller.qp.limit_rows = rows;
   c.controller.qp.task_space = rows == JointLimitRows::kPaper ? TaskSpace::kPerHand : task;
   hurry(&c.timing, 1.5);
@@ -236,10 +238,13 @@ LimitReport run_hurried(const std::string& object, int seed, JointLimitRows rows
 }
 
 // The braking bounds hold every limit in closed loop where the paper's rows do not
-// (docs/controller.md, "A plan faster than the arms can follow"). The stockpot's goal drives a
-// joint onto its position limit at its velocity limit; the monitor's holds the torque limit.
+// (docs/controller.md, "A plan faster than the arms can follow"). The stockpot's goal, with the
+// right-hand grasp it had before its half turn, drives the right wrist onto its position limit
+// at its velocity limit (today's grasp keeps every joint 0.2 rad or more inside); the monitor's
+// holds the torque limit.
 TEST(ControlLaws, InClosedLoopAHurriedStiffFiveKgCarryStaysWithinTheLimitsTheQpHolds) {
-  const LimitReport pot = run_hurried("stockpot", 1, JointLimitRows::kBraking);
+  const OldStockpotGraspModels old;
+  const LimitReport pot = run_hurried("stockpot", 1, JointLimitRows::kBraking, TaskSpace::kCooperative, old.dir());
   EXPECT_GE(pot.full_qp, pot.ticks);  // every tick solved the full QP: no rung dropped a row
   EXPECT_LT(pot.worst_q, 1e-6);
   EXPECT_GT(pot.worst_q, -1e-3);  // it did reach the position limit
@@ -265,7 +270,8 @@ TEST(ControlLaws, InClosedLoopAHurriedStiffFiveKgCarryStaysWithinTheLimitsTheQpH
 
 // The same episodes with the paper's rows (the braking bounds taken out): the limits go.
 TEST(ControlLaws, InClosedLoopThePaperRowsLoseTheLimitsOnAHurriedStiffCarry) {
-  const LimitReport pot = run_hurried("stockpot", 1, JointLimitRows::kPaper);
+  const OldStockpotGraspModels old;
+  const LimitReport pot = run_hurried("stockpot", 1, JointLimitRows::kPaper, TaskSpace::kCooperative, old.dir());
   EXPECT_GT(pot.worst_q, 0.1);  // measured 0.47 rad past a limit, 30x a velocity limit
   EXPECT_GT(pot.worst_qd, 1.0);
   EXPECT_LT(pot.full_qp, pot.ticks / 2);

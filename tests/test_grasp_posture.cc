@@ -7,6 +7,7 @@
 #include "controller/grasp_posture.h"
 #include "env/episode_runner.h"
 #include "env/workspace.h"
+#include "tests/old_stockpot_grasp.h"
 
 namespace davil {
 namespace {
@@ -63,14 +64,17 @@ TEST(GraspPosture, TheLaptopsWristsTurnAlikeFromTheReadyPosture) {
 // Measured (docs/controller.md): from the start posture the stockpot's grasp ends 0.007 rad from a
 // joint limit and the pick drops it (4583 infeasible ticks, 378 N); from the grasp posture it is
 // placed. On the paper's one-phase pick (lift 0): the pick's lift-off (plan.h) also keeps this
-// pot, so with it the start posture's grasp is no longer tested.
+// pot, so with it the start posture's grasp is no longer tested. With the right-hand grasp the
+// stockpot had before its half turn: today's keeps the wrist far from its limit.
 TEST(GraspPosture, InClosedLoopAStockpotTheStartPostureDropsIsPlaced) {
-  EpisodeRunner runner;
+  const OldStockpotGraspModels old;
+  EpisodeRunner runner(old.dir());
   Vector6d K;
   K << 12800, 12800, 12800, 1280, 1280, 1280;
   FixedStiffness stiff(K);
   EpisodeConfig c;
-  c.task = make_task("stockpot", 5.0, 20002);
+  Workspace ws(old.dir());  // the goal as that grasp draws it
+  c.task = make_task(ws, load_workspace(old.dir() + "/workspace.txt").at("stockpot"), "stockpot", 5.0, 20002);
   c.timing.lift = 0;
   c.controller.posture = PostureReference::kStart;
   const EpisodeMetrics from_start = runner.run(c, stiff).metrics;

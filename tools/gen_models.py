@@ -322,8 +322,9 @@ def write_dual_panda():
 #           same grasp half a turn about the hand's axis (the gripper is symmetric). With TOP_X
 #           the right wrist turns +2.06 rad from the ready posture (the left's +1.08): on the
 #           plan's approach faster than joint 7's 2.61 rad/s, and to 0.05 rad of its limit. The
-#           laptop's right hand takes TOP_X_R (-1.08 rad); the stockpot and the monitor keep TOP_X,
-#           measured better there (docs/controller.md, "The laptop's right wrist")
+#           laptop's and the stockpot's right hands take TOP_X_R (-1.08 rad); the monitor keeps
+#           TOP_X, measured better there (docs/controller.md, "The laptop's right wrist", "The
+#           stockpot's right wrist")
 #   SIDE_L/SIDE_R : horizontal, pointing at the object from +y / -y, fingers closing along z
 TOP_Y = rot_x(math.pi)
 TOP_X = matmul(rot_x(math.pi), rot_z(math.pi / 2))
@@ -374,8 +375,8 @@ for _s in (1, -1):
     _pot += [box(0.01, 0.07, 0.025, 0, _s * 0.18, 0.1975, 0.06)]
 OBJECTS["stockpot"] = dict(
     geoms=_pot,
-    grasps=[((0.0, 0.19, 0.20), TOP_X, (0.0, -0.19, 0.20), TOP_X),
-            ((0.0, 0.18, 0.20), TOP_X, (0.0, -0.18, 0.20), TOP_X)])
+    grasps=[((0.0, 0.19, 0.20), TOP_X, (0.0, -0.19, 0.20), TOP_X_R),
+            ((0.0, 0.18, 0.20), TOP_X, (0.0, -0.18, 0.20), TOP_X_R)])
 
 # Laptop: 0.22 x 0.32 x 0.02 m base, lid opened 70 degrees (leaning 20 degrees forward of
 # vertical); lifted by the lid's top edge. At this angle the centre of mass sits almost under
