@@ -24,9 +24,9 @@ void Policy::check_matches_build(const rl::PolicyFile& f, const std::string& ori
   } catch (const std::exception& e) {
     bad(e.what());
   }
-  if (f.shape.obs_dim != davil::observation_size(goal))
+  if (f.shape.obs_dim != observation_size(goal))
     bad("observation size " + std::to_string(f.shape.obs_dim) + ", this build's is " +
-        std::to_string(davil::observation_size(goal)) + (goal ? " (with the goal)" : ""));
+        std::to_string(observation_size(goal)) + (goal ? " (with the goal)" : ""));
   if (f.bin_values.size() != 6) bad(std::to_string(f.bin_values.size()) + " action axes, this build has 6");
   std::array<std::vector<double>, 6> values;
   for (int a = 0; a < 6; ++a) values[a] = f.bin_values[a];

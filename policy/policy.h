@@ -36,7 +36,6 @@ class Policy {
   int period_ticks() const { return period_; }
   int step_bins() const { return step_bins_; }  // 0: no limit
   bool observes_goal() const { return observe_goal_; }  // "Ours + goal"
-  int observation_size() const { return davil::observation_size(observe_goal_); }
   void set_step_bins(int bins) { step_bins_ = bins; }  // what-if audits (tools/reward_audit); training uses its config's
   const rl::PolicyFile& file() const { return file_; }
   rl::PolicyFile& file() { return file_; }
