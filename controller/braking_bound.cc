@@ -27,11 +27,12 @@ double stop_distance(double v, double a, double j, double b) {
 
 }  // namespace
 
-double braking_upper_bound(double q, double qd, double q_max, double qd_max, const BrakingCapacity& c, double dt) {
-  // The velocity part in closed form: the stop's peak velocity qd + a dt + a^2 / 2j (a > 0) or
-  // qd + a dt (a <= 0) reaches qd_max at a_v.
-  const double j = c.jerk, room = qd_max - qd;
-  const double a_v = room > 0 ? j * (-dt + std::sqrt(dt * dt + 2.0 * room / j)) : room / dt;
+double braking_upper_bound(double q, double qd, double q_max, double qd_max, const BrakingCapacity& c, double dt,
+                           double lead) {
+  // The velocity part in closed form: the stop's peak velocity qd + a T + a^2 / 2j (a > 0) or
+  // qd + a T (a <= 0) reaches qd_max at a_v, where T = max(dt, lead) is how long a is held.
+  const double j = c.jerk, room = qd_max - qd, T = std::max(dt, lead);
+  const double a_v = room > 0 ? j * (-T + std::sqrt(T * T + 2.0 * room / j)) : room / T;
   const auto within_q = [&](double a) {
     return q + qd * dt + 0.5 * a * dt * dt + stop_distance(qd + a * dt, a, j, c.decel) <= q_max;
   };
@@ -47,8 +48,9 @@ double braking_upper_bound(double q, double qd, double q_max, double qd_max, con
   return lo;
 }
 
-double braking_lower_bound(double q, double qd, double q_min, double qd_max, const BrakingCapacity& c, double dt) {
-  return -braking_upper_bound(-q, -qd, -q_min, qd_max, c, dt);
+double braking_lower_bound(double q, double qd, double q_min, double qd_max, const BrakingCapacity& c, double dt,
+                           double lead) {
+  return -braking_upper_bound(-q, -qd, -q_min, qd_max, c, dt, lead);
 }
 
 }  // namespace davil

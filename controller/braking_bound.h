@@ -21,9 +21,14 @@ struct BrakingCapacity {
 
 // Upper acceleration bound toward q_max (rad/s^2); qd_max > 0, capacity > 0, dt > 0. Returns
 // -kBrakingSearch when no acceleration is safe (the joint cannot stop in time any more).
-double braking_upper_bound(double q, double qd, double q_max, double qd_max, const BrakingCapacity& c, double dt);
+// lead (s, at least dt) is how long the velocity part holds a before the stop: dt closes the room
+// to qd_max in one tick, so a noisy qd moves the bound by noise / dt a tick; a longer lead closes
+// it over lead (the bound moves by noise / lead) and its slope along the stop stays below the jerk.
+double braking_upper_bound(double q, double qd, double q_max, double qd_max, const BrakingCapacity& c, double dt,
+                           double lead = 0);
 // Lower acceleration bound toward q_min: the mirror image of the upper one.
-double braking_lower_bound(double q, double qd, double q_min, double qd_max, const BrakingCapacity& c, double dt);
+double braking_lower_bound(double q, double qd, double q_min, double qd_max, const BrakingCapacity& c, double dt,
+                           double lead = 0);
 
 constexpr double kBrakingSearch = 1e4;  // rad/s^2: the bisection's range is +-this
 

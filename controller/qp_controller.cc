@@ -65,6 +65,14 @@ void QpController::build(const ControlInput& in) {
     problem_.H.block<7, 7>(7 * a, 7 * a) =
         2.0 * (cfg_.w_imp * d.J.transpose() * d.J + cfg_.w_pos * Eigen::Matrix<double, 7, 7>::Identity());
     problem_.g.segment<7>(7 * a) = -2.0 * (cfg_.w_imp * d.J.transpose() * c + cfg_.w_pos * b);
+    // The acceleration last tick's torque gives now, and how far one tick of the driver's rate
+    // moves each joint's own (braking rows only: the rate rows count from that torque).
+    Vector7d a_now = Vector7d::Zero(), fall = Vector7d::Zero();
+    if (cfg_.limit_rows == JointLimitRows::kBraking && in.has_tau_prev) {
+      const Eigen::Matrix<double, 7, 7> Minv = d.M.inverse();
+      a_now = Minv * (in.tau_prev.segment<7>(7 * a) - d.h);
+      fall = cfg_.torque_rate_max * dt * Minv.diagonal();
+    }
     for (int j = 0; j < 7; ++j) {
       int i = 7 * a + j;
       double lo = std::max(2.0 * (lim.q_min[j] - q[j] - qd[j] * h) / (h * h), (-lim.qd_max[j] - qd[j]) / dt);
@@ -76,15 +84,26 @@ void QpController::build(const ControlInput& in) {
         const double jerk = share * cfg_.torque_rate_max / m;
         BrakingCapacity up{jerk, share * std::max(t + d.h[j], 0.1 * t) / m};
         BrakingCapacity down{jerk, share * std::max(t - d.h[j], 0.1 * t) / m};
-        // A joint that can no longer stop inside its limit (past it, or too fast to) is asked to
-        // brake at its capacity, not at kBrakingSearch: the softened rung would otherwise chase an
-        // acceleration no torque gives, through the other joints' inertial coupling at their torque
-        // limits (measured: the monitor on landscape goal 102, its right wrist 1 mrad past its
-        // limit, 87 Nm commanded, dropped; docs/controller.md).
-        const double brake_hi = std::max(braking_upper_bound(q[j], qd[j], lim.q_max[j], lim.qd_max[j], up, dt), -up.decel);
-        const double brake_lo = std::min(braking_lower_bound(q[j], qd[j], lim.q_min[j], lim.qd_max[j], down, dt), down.decel);
-        hi = std::min(hi, brake_hi);
-        lo = std::max(lo, brake_lo);
+        // The velocity rows close their room over velocity_lead, not in one tick (the paper's row
+        // too, or it would bind first): a noisy qd then moves them by noise / lead a tick.
+        const double lead = std::max(dt, cfg_.velocity_lead), margin = cfg_.position_margin;
+        lo = std::max({2.0 * (lim.q_min[j] - q[j] - qd[j] * h) / (h * h), (-lim.qd_max[j] - qd[j]) / lead,
+                       braking_lower_bound(q[j], qd[j], lim.q_min[j] + margin, lim.qd_max[j], down, dt, lead)});
+        hi = std::min({2.0 * (lim.q_max[j] - q[j] - qd[j] * h) / (h * h), (lim.qd_max[j] - qd[j]) / lead,
+                       braking_upper_bound(q[j], qd[j], lim.q_max[j] - margin, lim.qd_max[j], up, dt, lead)});
+        // A joint that can no longer stop inside its limit (a held object or a contact pushed it,
+        // or noise and the delay did) is asked to brake at its capacity, and no faster than the
+        // torque rate lets its acceleration fall from last tick's. A bound past either is a demand
+        // no torque meets, which the softened rung would chase through the other joints' coupling
+        // at their torque limits (measured: the monitor on landscape goal 102, its right wrist
+        // 1 mrad past its limit, 87 Nm commanded, dropped; docs/controller.md).
+        double floor_hi = -up.decel, floor_lo = down.decel;
+        if (in.has_tau_prev) {
+          floor_hi = std::max(floor_hi, a_now[j] - fall[j]);
+          floor_lo = std::min(floor_lo, a_now[j] + fall[j]);
+        }
+        hi = std::max(hi, floor_hi);
+        lo = std::min(lo, floor_lo);
       }
       problem_.A(i, i) = 1.0;
       problem_.b[i] = lo;

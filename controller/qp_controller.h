@@ -66,6 +66,14 @@ struct QpControllerConfig {
   // Share of a joint's modelled jerk and deceleration the braking bounds rely on: the estimates
   // take one joint at a time (1/M_jj) while the others move too, and the model knows no object.
   double braking_share = 0.5;
+  // Braking rows only. s: how long the velocity rows take to close the room to qd_max. One tick
+  // (the paper's) lets the real condition's 0.01 rad/s of velocity noise move the bound by ~10
+  // rad/s^2 a tick, more than the torque rate lets a wrist follow (docs/controller.md, "Noise at
+  // the speed limit").
+  double velocity_lead = 0.01;
+  // rad: the braking bounds stop this far inside each position limit, so the disturbances they do
+  // not model (a held object's push, the delay, noise) leave the true limit kept.
+  double position_margin = 0.002;
   TaskSpace task_space = TaskSpace::kCooperative;
   CooperativeConfig cooperative;
 };

@@ -76,7 +76,7 @@ TEST(BandwidthCap, InClosedLoopTheRealConditionFarPastItsEdgeHoldsTheMonitorOnly
               off.joint_speed_ratio(), capped.dropped() ? "dropped" : "placed", capped.tracking_error(),
               (long long)capped.infeasible_ticks(), capped.max_internal_force(), capped.joint_speed_ratio());
   EXPECT_TRUE(off.dropped());
-  EXPECT_GT(off.joint_speed_ratio(), 1.5);  // 2.50 measured
+  EXPECT_GT(off.joint_speed_ratio(), 1.1);  // 1.20 measured (2.50 before the braking rows' lead and floor)
   EXPECT_FALSE(capped.dropped());
   EXPECT_LT(capped.tracking_error(), 0.002);
   EXPECT_EQ(capped.infeasible_ticks(), 0);

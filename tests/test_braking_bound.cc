@@ -15,7 +15,11 @@ namespace {
 
 constexpr double kDt = 0.001;
 
-TEST(BrakingBound, AJointDrivenAlongItsBoundKeepsItsLimitsAndCanAlwaysFollowIt) {
+// Over leads: one tick (the paper's velocity row) and the QP's default (velocity_lead).
+class BrakingBoundLead : public ::testing::TestWithParam<double> {};
+
+TEST_P(BrakingBoundLead, AJointDrivenAlongItsBoundKeepsItsLimitsAndCanAlwaysFollowIt) {
+  const double lead = GetParam();
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> jerk(100, 5000), decel(1, 20), vmax(1, 3), room(0.02, 2), v0(-1, 1);
   double worst_q = -1e9, worst_v = -1e9, worst_gap = -1e9, closest = 1e9;
@@ -24,8 +28,8 @@ TEST(BrakingBound, AJointDrivenAlongItsBoundKeepsItsLimitsAndCanAlwaysFollowIt) 
     const double qd_max = vmax(rng), q_max = room(rng), q_min = -2;
     double q = 0, qd = std::clamp(v0(rng), -qd_max, qd_max) * 0.1, a = 0;
     for (int k = 0; k < 3000; ++k) {
-      const double hi = braking_upper_bound(q, qd, q_max, qd_max, c, kDt);
-      const double lo = braking_lower_bound(q, qd, q_min, qd_max, c, kDt);
+      const double hi = braking_upper_bound(q, qd, q_max, qd_max, c, kDt, lead);
+      const double lo = braking_lower_bound(q, qd, q_min, qd_max, c, kDt, lead);
       ASSERT_LE(lo, hi) << "trial " << trial << " tick " << k;
       // As hard toward q_max as the bound and the joint allow.
       const double next = std::clamp(hi, std::max(a - c.jerk * kDt, -c.decel), std::min(a + c.jerk * kDt, c.decel));
@@ -44,6 +48,30 @@ TEST(BrakingBound, AJointDrivenAlongItsBoundKeepsItsLimitsAndCanAlwaysFollowIt) 
   EXPECT_LT(worst_v, 1e-12);
   EXPECT_LT(worst_gap, 1e-6);  // the bound never fell faster than the joint could follow
   EXPECT_LT(closest, 1e-4);    // and the joint did come up to its limit: the bound is not timid
+}
+
+INSTANTIATE_TEST_SUITE_P(OneTickAndTheQpsLead, BrakingBoundLead, ::testing::Values(0.0, 0.01));
+
+TEST(BrakingBound, ALeadDividesTheBoundsResponseToVelocityNoiseAtTheSpeedLimit) {
+  // A joint riding its speed limit, its reported qd off by the real condition's noise (0.01
+  // rad/s): the bound moves by noise / lead, ~10 rad/s^2 a tick with the paper's one tick.
+  const BrakingCapacity c{4700, 50};  // the Panda's wrist at the QP's share (1 Nm a tick, M_jj 0.107)
+  const double qd_max = 2.61, noise = 0.01;
+  for (double lead : {0.0, 0.01}) {
+    const double at = braking_upper_bound(0, qd_max, 100, qd_max, c, kDt, lead);
+    const double above = braking_upper_bound(0, qd_max + noise, 100, qd_max, c, kDt, lead);
+    const double below = braking_upper_bound(0, qd_max - noise, 100, qd_max, c, kDt, lead);
+    EXPECT_NEAR(at, 0.0, 1e-12);
+    EXPECT_NEAR(above, -noise / std::max(kDt, lead), 1e-9);  // past the limit: back over the lead
+    EXPECT_GT(below, 0.0);
+    EXPECT_LT(below, noise / std::max(kDt, lead) + 1e-9);  // the stop from below is no steeper
+  }
+  // Far from the speed limit a lead costs some acceleration, never more than jerk * lead.
+  const double room = 1.0;
+  const double one_tick = braking_upper_bound(0, qd_max - room, 100, qd_max, c, kDt);
+  const double led = braking_upper_bound(0, qd_max - room, 100, qd_max, c, kDt, 0.01);
+  EXPECT_LT(led, one_tick);
+  EXPECT_GT(led, one_tick - c.jerk * 0.01);
 }
 
 TEST(BrakingBound, FarFromThePositionLimitItIsTheVelocityStop) {

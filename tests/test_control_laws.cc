@@ -247,7 +247,8 @@ TEST(ControlLaws, InClosedLoopAHurriedStiffFiveKgCarryStaysWithinTheLimitsTheQpH
   const LimitReport pot = run_hurried("stockpot", 1, JointLimitRows::kBraking, TaskSpace::kCooperative, old.dir());
   EXPECT_GE(pot.full_qp, pot.ticks);  // every tick solved the full QP: no rung dropped a row
   EXPECT_LT(pot.worst_q, 1e-6);
-  EXPECT_GT(pot.worst_q, -1e-3);  // it did reach the position limit
+  // It did reach the position limit's margin (the braking bounds stop that far inside).
+  EXPECT_GT(pot.worst_q, -QpControllerConfig{}.position_margin - 1e-4);
   EXPECT_LT(pot.worst_qd, 1e-6);
   EXPECT_LE(pot.worst_tau, 1e-9);
   EXPECT_GT(pot.box_active, 1000);
@@ -375,13 +376,12 @@ TEST(ControlLaws, EachRungOfTheFallbackLadder) {
   EXPECT_EQ(out.qp_status, kQpInfeasible);
 }
 
-// With the braking rows, a joint that can no longer stop in time makes its box empty (lo > hi):
-// the full QP and the rung without cuts fail, and the softened rung - joint rows with slack under
-// hard torque rows - brakes that joint at the deceleration the bounds count on (the paper
-// ladder's second rung keeps the torque rows only, so nothing would hold the joint). Not at
-// kBrakingSearch: the QP would then chase it through the other joints at their torque limits
-// (the next test).
-TEST(ControlLaws, TheBrakingLadderSoftensTheJointRowsAndBrakesAtTheTorqueLimit) {
+// With the braking rows, a joint that can no longer stop in time is asked to brake at the
+// deceleration the bounds count on, not at kBrakingSearch: its box stays non-empty, the full QP
+// solves, and the joint brakes hard. (Before that floor its box was empty, lo > hi, and only the
+// softened rung held it; asking for kBrakingSearch there chased the joint through the others at
+// their torque limits: the next test but one.)
+TEST(ControlLaws, TheBrakingRowsAskAJointThatCannotStopInTimeForItsCapacityAndTheFullQpSolves) {
   DualArmModel model;
   std::mt19937 rng(3);
   ControlInput in = random_control_input(model, rng, 0.3);
@@ -395,10 +395,44 @@ TEST(ControlLaws, TheBrakingLadderSoftensTheJointRowsAndBrakesAtTheTorqueLimit) 
   ctl.set_posture(in.q);
   ControlOutput out;
   ctl.compute(in, &out);
-  EXPECT_EQ(ctl.last_fallback_level(), 2);
-  EXPECT_EQ(out.qp_status, kQpInfeasible);
-  EXPECT_LT(out.tau[3], -0.5 * lim.tau_max[3]);  // braking hard (measured -63.7 of -87 Nm)
+  EXPECT_EQ(ctl.last_fallback_level(), 0);
+  EXPECT_EQ(out.qp_status, kQpSolved);
+  EXPECT_LT(ctl.last_qdd()[3], 0.0);
+  EXPECT_LT(out.tau[3], -0.5 * lim.tau_max[3]);  // braking hard (measured -61.9 of -87 Nm)
   for (int i = 0; i < 14; ++i) EXPECT_LE(std::abs(out.tau[i]), model.arm(i / 7).limits().tau_max[i % 7] * (1 + 1e-9));
+}
+
+// A joint knocked past its speed limit in one tick (the hurried stockpot: a contact took the right
+// arm's joint 6 from 2.61 to 2.80 rad/s): its bound falls faster than the driver's torque rate
+// lets the acceleration follow. The rows ask for the fastest fall the rate allows, so the tick
+// still solves the full QP, within the rate rows, and the joint brakes.
+TEST(ControlLaws, AJointKnockedPastItsSpeedLimitBrakesAsFastAsTheTorqueRateLetsItWithTheFullQp) {
+  DualArmModel model;
+  std::mt19937 rng(11);
+  ControlInput in = random_control_input(model, rng, 0.3);
+  in.ref.grasped = false;
+  QpControllerConfig cfg;
+  QpController ctl(model, std::make_unique<DualActiveSetSolver>(), cfg);
+  ctl.set_posture(in.q);
+  ControlOutput out;
+  ctl.compute(in, &out);  // a first tick: the torque the rate rows count from
+  ASSERT_EQ(out.qp_status, kQpSolved);
+  const int i = 12;  // the right arm's joint 6
+  const double qd_max = model.arm(1).limits().qd_max[5];
+  in.tau_prev = out.tau;
+  in.has_tau_prev = true;
+  in.qd[i] = 1.07 * qd_max;
+  std::array<ArmDynamics, 2> dyn;
+  model.compute(in.q, in.qd, in.finger_width, &dyn);
+  const Vector7d a_now = dyn[1].M.inverse() * (in.tau_prev.segment<7>(7) - dyn[1].h);
+  ctl.compute(in, &out);
+  const double step = cfg.torque_rate_max * cfg.dt;
+  std::printf("qdd %.2f from %.2f; largest torque step %.3f Nm\n", ctl.last_qdd()[i], a_now[5],
+              (out.tau - in.tau_prev).cwiseAbs().maxCoeff());
+  EXPECT_EQ(ctl.last_fallback_level(), 0);
+  EXPECT_EQ(out.qp_status, kQpSolved);
+  EXPECT_LE((out.tau - in.tau_prev).cwiseAbs().maxCoeff(), step + 1e-9);
+  EXPECT_LT(ctl.last_qdd()[i], a_now[5] - 0.5 * step / dyn[1].M(5, 5));  // it does brake, at about the rate
 }
 
 // Landscape goal 102, the 0.5 kg monitor, 12800 N/m, ideal: at the end of the carry the object

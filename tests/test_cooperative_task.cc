@@ -158,15 +158,17 @@ TEST(CooperativeTask, AHeldLoadIsSharedEquallyWhateverTheArmsInertia) {
   }
 }
 
-// The stiffest K of the bins on a carry the per-hand law loses (measured: dropped, 132 infeasible
-// ticks, 103 N of squeeze): the cooperative task places it with the hands barely pressing.
+// The stiffest K of the bins on a carry the per-hand law loses, with the braking rows (goal 40003:
+// one of the 7 of 36 unseen goals it drops at 100000 N/m; goal 40001, which it dropped before
+// the rows' lead and rate floor, it now places at 92 N): the cooperative task places it with the
+// hands barely pressing.
 TEST(CooperativeTask, InClosedLoopTheStiffestKHoldsALaptopThePerHandLawDrops) {
   EpisodeRunner runner;
   Vector6d K;
   K << 100000, 100000, 100000, 10000, 10000, 10000;
   FixedStiffness stiff(K);
   EpisodeConfig c;
-  c.task = make_task("laptop", 0.5, 40001);
+  c.task = make_task("laptop", 0.5, 40003);
   c.controller.qp.limit_rows = JointLimitRows::kBraking;
   c.controller.posture = PostureReference::kStart;  // the posture that episode was measured with
   c.controller.qp.task_space = TaskSpace::kPerHand;
@@ -179,7 +181,7 @@ TEST(CooperativeTask, InClosedLoopTheStiffestKHoldsALaptopThePerHandLawDrops) {
               (long long)coop.infeasible_ticks());
   EXPECT_TRUE(per_hand.dropped());
   EXPECT_TRUE(coop.success());
-  EXPECT_LT(coop.max_internal_force(), 30.0);  // 22.4 N measured with the laptop's half-turned right grasp
+  EXPECT_LT(coop.max_internal_force(), 30.0);  // 19.0 N measured (the laptop's half-turned right grasp)
   EXPECT_EQ(coop.infeasible_ticks(), 0);
   EXPECT_LT(coop.tracking_error(), 0.002);
 }

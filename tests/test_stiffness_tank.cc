@@ -113,8 +113,8 @@ TEST(StiffnessTank, AStreamBuiltToPumpEnergyGetsNoMoreThanTheBudget) {
 }
 
 // In closed loop, a hostile stream: K jumps between the ends of the bins (100 and 100000 N/m, 20
-// and 10000 Nm/rad) every tick of a 5 kg carry. Without the tank it squeezes the crate at hundreds
-// of newtons with thousands of infeasible ticks; with it, the net energy K puts in stays within
+// and 10000 Nm/rad) every tick of a 5 kg carry. Without the tank it squeezes the crate past the
+// 100 N bound with thousands of infeasible ticks; with it, the net energy K puts in stays within
 // the budget and the squeeze within its 100 N bound. (The crate is lost either way: K chattering
 // between the ends of the bins every tick is no way to carry it, passive or not.)
 class Hostile : public StiffnessSource {
@@ -129,9 +129,9 @@ class Hostile : public StiffnessSource {
 };
 
 // Infeasible ticks: the episode is chaotic either way (joints ride their speed limits from the
-// approach on), so their count is compared, not bounded: measured 5663 without the tank and 3185
-// with it (32 with the contact posture held, --posture grasp, against 5900: which ticks go
-// infeasible in a lost carry moves with any change of the reference).
+// approach on), so their count is compared, not bounded: measured 5963 without the tank and 0
+// with it (5663 and 3185 before the braking rows' lead and floor; which ticks go infeasible in a
+// lost carry moves with any change of the reference).
 TEST(StiffnessTank, AHostileStreamInClosedLoopGetsOnlyTheBudget) {
   EpisodeRunner runner;
   int64_t infeasible_without = 0;
@@ -151,7 +151,7 @@ TEST(StiffnessTank, AHostileStreamInClosedLoopGetsOnlyTheBudget) {
       EXPECT_LT(r.metrics.max_internal_force(), 100.0);
       EXPECT_LT(r.metrics.infeasible_ticks(), 0.75 * double(infeasible_without));
     } else {
-      EXPECT_GT(r.metrics.max_internal_force(), 200.0);
+      EXPECT_GT(r.metrics.max_internal_force(), 120.0);  // past the 100 N bound: 176 N measured
       EXPECT_GT(r.metrics.infeasible_ticks(), 1000);
       infeasible_without = r.metrics.infeasible_ticks();
     }
