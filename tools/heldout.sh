@@ -7,14 +7,16 @@
 # from it (a policy's rows only while its file is unchanged: DIR/ours_<condition>_<object>.sha256);
 # then tools/analysis/heldout_report.py writes the summary. Objects without a trained policy are
 # skipped (and said so). --policies DIR reads DIR/<condition>/ours_<object>.bin instead (the
-# retraining's policies/v3, before it replaces policies/); --conditions picks ideal, real or both.
+# retraining's policies/v3, before it replaces policies/); --conditions picks ideal, real or both;
+# --best-fixed FILE takes the best fixed K from another landscape's best_fixed_k.csv.
 #   tools/heldout.sh [--goals 13] [--jobs 2] [--only baselines|policies] [--out DIR]
-#                    [--policies DIR] [--conditions "ideal real"]
+#                    [--policies DIR] [--conditions "ideal real"] [--best-fixed FILE]
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 build="${DAVIL_BUILD_DIR:-$here/build}"
 run="${RUN_EPISODES_BIN:-$build/tools/run_episodes}"
 out="$here/results/heldout" goals=13 jobs=2 only="" policies="$here/policies" conditions="ideal real"
+best_fixed="$here/results/landscape/best_fixed_k.csv"
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) out="$2"; shift 2 ;;
@@ -23,7 +25,8 @@ while [ $# -gt 0 ]; do
     --only) only="$2"; shift 2 ;;
     --policies) [ -d "$2" ] || { echo "heldout.sh: --policies: no directory '$2'" >&2; exit 2; }; policies="$(cd "$2" && pwd)"; shift 2 ;;
     --conditions) conditions="$2"; shift 2 ;;
-    -h|--help) sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --best-fixed) [ -f "$2" ] || { echo "heldout.sh: --best-fixed: no file '$2'" >&2; exit 2; }; best_fixed="$2"; shift 2 ;;
+    -h|--help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "heldout.sh: unknown flag '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -35,8 +38,8 @@ for cond in $conditions; do
   for obj in chair crate laptop monitor stockpot stool; do
     if [ "$only" != policies ]; then
       best=$(awk -F, -v c="$cond" -v o="$obj" '$1 == c && $2 == o { print $3","$4","$5","$6","$7","$8 }' \
-        "$here/results/landscape/best_fixed_k.csv")
-      [ -n "$best" ] || { echo "heldout.sh: no best fixed K for $cond $obj" >&2; exit 2; }
+        "$best_fixed")
+      [ -n "$best" ] || { echo "heldout.sh: no best fixed K for $cond $obj in $best_fixed" >&2; exit 2; }
       "$run" --object "$obj" --condition "$cond" --k-source uniform --method oic "${common[@]}" | tail -n 1 | sed "s|^|$cond $obj oic: |"
       "$run" --object "$obj" --condition "$cond" --k "$best" --method best-fixed "${common[@]}" | tail -n 1 | sed "s|^|$cond $obj best-fixed: |"
     fi
