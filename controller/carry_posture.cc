@@ -3,9 +3,20 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Eigenvalues>
+
 #include "controller/grasp_posture.h"
 
 namespace davil {
+
+double CarryPosture::smallest_singular_value(const RobotModel& arm, const Vector7d& q) {
+  ArmDynamics d;
+  arm.compute(q, Vector7d::Zero(), 0.0, &d);
+  // sigma_min(J)^2 is the smallest eigenvalue of J J' (6 x 6, fixed size: no allocation).
+  const Eigen::Matrix<double, 6, 6> JJt = d.J * d.J.transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> es(JJt, Eigen::EigenvaluesOnly);
+  return std::sqrt(std::max(es.eigenvalues()[0], 0.0));
+}
 
 void CarryPosture::begin(const DualArmModel& model, const Plan& plan, const Vector14d& grasp) {
   model_ = &model;
@@ -37,7 +48,8 @@ void CarryPosture::solve_next() {
     // shape it grasped with (a sequence of plain least-squares steps let the crate's left elbow
     // wander into the crate), except where a joint margin bends it.
     if (inverse_kinematics_near(model_->arm(a), ref.ee[a].pose, grasp_.segment<7>(7 * a), kPostureMargin,
-                                kKnotIkSteps, &qa))
+                                kKnotIkSteps, &qa) &&
+        smallest_singular_value(model_->arm(a), qa) >= kKnotSigmaMin)
       q.segment<7>(7 * a) = qa;
   }
   q_[solved_++] = q;

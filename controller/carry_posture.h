@@ -23,6 +23,14 @@ class CarryPosture {
   // under 25 (78 plans of the landscape's and the tests' goals). The cap bounds the tick that
   // solves a knot that is not found: 300 steps took 2.4 ms, past the 1 ms tick.
   static constexpr int kKnotIkSteps = 40;
+  // A knot whose Jacobian's smallest singular value is below this is not taken (the arm keeps its
+  // last knot, as for a knot not found): the pull toward the grasp's posture led the stool's
+  // right arm on landscape goal 102 into a singularity at the end of the place (0.007 at the last
+  // knot found, 0.0015 in closed loop), where both arms' torques swung at the driver's rate and
+  // the 5 kg stool dropped at 25600 N/m and up (docs/controller.md, "Noise at the speed limit").
+  static constexpr double kKnotSigmaMin = 0.01;
+  // sigma_min of the arm's 6 x 7 Jacobian at q; allocates nothing.
+  static double smallest_singular_value(const RobotModel& arm, const Vector7d& q);
   // Solves the knots from `grasp` (the posture at the plan's grasp, grasp_posture.h); allocates
   // nothing. An arm whose knot is not found keeps its last one. All at once (solve: ~1.7 ms,
   // controller_bench), or one knot per call to solve_next after begin, so the 1 kHz loop spreads

@@ -4,6 +4,7 @@
 // closed loop, the monitor a held contact posture let drift tracks several times better with it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "controller/carry_posture.h"
@@ -107,6 +108,42 @@ TEST(CarryPosture, StartsAtTheContactPostureAndEndsOnThePath) {
   EXPECT_NEAR(q[0] - path[0], 0.5 * 0.03, 1e-3);
   EXPECT_NEAR(q[13] - path[13], -0.5 * 0.02, 1e-3);
   EXPECT_NEAR(qd[0] - pqd[0], -1.5 * 0.03 / T, 1e-6);
+}
+
+// The pull toward the grasp's posture led the stool's right arm on landscape goal 102 into a
+// singularity at the end of the place (sigma_min 0.007 at its last knot found): no knot is taken
+// that close to one, there or on the other goals.
+TEST(CarryPosture, KeepsEveryKnotAwayFromASingularity) {
+  const std::pair<std::string, int64_t> goals[] = {{"stool", 102}, {"monitor", 103}, {"stockpot", 102}, {"chair", 40002}};
+  for (const auto& [object, seed] : goals) {
+    Fixture f(object, seed);
+    const double h = (f.carry.t_end() - f.carry.t_start()) / (CarryPosture::kKnots - 1);
+    double worst = 1e9;
+    for (int k = 0; k < CarryPosture::kKnots; ++k) {
+      Vector14d q;
+      f.carry.at(f.carry.t_start() + h * k, &q);
+      for (int a = 0; a < 2; ++a)
+        worst = std::min(worst, CarryPosture::smallest_singular_value(f.runner.model().arm(a), q.segment<7>(7 * a)));
+    }
+    std::printf("%s goal %lld: smallest singular value over the knots %.4f\n", object.c_str(), (long long)seed, worst);
+    EXPECT_GE(worst, CarryPosture::kKnotSigmaMin) << object << " " << seed;
+  }
+}
+
+// In closed loop that stool at 5 kg, 100000 N/m, ideal: dropped (knocked 17 cm off its goal in the
+// settle) when its path ran into the singularity; placed without it.
+TEST(CarryPosture, InClosedLoopTheStoolOnGoal102IsPlacedAwayFromTheSingularity) {
+  EpisodeRunner runner;
+  FixedStiffness K(parse_stiffness("100000,100000,100000,10000,10000,10000"));
+  EpisodeConfig c;
+  c.task = make_task("stool", 5.0, 102);
+  const EpisodeResult r = runner.run(c, K);
+  std::printf("stool 5 kg, goal 102, 100000 N/m: tracking %.4f m, %s, %.1f N\n", r.metrics.tracking_error(),
+              r.metrics.dropped() ? "dropped" : "held", r.metrics.max_internal_force());
+  EXPECT_FALSE(r.metrics.dropped());
+  EXPECT_TRUE(r.metrics.success());
+  EXPECT_EQ(r.metrics.infeasible_ticks(), 0);
+  EXPECT_LT(r.metrics.max_internal_force(), 100.0);
 }
 
 // The 0.5 kg monitor on goal 40002, 100000 N/m, ideal: with the contact posture held, the
