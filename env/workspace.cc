@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "controller/carry_posture.h"
 #include "controller/grasp_posture.h"
 #include "trajectory/motion.h"
 
@@ -160,6 +161,9 @@ std::string Workspace::collision(ObjectScene& os, const Pose& pose, const Vector
     bool la = a == kArmLeft || a == kFingerLeft, lb = b == kArmLeft || b == kFingerLeft;
     bool ra = a == kArmRight || a == kFingerRight, rb = b == kArmRight || b == kFingerRight;
     if ((la && rb) || (ra && lb)) return "the arms touch each other";
+    // Own-arm link pairs are filtered by the contact bits, so this is a hand or finger on its own
+    // arm's forearm or wrist: the laptop's left hand on its link 5 at held-out goal 5013.
+    if ((la && lb) || (ra && rb)) return "a hand touches its own arm";
   }
   return "";
 }
@@ -180,6 +184,10 @@ Reach Workspace::reachable(const std::string& object, int pair, const Pose& pose
     r.q.segment<7>(7 * a) = qa;
     if (!ok) {
       r.why = std::string(a == 0 ? "left" : "right") + " hand out of reach within the joint margins";
+      return r;
+    }
+    if (CarryPosture::smallest_singular_value(model_.arm(a), qa) < kSingularMargin) {
+      r.why = std::string(a == 0 ? "left" : "right") + " arm near a singularity";
       return r;
     }
   }

@@ -1,8 +1,8 @@
 // Workspace: where an object's goal can be. A goal pose of the object is reachable with a grasp
 // pair when both hands can hold the object there: each hand's grasp pose has an inverse
-// kinematics solution within the joint limits less a margin, no arm or hand touches the table,
-// the object or the other arm (MuJoCo's own collision geometry; finger pads may touch the
-// object), and the object is not below its resting height. The region is measured once per
+// kinematics solution within the joint limits less a margin and away from a singularity, no arm
+// or hand touches the table, the object, the other arm or its own arm (MuJoCo's own collision
+// geometry; finger pads may touch the object), and the object is not below its resting height. The region is measured once per
 // object (`measure`) as the bounding box of reachable poses in (x, y, rise z above rest, yaw
 // about the start orientation) and kept in models/workspace.txt; goals are then drawn by
 // rejection sampling inside the box, keeping only goals whose whole path (start -> waypoint ->
@@ -54,6 +54,11 @@ class Workspace {
  public:
   static constexpr double kJointMargin = 0.05;      // rad kept from every joint limit
   static constexpr double kMinWaypointRise = 0.05;  // m: the pick stage lifts the object
+  // Smallest singular value of each arm's Jacobian kept along the path. Near a stretched arm a
+  // centimetre of reach takes a large joint motion: the stool on landscape goal 104 (0.022 on its
+  // path) dropped at 6400 N/m with 80 Nm/rad, that on 102 (0.007) from 25600 N/m up. 0.03 rejects
+  // 2-7 % of the goals that passed before (docs/controller.md, "Goals off a singularity").
+  static constexpr double kSingularMargin = 0.03;
   // IK steps: measuring the region is thorough; accepting a sampled goal is quick (a pose that
   // converges slowly is rejected there, so goals cover the fast-converging part of the region).
   static constexpr int kMeasureIkSteps = 200, kSampleIkSteps = 60;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "controller/carry_posture.h"
 #include "controller/episode_metrics.h"
 #include "env/episode_csv.h"
 #include "env/episode_runner.h"
@@ -228,12 +229,46 @@ TEST(TaskFidelity, SampledGoalsLieInTheMeasuredWorkspace) {
           ASSERT_GE(r.q[7 * a + j], l.q_min[j] + Workspace::kJointMargin - 1e-12);
           ASSERT_LE(r.q[7 * a + j], l.q_max[j] - Workspace::kJointMargin + 1e-12);
         }
+        ASSERT_GE(CarryPosture::smallest_singular_value(model.arm(a), r.q.segment<7>(7 * a)), Workspace::kSingularMargin)
+            << object << " goal " << i << " arm " << a;
+      }
+      // No hand or finger on its own arm (bodies l_* with l_*, r_* with r_*), in MuJoCo's geometry.
+      const mjModel* m = sc.model();
+      const mjData* dd = sc.data();
+      for (int c = 0; c < dd->ncon; ++c) {
+        const char* b1 = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[dd->contact[c].geom1]);
+        const char* b2 = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[dd->contact[c].geom2]);
+        if (dd->contact[c].dist > 0 || !b1 || !b2) continue;
+        ASSERT_FALSE((b1[0] == 'l' || b1[0] == 'r') && b1[1] == '_' && b1[0] == b2[0] && b2[1] == '_')
+            << object << " goal " << i << ": " << b1 << " touches " << b2;
       }
     }
     EXPECT_LT(worst_p, 1e-3) << object;  // IK tolerance 0.5 mm
     EXPECT_LT(worst_r, 1e-2) << object;  // and 0.005 rad
     std::printf("%-8s 1000 goals: worst tool error in MuJoCo %.2e m, %.2e rad\n", object.c_str(), worst_p, worst_r);
   }
+}
+
+// Two goals the sampler drew before it kept off singularities and own-arm contact, given directly:
+// the stool's old landscape goal 102 takes its right arm to 0.007 on the place (it dropped from
+// 25600 N/m up), the laptop's old held-out goal 5013 puts the left hand on its own link 5 (it dropped
+// at 2.5 and 5 kg, 100000 N/m). Both are now rejected, each for its own reason.
+TEST(TaskFidelity, GoalsNearASingularityOrWithAHandOnItsOwnArmAreRejected) {
+  Workspace ws;
+  Pose stool;
+  stool.p = Eigen::Vector3d(0.006890219750192661, 0.28273563469063323, 0.56404890864867263);
+  stool.q = Eigen::Quaterniond(0.96862674420986028, 0, 0, -0.24852008047923599);
+  Reach r = ws.path_reachable("stool", 0, stool, 0.60257439665152668);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.why.find("near a singularity"), std::string::npos) << r.why;
+  Pose laptop;
+  laptop.p = Eigen::Vector3d(0.14778014696163855, 0.12447742325550476, 0.54460719505881194);
+  laptop.q = Eigen::Quaterniond(0.96214565079383541, 0, 0, -0.27253577133746504);
+  r = ws.path_reachable("laptop", 0, laptop, 0.42117031223744716);
+  std::printf("stool's old goal 102: %s; laptop's old goal 5013: %s\n", ws.path_reachable("stool", 0, stool, 0.60257439665152668).why.c_str(),
+              r.why.c_str());
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.why.find("a hand touches its own arm"), std::string::npos) << r.why;
 }
 
 TEST(TaskFidelity, MetricMatchesAHandComputationOnARecordedEpisode) {
