@@ -29,10 +29,11 @@ EpisodeRunner* Episodes::runner_ = nullptr;
 // tests hold each episode within 25 % of them, so a change that moves tracking shows. The laptop's
 // since its right hand's half-turned grasp (QP 0.0025/0.0105 before it, IC 0.0026/0.0107); the
 // QP's since the posture through the carry (--posture grasp: crate 0.0024/0.0099, laptop
-// 0.0028/0.0107, stockpot 0.0054/0.0131).
+// 0.0028/0.0107, stockpot 0.0054/0.0131). The crate's since its seed-1 goal is drawn off a
+// singularity (env/workspace.h; the old goal: QP 0.0017/0.0096, IC 0.0041/0.0112).
 const std::map<std::string, std::array<double, 4>> kMeasured{
     // object      QP 1 kg  QP 5 kg  IC 1 kg  IC 5 kg
-    {"chair", {0.0087, 0.0180, 0.0090, 0.0184}},    {"crate", {0.0017, 0.0096, 0.0041, 0.0112}},
+    {"chair", {0.0087, 0.0180, 0.0090, 0.0184}},    {"crate", {0.0020, 0.0104, 0.0027, 0.0111}},
     {"laptop", {0.0021, 0.0102, 0.0043, 0.0119}},   {"monitor", {0.0020, 0.0101, 0.0025, 0.0106}},
     {"stockpot", {0.0047, 0.0125, 0.0053, 0.0131}}, {"stool", {0.0087, 0.0180, 0.0089, 0.0184}}};
 
