@@ -67,30 +67,31 @@ void QpController::build(const ControlInput& in) {
     problem_.g.segment<7>(7 * a) = -2.0 * (cfg_.w_imp * d.J.transpose() * c + cfg_.w_pos * b);
     // The acceleration last tick's torque gives now, and how far one tick of the driver's rate
     // moves each joint's own (braking rows only: the rate rows count from that torque).
+    const bool braking = cfg_.limit_rows == JointLimitRows::kBraking;
+    // The velocity rows close their room in one tick (the paper's) or, with the braking rows, over
+    // velocity_lead (the paper's row too, or it would bind first): a noisy qd then moves them by
+    // noise / lead a tick.
+    const double lead = braking ? std::max(dt, cfg_.velocity_lead) : dt;
     Vector7d a_now = Vector7d::Zero(), fall = Vector7d::Zero();
-    if (cfg_.limit_rows == JointLimitRows::kBraking && in.has_tau_prev) {
+    if (braking && in.has_tau_prev) {
       const Eigen::Matrix<double, 7, 7> Minv = d.M.inverse();
       a_now = Minv * (in.tau_prev.segment<7>(7 * a) - d.h);
       fall = cfg_.torque_rate_max * dt * Minv.diagonal();
     }
     for (int j = 0; j < 7; ++j) {
       int i = 7 * a + j;
-      double lo = std::max(2.0 * (lim.q_min[j] - q[j] - qd[j] * h) / (h * h), (-lim.qd_max[j] - qd[j]) / dt);
-      double hi = std::min(2.0 * (lim.q_max[j] - q[j] - qd[j] * h) / (h * h), (lim.qd_max[j] - qd[j]) / dt);
-      if (cfg_.limit_rows == JointLimitRows::kBraking) {
+      double lo = std::max(2.0 * (lim.q_min[j] - q[j] - qd[j] * h) / (h * h), (-lim.qd_max[j] - qd[j]) / lead);
+      double hi = std::min(2.0 * (lim.q_max[j] - q[j] - qd[j] * h) / (h * h), (lim.qd_max[j] - qd[j]) / lead);
+      if (braking) {
         // One joint at a time: a torque change dtau moves its acceleration by dtau / M_jj, and
         // braking toward q_max takes -tau_max against the bias h (toward q_min, +tau_max).
         const double share = cfg_.braking_share, m = d.M(j, j), t = lim.tau_max[j];
         const double jerk = share * cfg_.torque_rate_max / m;
         BrakingCapacity up{jerk, share * std::max(t + d.h[j], 0.1 * t) / m};
         BrakingCapacity down{jerk, share * std::max(t - d.h[j], 0.1 * t) / m};
-        // The velocity rows close their room over velocity_lead, not in one tick (the paper's row
-        // too, or it would bind first): a noisy qd then moves them by noise / lead a tick.
-        const double lead = std::max(dt, cfg_.velocity_lead), margin = cfg_.position_margin;
-        lo = std::max({2.0 * (lim.q_min[j] - q[j] - qd[j] * h) / (h * h), (-lim.qd_max[j] - qd[j]) / lead,
-                       braking_lower_bound(q[j], qd[j], lim.q_min[j] + margin, lim.qd_max[j], down, dt, lead)});
-        hi = std::min({2.0 * (lim.q_max[j] - q[j] - qd[j] * h) / (h * h), (lim.qd_max[j] - qd[j]) / lead,
-                       braking_upper_bound(q[j], qd[j], lim.q_max[j] - margin, lim.qd_max[j], up, dt, lead)});
+        const double margin = cfg_.position_margin;
+        lo = std::max(lo, braking_lower_bound(q[j], qd[j], lim.q_min[j] + margin, lim.qd_max[j], down, dt, lead));
+        hi = std::min(hi, braking_upper_bound(q[j], qd[j], lim.q_max[j] - margin, lim.qd_max[j], up, dt, lead));
         // A joint that can no longer stop inside its limit (a held object or a contact pushed it,
         // or noise and the delay did) is asked to brake at its capacity, and no faster than the
         // torque rate lets its acceleration fall from last tick's. A bound past either is a demand
@@ -114,7 +115,7 @@ void QpController::build(const ControlInput& in) {
       problem_.b[kBoxRows + i] = -lim.tau_max[j] - d.h[j];
       problem_.A.block<1, 7>(kBoxRows + 14 + i, 7 * a) = -d.M.row(j);
       problem_.b[kBoxRows + 14 + i] = d.h[j] - lim.tau_max[j];
-      if (cfg_.limit_rows == JointLimitRows::kBraking && in.has_tau_prev) {
+      if (braking && in.has_tau_prev) {
         // The driver's rate limit, so the command is the torque the arm gets (a clamped one
         // would not brake as the braking bounds count on). From beyond a torque limit: back.
         const double step = cfg_.torque_rate_max * dt, prev = in.tau_prev[i];
