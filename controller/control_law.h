@@ -18,6 +18,10 @@ struct ControlInput {
   // episode's start or after an outage, when the driver's hold applied its own).
   Vector14d tau_prev = Vector14d::Zero();
   bool has_tau_prev = false;
+  // N: the held object's weight the QP law feeds forward, half at each hand's tool point, as a
+  // payload in the arms' gravity model (libfranka's setLoad does the same). 0: none (the paper's:
+  // the impedance carries the load by deflection, mg / 2K).
+  double load_weight = 0;
 };
 
 struct ControlOutput {

@@ -39,6 +39,7 @@ ControllerCoreConfig core_config(const ControllerNodeOptions& o) {
   c.controller.qp.task_space = o.task_space;
   c.controller.tank.enabled = o.stiffness_tank;
   c.controller.posture = o.posture;
+  c.controller.load_feedforward = o.load_feedforward;
   c.controller.loop_delay_ticks = o.loop_delay_ticks;
   c.controller.bandwidth_max = o.bandwidth_max;
   c.default_k = o.default_k;

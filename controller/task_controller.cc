@@ -59,6 +59,16 @@ TaskController::TaskController(const DualArmModel& model, const TaskControllerCo
       law_(make_control_law(model, config)),
       tanks_{StiffnessTank(config.tank), StiffnessTank(config.tank)} {}
 
+namespace {
+constexpr double kGravity = 9.81;  // m/s^2, as the MJCF's and robot_model.cc's
+}  // namespace
+
+bool parse_load_feedforward(const std::string& value) {
+  if (value == "on") return true;
+  if (value == "off") return false;
+  throw std::invalid_argument("load feed-forward '" + value + "': choose on or off");
+}
+
 void TaskController::start(const Plan& plan, const ArmStateView& first) {
   plan_ = plan;
   metrics_.reset();
@@ -71,8 +81,13 @@ void TaskController::start(const Plan& plan, const ArmStateView& first) {
   if (follow_carry_) carry_.begin(model_, plan_, grasp_posture_);  // its knots: one a tick (step)
   follow_carry_ = follow_carry_ && !carry_.empty();
   grasp_close_s_ = 0;
-  for (const PlanPhase& p : plan_.phases)
+  lift_start_s_ = lift_end_s_ = 0;
+  bool lift_found = false;
+  for (const PlanPhase& p : plan_.phases) {
     if (p.stage == kGrasp && p.phase == kClose) grasp_close_s_ = p.t_start;
+    // The load is taken up over the pick's first phase: its lift, or the whole pick without one.
+    if (p.stage == kPick && !lift_found) lift_start_s_ = p.t_start, lift_end_s_ = p.t_end, lift_found = true;
+  }
   law_->set_posture(first_posture_);
   contact_posture_set_ = false;
   resume_tick_ = -1;
@@ -138,6 +153,11 @@ void TaskController::step(const ArmStateView& s, const std::array<Vector6d, 2>& 
   if (follow_carry_ && contact_posture_set_ && plan_tick_ * cfg_.dt > carry_.t_start()) {
     carry_.reference(plan_tick_ * cfg_.dt, contact_posture_, &posture_q_, &posture_qd_, &posture_qdd_);
     law_->set_posture_motion(posture_q_, posture_qd_, posture_qdd_);
+  }
+  in_.load_weight = 0;
+  if (cfg_.load_feedforward && cfg_.law == "qp" && in_.ref.grasped && lift_end_s_ > lift_start_s_) {
+    const double u = std::clamp((plan_tick_ * cfg_.dt - lift_start_s_) / (lift_end_s_ - lift_start_s_), 0.0, 1.0);
+    in_.load_weight = u * u * (3 - 2 * u) * plan_.mass * kGravity;
   }
   if (hook_) hook_(in_);
   law_->compute(in_, out);

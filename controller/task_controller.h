@@ -46,7 +46,15 @@ struct TaskControllerConfig {
   // the Panda's light wrist, K_rot above 2560 Nm/rad - and the arm then saturates, runs past
   // its limits and drops the object (docs/controller.md, "The bandwidth cap").
   double bandwidth_max = kBandwidthAuto;
+  // The QP law only: the plan's object weight fed forward while it is carried (ControlInput::
+  // load_weight), taken up over the pick's lift. Why: at soft K a 5 kg object sags mg / 2K (0.25 m
+  // at 100 N/m), past the drop rule (docs/controller.md, "Goals the arms can carry"). Off: the
+  // paper's controller.
+  bool load_feedforward = false;
 };
+
+// "on" or "off"; throws std::invalid_argument naming them.
+bool parse_load_feedforward(const std::string& value);
 
 // "auto", "off" (0) or a positive number of rad/s; throws std::invalid_argument naming them.
 double parse_bandwidth(const std::string& value);
@@ -97,6 +105,7 @@ class TaskController {
   bool aim_posture_ = false;
   Vector14d first_posture_ = Vector14d::Zero(), grasp_posture_ = Vector14d::Zero();
   double grasp_close_s_ = 0;  // plan time the grasp's close phase starts
+  double lift_start_s_ = 0, lift_end_s_ = 0;  // the pick's lift: the load feed-forward's ramp
   // From the close on: the contact posture moved along the plan's path (carry_posture.h).
   bool follow_carry_ = false;
   CarryPosture carry_;
