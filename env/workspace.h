@@ -2,8 +2,8 @@
 // pair when both hands can hold the object there: each hand's grasp pose has an inverse
 // kinematics solution within the joint limits less a margin and away from a singularity, no arm
 // or hand touches the table, the object, the other arm or its own arm (MuJoCo's own collision
-// geometry; finger pads may touch the object), and the object is not below its resting height. The region is measured once per
-// object (`measure`) as the bounding box of reachable poses in (x, y, rise z above rest, yaw
+// geometry; finger pads may touch the object), and the object is not below its resting height.
+// The region is measured once per object (`measure`) as the bounding box of reachable poses in (x, y, rise z above rest, yaw
 // about the start orientation) and kept in models/workspace.txt; goals are then drawn by
 // rejection sampling inside the box, keeping only goals whose whole path (start -> waypoint ->
 // goal, the waypoint height drawn from the same box's z range) stays reachable.
@@ -57,7 +57,7 @@ class Workspace {
   // Smallest singular value of each arm's Jacobian kept along the path. Near a stretched arm a
   // centimetre of reach takes a large joint motion: the stool on landscape goal 104 (0.022 on its
   // path) dropped at 6400 N/m with 80 Nm/rad, that on 102 (0.007) from 25600 N/m up. 0.03 rejects
-  // 2-7 % of the goals that passed before (docs/controller.md, "Goals off a singularity").
+  // 2-18 % of the goals that passed before (docs/controller.md, "Goals the arms can carry").
   static constexpr double kSingularMargin = 0.03;
   // IK steps: measuring the region is thorough; accepting a sampled goal is quick (a pose that
   // converges slowly is rejected there, so goals cover the fast-converging part of the region).
