@@ -18,9 +18,9 @@ struct ControlInput {
   // episode's start or after an outage, when the driver's hold applied its own).
   Vector14d tau_prev = Vector14d::Zero();
   bool has_tau_prev = false;
-  // N: the held object's weight the QP law feeds forward, half at each hand's tool point, as a
-  // payload in the arms' gravity model (libfranka's setLoad does the same). 0: none (the paper's:
-  // the impedance carries the load by deflection, mg / 2K).
+  // N: the held object's weight the law feeds forward, half at each hand's tool point, as a
+  // payload in the arms' gravity model (libfranka's setLoad does the same): add_held_load. 0: none
+  // (the paper's: the impedance carries the load by deflection, mg / 2K).
   double load_weight = 0;
 };
 
@@ -38,6 +38,14 @@ struct ControlOutput {
   int qp_iterations = 0;
   double qp_solve_us = 0;
 };
+
+// The held load in the arms' gravity model, as every law has it: each hand holds half its weight
+// up, J_z' (w / 2) more bias (the object's centre taken at the hands' midpoint, where every
+// object's first grasp pair has it within 9 mm: docs/controller.md).
+inline void add_held_load(const ControlInput& in, std::array<ArmDynamics, 2>* dyn) {
+  if (in.load_weight > 0)
+    for (auto& d : *dyn) d.h += 0.5 * in.load_weight * d.J.row(2).transpose();
+}
 
 // The gripper command from the plan and "no QP" figures: the tail of every law without a QP.
 inline void command_gripper_without_qp(const ControlInput& in, ControlOutput* out) {

@@ -30,7 +30,7 @@ struct ControllerNodeOptions {
   TaskSpace task_space = TaskSpace::kCooperative;      // qp mode: the impedance task while held
   bool stiffness_tank = true;                          // K changes paid from an energy tank
   PostureReference posture = PostureReference::kPlan;  // posture reference: grasp_posture.h
-  bool load_feedforward = false;                       // the held weight fed forward: task_controller.h
+  bool load_feedforward = true;                        // the held weight fed forward: task_controller.h
   int loop_delay_ticks = 0;                            // the driver's command delay (bandwidth auto)
   double bandwidth_max = kBandwidthAuto;               // qp mode: the bandwidth cap (task_controller.h)
   Vector6d default_k = default_stiffness();

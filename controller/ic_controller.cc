@@ -6,6 +6,7 @@ namespace davil {
 
 void IcController::compute(const ControlInput& in, ControlOutput* out) {
   model_.compute(in.q, in.qd, in.finger_width, &dyn_);
+  add_held_load(in, &dyn_);
   for (int a = 0; a < 2; ++a) {
     const ArmDynamics& d = dyn_[a];
     Vector7d q = in.q.segment<7>(7 * a), qd = in.qd.segment<7>(7 * a);

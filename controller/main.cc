@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   flags.add("bandwidth", "auto", "qp mode, rad/s: K is scaled down until the impedance's fastest mode is at most this (docs/controller.md) - auto (160 with a loop delay, else none) or off");
   flags.add("task-space", "cooperative", "qp mode: the impedance task while the object is held - per-hand (the paper's, one impedance per hand) or cooperative (K on the object's motion, a soft capped impedance between the hands: docs/controller.md)");
   flags.add("posture", "plan", "qp mode: the posture reference - plan (the grasp's posture on the approach, then the postures along the plan's path to the goal's: docs/controller.md), grasp (the grasp's, then the posture at contact held) or start (the episode's first posture, then the contact's)");
-  flags.add("load-feedforward", "off", "qp mode: on feeds the plan's object weight forward while it is carried, half at each hand (a payload in the gravity model, as libfranka's setLoad: docs/controller.md) - off: the paper's controller");
+  flags.add("load-feedforward", "on", "every mode but hold: on feeds the plan's object weight forward while it is carried, half at each hand (a payload in the gravity model, as libfranka's setLoad: docs/controller.md) - off: the paper's controllers");
   flags.add("stiffness-tank", "on", "on: K changes are paid from an energy tank per arm, so no STIFFNESS stream injects energy beyond its budget (docs/controller.md) - off: the paper's controller");
   flags.add("k", "", "default stiffness kx,ky,kz,kphi,ktheta,kpsi before any STIFFNESS message (default 1500,1500,1500,150,150,150)");
   flags.add("duration", "0", "hold mode: stop after this many simulated seconds (0: until SIGINT/SIGTERM)");

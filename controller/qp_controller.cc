@@ -181,9 +181,7 @@ bool QpController::distance_ok(const ControlInput& in, const Eigen::VectorXd& qd
 
 void QpController::compute(const ControlInput& in, ControlOutput* out) {
   model_.compute(in.q, in.qd, in.finger_width, &dyn_);
-  // The held load in the gravity model: each hand holds half its weight up, J_z' (w / 2) more bias.
-  if (in.load_weight > 0)
-    for (int a = 0; a < 2; ++a) dyn_[a].h += 0.5 * in.load_weight * dyn_[a].J.row(2).transpose();
+  add_held_load(in, &dyn_);  // the torque rows, the braking capacities and the command all see it
   build(in);
   auto t0 = std::chrono::steady_clock::now();
   QpStatus st = solver_->solve(problem_, &result_);

@@ -155,7 +155,7 @@ void TaskController::step(const ArmStateView& s, const std::array<Vector6d, 2>& 
     law_->set_posture_motion(posture_q_, posture_qd_, posture_qdd_);
   }
   in_.load_weight = 0;
-  if (cfg_.load_feedforward && cfg_.law == "qp" && in_.ref.grasped && lift_end_s_ > lift_start_s_) {
+  if (cfg_.load_feedforward && in_.ref.grasped && lift_end_s_ > lift_start_s_) {
     const double u = std::clamp((plan_tick_ * cfg_.dt - lift_start_s_) / (lift_end_s_ - lift_start_s_), 0.0, 1.0);
     in_.load_weight = u * u * (3 - 2 * u) * plan_.mass * kGravity;
   }

@@ -46,11 +46,12 @@ struct TaskControllerConfig {
   // the Panda's light wrist, K_rot above 2560 Nm/rad - and the arm then saturates, runs past
   // its limits and drops the object (docs/controller.md, "The bandwidth cap").
   double bandwidth_max = kBandwidthAuto;
-  // The QP law only: the plan's object weight fed forward while it is carried (ControlInput::
-  // load_weight), taken up over the pick's lift. Why: at soft K a 5 kg object sags mg / 2K (0.25 m
-  // at 100 N/m), past the drop rule (docs/controller.md, "Goals the arms can carry"). Off: the
-  // paper's controller.
-  bool load_feedforward = false;
+  // Every law: the plan's object weight fed forward while it is carried (ControlInput::
+  // load_weight, add_held_load), taken up over the pick's lift. Why: at soft K a 5 kg object sags
+  // mg / 2K (0.25 m at 100 N/m), past the drop rule (docs/controller.md, "The load fed
+  // forward"). A payload in the arms' model, as a real Panda's driver takes one, so the baselines
+  // get it too. Off: the paper's controllers.
+  bool load_feedforward = true;
 };
 
 // "on" or "off"; throws std::invalid_argument naming them.

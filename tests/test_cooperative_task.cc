@@ -171,9 +171,13 @@ TEST(CooperativeTask, InClosedLoopTheStiffestKHoldsALaptopThePerHandLawDrops) {
   c.task = make_task("laptop", 0.5, 40003);
   c.controller.qp.limit_rows = JointLimitRows::kBraking;
   c.controller.posture = PostureReference::kStart;  // the posture that episode was measured with
+  // The paper's law as the paper has it: per hand, no load fed forward. (With the load fed forward
+  // the per-hand law places this one, but squeezes at 79 N.)
   c.controller.qp.task_space = TaskSpace::kPerHand;
+  c.controller.load_feedforward = false;
   const EpisodeMetrics per_hand = runner.run(c, stiff).metrics;
   c.controller.qp.task_space = TaskSpace::kCooperative;
+  c.controller.load_feedforward = true;
   const EpisodeMetrics coop = runner.run(c, stiff).metrics;
   std::printf("per hand: tracking %.4f m, dropped %d, squeeze %.1f N, infeasible %lld; cooperative: %.4f m, %d, %.1f N, %lld\n",
               per_hand.tracking_error(), per_hand.dropped(), per_hand.max_internal_force(),

@@ -26,16 +26,15 @@ class Episodes : public ::testing::Test {
 EpisodeRunner* Episodes::runner_ = nullptr;
 
 // Measured tracking errors (all-T metric, seed 1, default K) of the QP and IC runs below; the
-// tests hold each episode within 25 % of them, so a change that moves tracking shows. The laptop's
-// since its right hand's half-turned grasp (QP 0.0025/0.0105 before it, IC 0.0026/0.0107); the
-// QP's since the posture through the carry (--posture grasp: crate 0.0024/0.0099, laptop
-// 0.0028/0.0107, stockpot 0.0054/0.0131). The crate's since its seed-1 goal is drawn off a
-// singularity (env/workspace.h; the old goal: QP 0.0017/0.0096, IC 0.0041/0.0112).
+// tests hold each episode within 25 % of them, so a change that moves tracking shows. Both since
+// the load is fed forward (before it, QP then IC: chair 0.0087/0.0180, 0.0090/0.0184; crate
+// 0.0020/0.0104, 0.0027/0.0111; laptop 0.0021/0.0102, 0.0043/0.0119; monitor 0.0020/0.0101,
+// 0.0025/0.0106; stockpot 0.0047/0.0125, 0.0053/0.0131; stool 0.0087/0.0180, 0.0089/0.0184).
 const std::map<std::string, std::array<double, 4>> kMeasured{
-    // object      QP 1 kg  QP 5 kg  IC 1 kg  IC 5 kg
-    {"chair", {0.0087, 0.0180, 0.0090, 0.0184}},    {"crate", {0.0020, 0.0104, 0.0027, 0.0111}},
-    {"laptop", {0.0021, 0.0102, 0.0043, 0.0119}},   {"monitor", {0.0020, 0.0101, 0.0025, 0.0106}},
-    {"stockpot", {0.0047, 0.0125, 0.0053, 0.0131}}, {"stool", {0.0087, 0.0180, 0.0089, 0.0184}}};
+    // object      QP 1 kg   QP 5 kg  IC 1 kg   IC 5 kg
+    {"chair", {0.0068, 0.00831, 0.0071, 0.00861}},      {"crate", {0.000468, 0.000664, 0.00079, 0.00104}},
+    {"laptop", {0.000756, 0.00119, 0.00303, 0.00356}},  {"monitor", {0.000639, 0.00158, 0.00073, 0.00165}},
+    {"stockpot", {0.00215, 0.00265, 0.00292, 0.00329}}, {"stool", {0.0067, 0.00828, 0.0071, 0.0086}}};
 
 void expect_near_measured(double value, double measured, const std::string& what) {
   EXPECT_GT(value, 0.75 * measured) << what;
@@ -52,8 +51,9 @@ TEST_F(Episodes, QpControllerCarriesEveryObjectAtOneAndFiveKg) {
                   m.tracking_error(), m.max_object_error(), m.final_goal_error(), (long long)m.infeasible_ticks());
       expect_near_measured(m.tracking_error(), kMeasured.at(object)[mass > 1 ? 1 : 0], object + " QP " + std::to_string(mass));
       EXPECT_EQ(m.infeasible_ticks(), 0) << object << " " << mass;
-      EXPECT_LT(m.carry_error(), 1.8 * m.tracking_error()) << object;  // the carry is the harder part, not all of it
-      EXPECT_GT(m.carry_error(), m.tracking_error()) << object;
+      // The carry is not all of it. (Nor, with the load fed forward, always the harder part: the
+      // 1 kg stockpot carries at 0.0019 m against 0.0021 m over the whole episode.)
+      EXPECT_LT(m.carry_error(), 1.8 * m.tracking_error()) << object;
       EXPECT_FALSE(m.dropped()) << object << " " << mass;
       EXPECT_TRUE(m.success()) << object << " " << mass;
       EXPECT_GT(m.carry_ticks(), 5000);

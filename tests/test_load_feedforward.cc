@@ -1,13 +1,16 @@
 // The load feed-forward (TaskControllerConfig::load_feedforward): the held object's weight, half at
-// each hand, in the QP law's gravity model. Its torque is exactly J_z' w / 2 per arm on top of the
-// same accelerations; it is taken up over the pick's lift; and in closed loop a 5 kg object at the
-// softest K of the bins is carried where, without it, it sags past the drop rule.
+// each hand, in every law's gravity model. Its torque is exactly J_z' w / 2 per arm on top of the
+// same accelerations (QP) or the same law (the IC baselines); it is taken up over the pick's lift;
+// and in closed loop a 5 kg object at the softest K of the bins is carried where, without it, it
+// sags past the drop rule.
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <stdexcept>
 
 #include "controller/dual_active_set_solver.h"
+#include "controller/ic_controller.h"
+#include "controller/osc_ic_controller.h"
 #include "controller/qp_controller.h"
 #include "controller/task_controller.h"
 #include "env/episode_runner.h"
@@ -79,6 +82,39 @@ TEST(LoadFeedforward, TheTorqueHoldsHalfTheWeightUpAtEachHand) {
     for (int a = 0; a < 2; ++a) {
       const Vector7d extra = 0.5 * seen[i].load_weight * d[a].J.row(2).transpose();
       EXPECT_LT((o.tau.segment<7>(7 * a) - o0.tau.segment<7>(7 * a) - extra).norm(), 1e-6) << "episode " << i << " arm " << a;
+    }
+  }
+}
+
+// The IC baselines get the same payload: their torque, on any one input, is J_z' w / 2 per arm more.
+TEST(LoadFeedforward, TheImpedanceBaselinesHoldHalfTheWeightUpAtEachHandToo) {
+  DualArmModel model;
+  ControlInput in;
+  Vector7d ready;
+  ready << 0.1, -0.6, 0.05, -2.2, 0.1, 1.7, 0.7;  // away from every limit and singularity
+  in.q << ready, ready;
+  in.qd.setConstant(0.05);
+  in.finger_width = {0.03, 0.03};
+  for (int a = 0; a < 2; ++a) {
+    in.K[a] << 800, 800, 800, 80, 80, 80;
+    in.ref.ee[a].pose.p = Eigen::Vector3d(0.4, a == 0 ? 0.2 : -0.2, 0.3);
+  }
+  std::array<ArmDynamics, 2> d;
+  model.compute(in.q, in.qd, in.finger_width, &d);
+  IcController ic(model, IcControllerConfig{});
+  OscIcController osc(model, OscIcControllerConfig{});
+  for (ControlLaw* law : {static_cast<ControlLaw*>(&ic), static_cast<ControlLaw*>(&osc)}) {
+    law->set_posture(in.q);
+    ControlOutput with, without;
+    in.load_weight = 2.5 * 9.81;
+    law->compute(in, &with);
+    in.load_weight = 0;
+    law->compute(in, &without);
+    for (int a = 0; a < 2; ++a) {
+      const Vector7d extra = 0.5 * 2.5 * 9.81 * d[a].J.row(2).transpose();
+      EXPECT_GT(extra.norm(), 1.0);
+      EXPECT_LT((with.tau.segment<7>(7 * a) - without.tau.segment<7>(7 * a) - extra).norm(), 1e-9)
+          << law->name() << " arm " << a;
     }
   }
 }

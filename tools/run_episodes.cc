@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
   flags.add("law", "qp", "control law: qp | ic (conventional impedance) | ic-osc (impedance with operational-space damping)");
   flags.add("solver", "dual", "QP solver: dual | slsqp");
   flags.add("task-space", "cooperative", "QP impedance task while the object is held: per-hand (the paper's, one impedance per hand) | cooperative (K on the object's motion, a soft capped impedance between the hands: docs/controller.md)");
-  flags.add("load-feedforward", "off", "QP law: on feeds the plan's object weight forward while it is carried, half at each hand (a payload in the gravity model, as libfranka's setLoad; docs/controller.md) | off (the paper's: the impedance carries it by deflection)");
+  flags.add("load-feedforward", "on", "every law: on feeds the plan's object weight forward while it is carried, half at each hand (a payload in the gravity model, as libfranka's setLoad; docs/controller.md) | off (the paper's: the impedance carries it by deflection)");
   flags.add("posture", "plan", "QP law's posture reference: plan (the grasp's posture on the approach, 0.05 rad inside the joint limits, then the postures along the plan's path to the goal's: docs/controller.md) | grasp (the grasp's, then the posture at contact held) | start (the episode's first posture, then the contact's)");
   flags.add("stiffness-tank", "on", "on: K changes are paid from an energy tank per arm, so no K stream injects energy beyond its budget (docs/controller.md) | off (the paper's controller)");
   flags.add("bandwidth", "auto", "rad/s: the QP law scales K down until the impedance's fastest mode is at most this (docs/controller.md) | auto (160 with the real condition's tick of delay, none in the ideal one) | off");
