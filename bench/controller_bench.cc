@@ -163,12 +163,14 @@ int main(int argc, char** argv) {
               pct(paper, 0.5), pct(paper, 0.99), pct(braking, 0.5), pct(braking, 0.99), pct(braking, 0.5) / pct(paper, 0.5));
 
   // 6. The paper's controller as printed (its rows, one impedance per hand, no stiffness tank)
-  //    against the default (braking rows, the cooperative task, the tank), alternating rounds.
+  //    against the default (braking rows, the cooperative task, the tank, the load fed forward),
+  //    alternating rounds.
   //    Issue 28's aim: the default's p99 at most 1.2x the paper controller's.
   TaskControllerConfig as_printed;
   as_printed.qp.limit_rows = JointLimitRows::kPaper;
   as_printed.qp.task_space = TaskSpace::kPerHand;
   as_printed.tank.enabled = false;
+  as_printed.load_feedforward = false;
   TaskControllerConfig delayed;  // the default on a loop with a tick of delay: the bandwidth cap on
   delayed.loop_delay_ticks = 1;
   std::vector<double> printed, now, capped;
@@ -177,7 +179,7 @@ int main(int argc, char** argv) {
     for (double u : replay_with(false, TaskControllerConfig{})) now.push_back(u);
     for (double u : replay_with(false, delayed)) capped.push_back(u);
   }
-  std::printf("controller tick, the paper's controller p50 %.1f us (p99 %.1f), the default (braking, cooperative, tank) "
+  std::printf("controller tick, the paper's controller p50 %.1f us (p99 %.1f), the default (braking, cooperative, tank, load) "
               "p50 %.1f us (p99 %.1f): %.2fx at the median, %.2fx at p99 (aim <= 1.2x)\n",
               pct(printed, 0.5), pct(printed, 0.99), pct(now, 0.5), pct(now, 0.99), pct(now, 0.5) / pct(printed, 0.5),
               pct(now, 0.99) / pct(printed, 0.99));
