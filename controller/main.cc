@@ -37,9 +37,9 @@ int main(int argc, char** argv) {
     o.solver = flags.str("solver");
     o.limit_rows = davil::parse_limit_rows(flags.str("limit-rows"));
     o.task_space = davil::parse_task_space(flags.str("task-space"));
-    o.stiffness_tank = davil::parse_stiffness_tank(flags.str("stiffness-tank"));
+    o.stiffness_tank = flags.on_off("stiffness-tank");
     o.posture = davil::parse_posture(flags.str("posture"));
-    o.load_feedforward = davil::parse_load_feedforward(flags.str("load-feedforward"));
+    o.load_feedforward = flags.on_off("load-feedforward");
     o.loop_delay_ticks = int(flags.integer("loop-delay-ticks", 0, 1000));
     o.bandwidth_max = davil::parse_bandwidth(flags.str("bandwidth"));
     if (!flags.str("k").empty()) o.default_k = davil::parse_stiffness(flags.str("k"));

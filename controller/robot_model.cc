@@ -14,6 +14,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "robot/limits.h"
+
 #ifndef DAVIL_MODELS_DIR
 #define DAVIL_MODELS_DIR "models"
 #endif
@@ -166,7 +168,7 @@ RobotModel::RobotModel(const std::string& urdf_path, const Eigen::Isometry3d& ba
 
   m.base = base_in_world;
   m.R = base_in_world.linear();
-  Eigen::Vector3d g_base = m.R.transpose() * Eigen::Vector3d(0, 0, -9.81);
+  Eigen::Vector3d g_base = m.R.transpose() * Eigen::Vector3d(0, 0, -kGravity);
   KDL::Vector g(g_base.x(), g_base.y(), g_base.z());
   m.set_fingers(0.0);
   m.fk = std::make_unique<KDL::ChainFkSolverPos_recursive>(m.chain);

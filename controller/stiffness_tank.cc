@@ -5,12 +5,6 @@
 
 namespace davil {
 
-bool parse_stiffness_tank(const std::string& value) {
-  if (value == "on") return true;
-  if (value == "off") return false;
-  throw std::invalid_argument("stiffness tank '" + value + "': choose on or off");
-}
-
 void StiffnessTank::reset() {
   started_ = false;
   energy_ = cfg_.initial_j;

@@ -30,9 +30,6 @@ struct StiffnessTankConfig {
   double fill_share = 0.5;  // share of the dampers' dissipation returned to the tank
 };
 
-// "on" | "off" (the paper's controller has no tank); throws std::invalid_argument naming them.
-bool parse_stiffness_tank(const std::string& value);
-
 class StiffnessTank {
  public:
   explicit StiffnessTank(const StiffnessTankConfig& config = {}) : cfg_(config) { reset(); }

@@ -8,6 +8,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "controller/dual_active_set_solver.h"
+#include "robot/limits.h"
 #include "controller/slsqp_solver.h"
 
 namespace davil {
@@ -58,16 +59,6 @@ TaskController::TaskController(const DualArmModel& model, const TaskControllerCo
       limits_(model.limits()),
       law_(make_control_law(model, config)),
       tanks_{StiffnessTank(config.tank), StiffnessTank(config.tank)} {}
-
-namespace {
-constexpr double kGravity = 9.81;  // m/s^2, as the MJCF's and robot_model.cc's
-}  // namespace
-
-bool parse_load_feedforward(const std::string& value) {
-  if (value == "on") return true;
-  if (value == "off") return false;
-  throw std::invalid_argument("load feed-forward '" + value + "': choose on or off");
-}
 
 void TaskController::start(const Plan& plan, const ArmStateView& first) {
   plan_ = plan;

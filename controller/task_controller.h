@@ -54,9 +54,6 @@ struct TaskControllerConfig {
   bool load_feedforward = true;
 };
 
-// "on" or "off"; throws std::invalid_argument naming them.
-bool parse_load_feedforward(const std::string& value);
-
 // "auto", "off" (0) or a positive number of rad/s; throws std::invalid_argument naming them.
 double parse_bandwidth(const std::string& value);
 // K scaled down, all axes alike, until the fastest mode of the impedance qdd = -Lambda^-1 K e -

@@ -148,4 +148,11 @@ bool Flags::on(const std::string& name) const {
   return v;
 }
 
+bool Flags::on_off(const std::string& name) const {
+  const std::string v = str(name);
+  if (v == "on") return true;
+  if (v == "off") return false;
+  throw std::invalid_argument("--" + name + " '" + v + "': choose on or off");
+}
+
 }  // namespace davil

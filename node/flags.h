@@ -23,6 +23,8 @@ class Flags {
   int64_t integer(const std::string& name) const;
   int64_t integer(const std::string& name, int64_t lo, int64_t hi) const;  // and within [lo, hi]
   bool on(const std::string& name) const;
+  // A switch written out, "on" or "off"; throws std::invalid_argument naming the flag and value.
+  bool on_off(const std::string& name) const;
   std::string usage() const;
 
  private:

@@ -19,6 +19,7 @@ constexpr double kMaxGripForce = 70.0;    // N per finger, the hand's continuous
 constexpr std::array<double, 7> kJointTorqueMax{87, 87, 87, 87, 12, 12, 12};
 constexpr double kTorqueRateMax = 1000.0;  // Nm/s, the commanded torque's rate
 constexpr double kTickSeconds = 0.001;     // the 1 kHz control exchange
+constexpr double kGravity = 9.81;          // m/s^2, down -z: models/dual_panda.xml's gravity
 // The driver stops taking a command this many ticks old (libfranka: 20 lost 1 ms packets) and
 // holds the arms: the controller then treats the missed ticks as an outage.
 constexpr int64_t kStaleTicks = 20;

@@ -88,5 +88,24 @@ TEST(Flags, NumbersAreCheckedWhereRead) {
   }
 }
 
+// --stiffness-tank, --load-feedforward: a switch is on or off, and any other word names the flag.
+TEST(Flags, OnOffSwitchesTakeNothingElse) {
+  Flags f("prog", "test");
+  f.add("tank", "on", "switch");
+  f.add("load", "on", "switch");
+  ASSERT_TRUE(parse(f, {"--load", "off"}).ok);
+  EXPECT_TRUE(f.on_off("tank"));
+  EXPECT_FALSE(f.on_off("load"));
+  Flags g("prog", "test");
+  g.add("tank", "on", "switch");
+  ASSERT_TRUE(parse(g, {"--tank", "maybe"}).ok);
+  try {
+    g.on_off("tank");
+    FAIL() << "no error for 'maybe'";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--tank 'maybe'"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace davil

@@ -19,17 +19,6 @@
 namespace davil {
 namespace {
 
-TEST(LoadFeedforward, OnOrOffAndNothingElse) {
-  EXPECT_TRUE(parse_load_feedforward("on"));
-  EXPECT_FALSE(parse_load_feedforward("off"));
-  try {
-    parse_load_feedforward("maybe");
-    FAIL() << "no error for 'maybe'";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("'maybe'"), std::string::npos) << e.what();
-  }
-}
-
 // The first tick the QP sees a load: the same accelerations (the impedance and posture tasks do
 // not read the bias) with each arm's torque raised by J_z' w / 2, the torque that holds w / 2 up.
 TEST(LoadFeedforward, TheTorqueHoldsHalfTheWeightUpAtEachHand) {

@@ -103,9 +103,9 @@ int main(int argc, char** argv) {
       probe.solver = flags.str("solver");
       probe.qp.limit_rows = parse_limit_rows(flags.str("limit-rows"));
       probe.qp.task_space = parse_task_space(flags.str("task-space"));
-      parse_stiffness_tank(flags.str("stiffness-tank"));
+      flags.on_off("stiffness-tank");
       parse_posture(flags.str("posture"));
-      parse_load_feedforward(flags.str("load-feedforward"));
+      flags.on_off("load-feedforward");
       parse_bandwidth(flags.str("bandwidth"));
       DualArmModel model;
       make_control_law(model, probe);  // bad law or solver: fail now
@@ -194,9 +194,9 @@ int main(int argc, char** argv) {
           c.controller.solver = flags.str("solver");
           c.controller.qp.limit_rows = parse_limit_rows(flags.str("limit-rows"));
           c.controller.qp.task_space = parse_task_space(flags.str("task-space"));
-          c.controller.tank.enabled = parse_stiffness_tank(flags.str("stiffness-tank"));
+          c.controller.tank.enabled = flags.on_off("stiffness-tank");
           c.controller.posture = parse_posture(flags.str("posture"));
-          c.controller.load_feedforward = parse_load_feedforward(flags.str("load-feedforward"));
+          c.controller.load_feedforward = flags.on_off("load-feedforward");
           c.controller.bandwidth_max = parse_bandwidth(flags.str("bandwidth"));
           std::vector<int> stages;  // the plan stage at each tick, for the K trace
           if (learned && !flags.str("k-trace").empty())
