@@ -1,22 +1,28 @@
 #!/bin/bash
 # Trains every policy of the protocol (docs/learning.md): Ours, Ours w/o EMA and RL+IC for the
 # six objects and all objects in the ideal condition, and Ours for the six in the real one (27),
-# plus the compliance-aware Ours on the chair (--config policies/ppo_compliant_v2.conf). Each run is
+# plus the compliance-aware Ours on the chair (--compliant-config, default policies/ppo_compliant_v2.conf)
+# and, with --goal-config, "Ours + goal" (our extension: the observation adds the plan's goal) for
+# the six objects in both conditions. Each run is
 # resumed from its checkpoint when one is there and skipped when its manifest says it finished,
 # so the script is safe to kill and re-run, also on another machine from committed checkpoints.
 #   tools/train_all.sh [--dest policies] [--steps 50000] [--until-plateau F] [--only PATTERN[,PATTERN]]
-#                      [--parallel N] [--sshlogin LOGINS] [--config FILE]
+#                      [--parallel N] [--sshlogin LOGINS] [--config FILE] [--compliant-config FILE]
+#                      [--goal-config FILE]
+# --config: the recipe of Ours, Ours w/o EMA and RL+IC (absent: policies/ppo.conf, train's default).
 # --parallel N: N runs at a time through GNU parallel, each on (cores / N) threads; the same
 #   weights as one at a time (a run's result does not depend on its thread count: tested).
 # --sshlogin: passed to GNU parallel (e.g. "2/robot-pc,2/:" for two hosts); every host needs this
 #   repository, built, at the same path; each run's files are copied back (--return).
-# --until-plateau F: each run stops once validation tracking has not improved by F over the last
-#   quarter of it (env/plateau.h), --steps being the cap; the same rule for every variant.
+# --until-plateau F: each run stops once validation tracking has not improved by F (env/plateau.h:
+#   the config's plateau_window, or the last quarter), --steps being the cap; the same rule for
+#   every variant.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 build="${DAVIL_BUILD_DIR:-$here/build}"
 train="${TRAIN_BIN:-$build/tools/train}"
 steps=50000 only="" dest=policies parallel_n=1 sshlogin="" plateau=0 config=""
+compliant_config=policies/ppo_compliant_v2.conf goal_config=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --steps) steps="$2"; shift 2 ;;
@@ -26,7 +32,9 @@ while [ $# -gt 0 ]; do
     --sshlogin) sshlogin="$2"; shift 2 ;;
     --until-plateau) plateau="$2"; shift 2 ;;
     --config) config="$2"; shift 2 ;;
-    -h|--help) sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --compliant-config) compliant_config="$2"; shift 2 ;;
+    --goal-config) goal_config="$2"; shift 2 ;;
+    -h|--help) sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "train_all.sh: unknown flag $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -41,7 +49,13 @@ for o in $objects; do runs+=("real ours_$o qp - $o"); done
 for o in $objects; do runs+=("ideal ours-no-ema_$o qp --no-ema $o"); done
 for o in $objects; do runs+=("ideal rl-ic_$o ic - $o"); done
 runs+=("ideal ours_all qp - all" "ideal ours-no-ema_all qp --no-ema all" "ideal rl-ic_all ic - all")
-runs+=("ideal ours-compliant_chair qp --config=policies/ppo_compliant_v2.conf chair")
+runs+=("ideal ours-compliant_chair qp --config=$compliant_config chair")
+if [ -n "$goal_config" ]; then
+  for c in ideal real; do for o in $objects; do runs+=("$c ours-goal_$o qp --config=$goal_config $o"); done; done
+fi
+for f in "$config" "$compliant_config" "$goal_config"; do
+  [ -z "$f" ] || [ -f "$f" ] || { echo "train_all.sh: no config file '$f'" >&2; exit 2; }
+done
 threads=$(( $(nproc) / parallel_n )); [ "$threads" -ge 1 ] || threads=1
 commands=()
 for r in "${runs[@]}"; do
