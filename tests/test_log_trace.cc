@@ -1,4 +1,4 @@
-// log2csv's reader (tools/log/log_trace.h) on a log written here with LCM's own writer: the status
+// log2csv's reader (log/log_trace.h) on a log written here with LCM's own writer: the status
 // and its command joined per state tick, labelled with the task, in log order; damaged events
 // skipped and counted. The values must survive decoding: LCM's generated code reads doubles
 // through int64_t pointers (lcm_coretypes.h), and under GCC's strict aliasing at -O2 the reader
@@ -21,9 +21,9 @@
 #include <vector>
 
 #include "node/bus.h"
-#include "tools/log/log_replay.h"
-#include "tools/log/log_summary.h"
-#include "tools/log/log_trace.h"
+#include "log/log_replay.h"
+#include "log/log_summary.h"
+#include "log/log_trace.h"
 
 namespace davil {
 namespace {

@@ -1,7 +1,7 @@
 // bus_fuzz: floods an LCM URL with hostile traffic at --rate messages per second for --duration
 // seconds, then prints how many of each kind it sent. Two sources, mixed by --kinds:
-// synthetic messages (tools/fuzz_traffic.h) and mutations of the group's own packets, captured
-// from the bus for --capture seconds before the flood (tools/packet_mutator.h: replays, flipped
+// synthetic messages (fuzz/fuzz_traffic.h) and mutations of the group's own packets, captured
+// from the bus for --capture seconds before the flood (fuzz/packet_mutator.h: replays, flipped
 // bytes, truncations, appends). For the fuzz tests: a live group must survive it, place its
 // object and count what it rejected.
 #include <lcm/lcm-cpp.hpp>
@@ -18,8 +18,8 @@
 #include "node/bus.h"
 #include "node/flags.h"
 #include "node/run_id.h"
-#include "tools/fuzz_traffic.h"
-#include "tools/packet_mutator.h"
+#include "fuzz/fuzz_traffic.h"
+#include "fuzz/packet_mutator.h"
 
 namespace {
 std::atomic<bool> stop{false};

@@ -5,7 +5,7 @@
 #include <fstream>
 
 #include "node/flags.h"
-#include "tools/log/log_trace.h"
+#include "log/log_trace.h"
 
 int main(int argc, char** argv) {
   davil::Flags flags("log2csv", "Writes the per-tick trace (stage, K, torques, object error) of an lcm-logger file as CSV.");

@@ -1,10 +1,10 @@
-// log_info: what an lcm-logger file holds, per channel (tools/log/log_summary.h).
+// log_info: what an lcm-logger file holds, per channel (log/log_summary.h).
 // usage: log_info --log FILE
 #include <cstdio>
 #include <stdexcept>
 
 #include "node/flags.h"
-#include "tools/log/log_summary.h"
+#include "log/log_summary.h"
 
 int main(int argc, char** argv) {
   davil::Flags flags("log_info", "Per channel of an lcm-logger file: messages, rate, and the ticks and tick steps it carries.");

@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "png_file.h"
+#include "view/png_file.h"
 
 int main(int argc, char** argv) {
   if (argc != 3 || std::string(argv[1]) == "--help") {

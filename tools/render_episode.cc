@@ -14,8 +14,8 @@
 #include "env/stiffness_choice.h"
 #include "env/workspace.h"
 #include "node/flags.h"
-#include "png_file.h"
-#include "scene_view.h"
+#include "view/png_file.h"
+#include "view/scene_view.h"
 
 using namespace davil;
 

@@ -1,6 +1,6 @@
 // replay_check: feeds a recorded log's PLAN, STIFFNESS and ARM_STATE to the controller listening
 // on --lcm-url (a fresh one, on a private bus: tools/launch/replay.sh --check starts it) and compares
-// every torque it sends with the logged one (tools/log/log_replay.h). Exit 0: every compared torque
+// every torque it sends with the logged one (log/log_replay.h). Exit 0: every compared torque
 // bit-identical; 1: a difference (the first differing tick is printed); 2: an error; 3:
 // inconclusive - identical up to a state the log misses, different after it (the controller
 // keeps a little state, e.g. the posture latched at grasp contact, that a missing state moves).
@@ -9,7 +9,7 @@
 
 #include "node/bus.h"
 #include "node/flags.h"
-#include "tools/log/log_replay.h"
+#include "log/log_replay.h"
 
 int main(int argc, char** argv) {
   davil::Flags flags("replay_check", "Replays a log's controller inputs to a fresh controller and compares its torques with the log's.");

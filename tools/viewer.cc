@@ -16,15 +16,15 @@
 #include <set>
 #include <sstream>
 
-#include "bus_view.h"
-#include "tools/log/log_file.h"
+#include "view/bus_view.h"
+#include "log/log_file.h"
 #include "node/bus.h"
 #include "node/flags.h"
 #include "node/histogram.h"
 #include "node/run_id.h"
 #include "node/safe_decode.h"
-#include "png_file.h"
-#include "scene_view.h"
+#include "view/png_file.h"
+#include "view/scene_view.h"
 
 using namespace davil;
 

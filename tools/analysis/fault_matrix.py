@@ -49,7 +49,7 @@ def arm_state(data):
 
 
 def pid_of(name, port):
-    binary = {"episode": "tools/episode"}.get(name, f"{name}/{name}")
+    binary = f"{name}/{name}"
     out = subprocess.run(["pgrep", "-f", f"{binary} .*:{port}\\?"], capture_output=True, text=True).stdout.split()
     return int(out[0]) if out else None
 

@@ -34,7 +34,7 @@ PROCESSES = {  # section -> binary under the build directory
     "trajectory": "trajectory/trajectory",
     "controller": "controller/controller",
     "policy_server": "policy_server/policy_server",
-    "episode": "tools/episode",
+    "episode": "episode/episode",
 }
 OPTIONS = {"lcm_url", "fast_url", "object", "mass", "seed", "grasp", "condition", "mode", "solver", "limit_rows", "task_space", "stiffness_tank", "posture", "bandwidth", "k", "policy",
            "timeout", "lockstep", "rt", "log"}

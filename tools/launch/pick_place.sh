@@ -216,7 +216,7 @@ if [ -n "$policy" ]; then
   healthy=$healthy,policy_server
 fi
 
-exec_on "$host_episode" "$bin/tools/episode" --run-id "$run_id" --lcm-url "$url" --object "$object" --mass "$mass" --seed "$seed" --grasp "$grasp" \
+exec_on "$host_episode" "$bin/episode/episode" --run-id "$run_id" --lcm-url "$url" --object "$object" --mass "$mass" --seed "$seed" --grasp "$grasp" \
   --timeout "$timeout" --wait-healthy "$healthy" ${extra_episode[@]+"${extra_episode[@]}"} &
 client=$!
 # Watchdog. The 1 kHz loop (sim_server, controller) and the logger are essential: if one dies

@@ -1,4 +1,4 @@
-#include "tools/log/log_trace.h"
+#include "log/log_trace.h"
 
 #include "node/safe_decode.h"
 
@@ -17,7 +17,7 @@
 #include "node/arm_state_msg.h"
 #include "env/tick_trace.h"
 #include "node/bus.h"
-#include "tools/log/log_file.h"
+#include "log/log_file.h"
 
 namespace davil {
 

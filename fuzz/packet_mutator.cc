@@ -1,4 +1,4 @@
-#include "tools/packet_mutator.h"
+#include "fuzz/packet_mutator.h"
 
 #include <sstream>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "tools/log/log_replay.h"
+#include "log/log_replay.h"
 
 #include "node/safe_decode.h"
 
@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "node/bus.h"
-#include "tools/log/log_file.h"
+#include "log/log_file.h"
 
 namespace davil {
 

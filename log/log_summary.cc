@@ -1,4 +1,4 @@
-#include "tools/log/log_summary.h"
+#include "log/log_summary.h"
 
 #include "node/safe_decode.h"
 
@@ -13,7 +13,7 @@
 #include <stdexcept>
 
 #include "node/bus.h"
-#include "tools/log/log_file.h"
+#include "log/log_file.h"
 
 namespace davil {
 

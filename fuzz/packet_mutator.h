@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "tools/fuzz_traffic.h"
+#include "fuzz/fuzz_traffic.h"
 
 namespace davil {
 

@@ -1,4 +1,4 @@
-#include "bus_view.h"
+#include "view/bus_view.h"
 
 #include <cmath>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "png_file.h"
+#include "view/png_file.h"
 
 #include <png.h>
 

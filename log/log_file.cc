@@ -1,4 +1,4 @@
-#include "tools/log/log_file.h"
+#include "log/log_file.h"
 
 #include <filesystem>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "tools/fuzz_traffic.h"
+#include "fuzz/fuzz_traffic.h"
 
 #include <davil/arm_state_t.hpp>
 #include <davil/controller_status_t.hpp>

@@ -1,4 +1,4 @@
-#include "scene_view.h"
+#include "view/scene_view.h"
 
 #include <GLFW/glfw3.h>
 
