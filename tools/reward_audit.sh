@@ -7,11 +7,13 @@
 # Objects already in the CSV are skipped, so a stopped run resumes (while the policy file is
 # unchanged: DIR/ours_<condition>_<object>.sha256).
 #   tools/reward_audit.sh [--policies DIR] [--out DIR] [--goals 6] [--jobs 2] [--conditions "ideal real"]
+#                         [--best-fixed results/landscape/best_fixed_k.csv]
 set -euo pipefail
-case "${1:-}" in -h|--help) sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
+case "${1:-}" in -h|--help) sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
 here="$(cd "$(dirname "$0")/.." && pwd)"
 build="${DAVIL_BUILD_DIR:-$here/build}"
 out="$here/results/reward_audit" goals=6 jobs=2 policies="$here/policies" conditions="ideal real"
+best_fixed="$here/results/landscape/best_fixed_k.csv"
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) out="$2"; shift 2 ;;
@@ -19,6 +21,7 @@ while [ $# -gt 0 ]; do
     --jobs) jobs="$2"; shift 2 ;;
     --policies) [ -d "$2" ] || { echo "reward_audit.sh: --policies: no directory '$2'" >&2; exit 2; }; policies="$(cd "$2" && pwd)"; shift 2 ;;
     --conditions) conditions="$2"; shift 2 ;;
+    --best-fixed) [ -f "$2" ] || { echo "reward_audit.sh: --best-fixed: no file '$2'" >&2; exit 2; }; best_fixed="$(cd "$(dirname "$2")" && pwd)/$(basename "$2")"; shift 2 ;;
     *) echo "reward_audit.sh: unknown flag '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -42,8 +45,8 @@ for cond in $conditions; do
     if [ -f "$csv" ] && awk -F, -v o="$obj" -v c="$cond" -v p="$policy" '$1 == o && $2 == c && $4 == p { f = 1 } END { exit !f }' "$csv"; then
       echo "$cond $obj: in $csv"; continue
     fi
-    best=$(awk -F, -v c="$cond" -v o="$obj" '$1 == c && $2 == o { print $3","$4","$5","$6","$7","$8 }' "$here/results/landscape/best_fixed_k.csv")
-    [ -n "$best" ] || { echo "reward_audit.sh: no best fixed K for $cond $obj" >&2; exit 2; }
+    best=$(awk -F, -v c="$cond" -v o="$obj" '$1 == c && $2 == o { print $3","$4","$5","$6","$7","$8 }' "$best_fixed")
+    [ -n "$best" ] || { echo "reward_audit.sh: no best fixed K for $cond $obj in $best_fixed" >&2; exit 2; }
     "$build/tools/reward_audit" --policy "$policy" --object "$obj" --condition "$cond" --episodes "$goals" --jobs "$jobs" \
       --k "$best" --csv "$csv.part" | tail -n 3
     cat "$csv.part" >> "$csv.rows"; rm -f "$csv.part"
