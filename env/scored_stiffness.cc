@@ -15,7 +15,7 @@ StiffnessPair ScoredStiffness::decide(const ArmStateView& s, const TaskControlle
     started_ = true;
   }
   const StiffnessPair k = inner_.decide(s, ctl);
-  if (s.tick % period_ == 0) {
+  if (clock_.due(s.tick)) {
     reward_.stretch(ctl.metrics(), s.object);
     reward_.ema_penalty(k[0]);
   }

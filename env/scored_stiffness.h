@@ -4,6 +4,7 @@
 // a constant K and a policy get the same return for the same K trace. It answers "which of
 // these would PPO's objective prefer?" (tools/reward_audit).
 #pragma once
+#include "policy/decision_clock.h"
 #include "policy/stiffness_source.h"
 #include "env/reward.h"
 
@@ -11,9 +12,9 @@ namespace davil {
 
 class ScoredStiffness : public StiffnessSource {
  public:
-  // inner is not owned; period_ticks: the policy rate's decision period.
-  ScoredStiffness(StiffnessSource& inner, const RewardConfig& reward, int period_ticks)
-      : inner_(inner), reward_(reward, period_ticks), period_(period_ticks) {}
+  // inner is not owned; clock: the policy's decisions, whose stretches the reward scores.
+  ScoredStiffness(StiffnessSource& inner, const RewardConfig& reward, const DecisionClock& clock)
+      : inner_(inner), reward_(reward, int(clock.period_ticks)), clock_(clock) {}
   void reset(uint64_t episode_seed) override;
   StiffnessPair at(int64_t tick) override { return inner_.at(tick); }
   StiffnessPair decide(const ArmStateView& s, const TaskController& controller) override;
@@ -24,7 +25,7 @@ class ScoredStiffness : public StiffnessSource {
  private:
   StiffnessSource& inner_;
   RewardTracker reward_;
-  int period_;
+  DecisionClock clock_;
   bool started_ = false;
 };
 

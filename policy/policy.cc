@@ -44,7 +44,7 @@ Policy Policy::load(const std::string& path) {
 }
 
 Policy::Policy(rl::PolicyFile file) : file_(std::move(file)) {
-  period_ = int(std::lround(1000.0 / file_.rate_hz));
+  clock_ = DecisionClock::at_rate(file_.rate_hz);  // a whole number of ticks: check_matches_build
   const TrainConfig cfg = TrainConfig::parse(file_.config_text, "the config in the policy file");
   file_.norm.clip = cfg.obs_clip;
   prior_center_ = cfg.init_bin_center;

@@ -9,6 +9,7 @@
 #include <random>
 #include <string>
 
+#include "policy/decision_clock.h"
 #include "policy/observation.h"
 #include "policy/policy_file.h"
 
@@ -33,7 +34,8 @@ class Policy {
   // drawn action, d.k is the K in force). In one process and in the policy_server alike.
   PolicyDecision decide(const ArmStateView& s, const Plan& plan, const Vector6d& k_prev, int64_t decision,
                         std::mt19937_64& rng, bool greedy, Eigen::VectorXd* raw_obs) const;
-  int period_ticks() const { return period_; }
+  const DecisionClock& clock() const { return clock_; }
+  int period_ticks() const { return int(clock_.period_ticks); }
   int step_bins() const { return step_bins_; }  // 0: no limit
   bool observes_goal() const { return observe_goal_; }  // "Ours + goal"
   void set_step_bins(int bins) { step_bins_ = bins; }  // what-if audits (tools/reward_audit); training uses its config's
@@ -43,7 +45,7 @@ class Policy {
 
  private:
   rl::PolicyFile file_;
-  int period_ = 50;
+  DecisionClock clock_;
   double prior_center_ = 1600;  // the config's init_bin_center
   int step_bins_ = 0;           // the config's stiffness_step_bins
   bool observe_goal_ = false;   // the config's observe_goal

@@ -11,8 +11,7 @@ void PolicyCore::reset(uint64_t episode_seed) {
 }
 
 void PolicyCore::rejoin(int64_t tick, const Vector6d& k_in_force) {
-  const int64_t p = policy_.period_ticks();
-  decisions_ = tick > 0 ? (tick + p - 1) / p : 0;  // decision ticks 0, p, 2p, ... before `tick`
+  decisions_ = policy_.clock().decisions_before(tick);
   for (int a = 0; a < 6; ++a) {
     const std::vector<double>& v = policy_.file().bin_values[a];
     k_prev_[a] = v[size_t(StiffnessBins::nearest(v, k_in_force[a]))];

@@ -20,8 +20,8 @@ class PolicyCore {
   // counted as the in-process run counts them, and the K in force (the controller's, which held
   // it while no policy decided) as the previous K, snapped to this policy's nearest bins.
   void rejoin(int64_t tick, const Vector6d& k_in_force);
-  // Whether `tick` is a decision tick (every period_ticks() of simulated time).
-  bool due(int64_t tick) const { return tick % policy_.period_ticks() == 0; }
+  // Whether `tick` is a decision tick (the policy's DecisionClock).
+  bool due(int64_t tick) const { return policy_.clock().due(tick); }
   // The decision for state s under plan; raw_obs receives the observation as built.
   PolicyDecision decide(const ArmStateView& s, const Plan& plan, Eigen::VectorXd* raw_obs);
   const Vector6d& k_prev() const { return k_prev_; }

@@ -17,6 +17,7 @@
 #include "node/arm_state_msg.h"
 #include "trajectory/plan_book.h"
 #include "node/state_stream.h"
+#include "policy/decision_clock.h"
 #include "policy/policy_core.h"
 #include "node/bus.h"
 #include "node/health.h"
@@ -39,13 +40,12 @@ class PolicyNode : public LcmNode {
       if (o.policy_file.empty()) throw std::invalid_argument("--source policy needs --policy FILE");
       // A missing or foreign file is an error at start. Greedy: each axis' most likely bin.
       policy_.emplace(Policy::load(o.policy_file), true);
-      period_ = policy_->policy().period_ticks();
+      clock_ = policy_->policy().clock();
     } else {
       if (o.source == "fixed") source_ = std::make_unique<FixedStiffness>(o.fixed_k);
       else if (o.source == "uniform") source_ = std::make_unique<UniformStiffness>(oic_stiffness());
       else throw std::invalid_argument("unknown stiffness source '" + o.source + "': valid sources are fixed, uniform, policy");
-      if (!(o.rate_hz > 0 && o.rate_hz <= 1000)) throw std::invalid_argument("rate must be in (0, 1000] Hz");
-      period_ = std::max<int64_t>(1, std::llround(1000.0 / o.rate_hz));
+      clock_ = DecisionClock::at_rate(o.rate_hz);
     }
     subs_.add(lcm_, channel::kTaskRequest, this, &PolicyNode::on_task);
     subs_.add(lcm_, channel::kArmState, this, &PolicyNode::on_state);
@@ -167,14 +167,14 @@ class PolicyNode : public LcmNode {
       pending_.reset();
     }
     spacing_.observe(s->episode, s->tick);
-    if (spacing_.misses(period_)) {
+    if (spacing_.misses(clock_.period_ticks)) {
       fatal_ = "this bus carries every " + std::to_string(spacing_.step()) + "th state (sim_server --fast-url), and a decision every " +
-               std::to_string(period_) + " ticks cannot land on them (the in-process run decides at other ticks): use a policy rate " +
+               std::to_string(clock_.period_ticks) + " ticks cannot land on them (the in-process run decides at other ticks): use a policy rate " +
                "whose period is a multiple of " + std::to_string(spacing_.step()) + " ticks (20 or 50 Hz) or run without a fast bus";
       return;
     }
     // One K per period of simulated time; a republished state (lockstep) is not a new tick.
-    if (s->tick <= last_tick_ || s->tick % period_ != 0) return;
+    if (s->tick <= last_tick_ || !clock_.due(s->tick)) return;
     if (policy_ && !plans_.find(s->episode)) {
       pending_ = *s;  // decided as soon as the episode's plan arrives
       return;
@@ -231,7 +231,8 @@ class PolicyNode : public LcmNode {
   std::map<int64_t, int64_t> seeds_;
   Eigen::VectorXd obs_;
   SampleStats infer_{2000};
-  int64_t period_ = 20, episode_ = -1, last_tick_ = -1, seq_ = 0;
+  DecisionClock clock_;
+  int64_t episode_ = -1, last_tick_ = -1, seq_ = 0;
   StateSpacing spacing_;
   std::string fatal_;  // a reason to stop, set in a handler (which must not throw into LCM)
   int64_t stale_ = 0, clock_steps_reported_ = 0;

@@ -52,6 +52,7 @@ davil_gtest(test_bus_url 60 davil_node)
 davil_gtest(test_lost_answer 60 davil_controller_node davil_policy_node)
 # A policy_server restarted mid-episode decides from the controller's K (port 7876).
 davil_gtest(test_policy_rejoin 60 davil_policy_node davil_env)
+davil_gtest(test_decision_clock 60 davil_policy)
 
 # Multi-process tests: each starts the real process binaries on its own LCM port (ttl=0).
 add_executable(test_sim_server_lcm test_sim_server_lcm.cc)

@@ -33,7 +33,7 @@ TEST(ScoredStiffness, APolicyScoresTheReturnTrainingGivesIt) {
   recorder.finish(a.metrics);
 
   PolicyStiffness again(p, false);
-  ScoredStiffness scored(again, cfg.reward, p.period_ticks());
+  ScoredStiffness scored(again, cfg.reward, p.clock());
   const EpisodeResult b = runner.run(episode(2.5, 3), scored);
   scored.finish(b.metrics);
   ASSERT_EQ(a.metrics.torque_digest(), b.metrics.torque_digest());  // the same episode
@@ -49,7 +49,7 @@ TEST(ScoredStiffness, AConstantKHasNoEmaTermAndTheEndItReached) {
   const TrainConfig cfg = TrainConfig::parse(p.file().config_text, "chair policy");
   EpisodeRunner runner;
   FixedStiffness stiff((Vector6d() << 6400, 6400, 6400, 640, 640, 640).finished());
-  ScoredStiffness scored(stiff, cfg.reward, p.period_ticks());
+  ScoredStiffness scored(stiff, cfg.reward, p.clock());
   const EpisodeResult r = runner.run(episode(0.5, 2), scored);
   scored.finish(r.metrics);
   ASSERT_TRUE(r.metrics.success());

@@ -111,7 +111,7 @@ int main(int argc, char** argv) {
           std::unique_ptr<StiffnessSource> inner;
           if (src.policy) inner = std::make_unique<PolicyStiffness>(policy, src.greedy);
           else inner = std::make_unique<FixedStiffness>(src.k);
-          ScoredStiffness scored(*inner, cfg.reward, policy.period_ticks());
+          ScoredStiffness scored(*inner, cfg.reward, policy.clock());
           EpisodeResult r = w->runner.run(c, scored);
           scored.finish(r.metrics);
           Score s;
