@@ -34,12 +34,6 @@ StiffnessVerdict ControllerCore::offer_stiffness(const StiffnessDecision& d, con
   return StiffnessVerdict::kApplied;
 }
 
-void ControllerCore::set_stiffness(const StiffnessPair& k) {
-  for (int a = 0; a < 2; ++a)
-    if (auto why = stiffness_fault(k[a])) throw std::invalid_argument("stiffness of arm " + std::to_string(a) + ": " + *why);
-  k_ = k;
-}
-
 void ControllerCore::begin(int64_t episode, const ArmStateView& v) {
   if (started_ && episode == episode_) return;
   if (ctl_) {

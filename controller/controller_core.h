@@ -2,8 +2,9 @@
 // in-process EpisodeRunner wires directly. It holds
 //  - the control mode (ControlMode) and, for the three laws, the TaskController;
 //  - the episodes' plans, one per episode, the first that is offered;
-//  - the stiffness in force, and the rule for replacing it (offer_stiffness): in range, and
-//    newer by episode, state tick and sender time than the one it replaces;
+//  - the stiffness in force, and the rule for replacing it (offer_stiffness, the one door for
+//    K, in-process and over the bus): in range, and newer by episode, state tick and sender
+//    time than the one it replaces;
 //  - the running episode and tick: a new episode starts its plan at its first state; states
 //    missed for longer than the driver's staleness limit mean the driver held the arms, so the
 //    plan waits for them (TaskController::resume_after_outage);
@@ -71,14 +72,11 @@ class ControllerCore {
   }
 
   // A decision replaces the K in force if it is in range and newer (see StiffnessVerdict). head:
-  // the newest state published so far, if any.
+  // the newest state published so far, if any (the in-process wiring: null, its states are its own).
   StiffnessVerdict offer_stiffness(const StiffnessDecision& d, const StateKey* head);
   // Whether the K in force was decided from this very state (lockstep waits for it).
   bool has_decision_for(int64_t episode, int64_t state_tick) const { return k_episode_ == episode && k_tick_ >= state_tick; }
   const StiffnessPair& stiffness() const { return k_; }
-  // The in-process wiring's K for the next tick (its StiffnessSource's, trusted and in order):
-  // throws std::invalid_argument naming the fault when out of range.
-  void set_stiffness(const StiffnessPair& k);
 
   // The command for state v of `episode`: starts the episode at its first state (its plan must
   // be known: ready_for), resumes the plan after an outage, then runs the law (or the hold).

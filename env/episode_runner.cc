@@ -7,6 +7,15 @@
 
 namespace davil {
 
+namespace {
+// The in-process source's K was refused by the controller's door: out of range, named.
+[[noreturn]] void refuse_stiffness(const StiffnessPair& k) {
+  for (int a = 0; a < 2; ++a)
+    if (auto why = stiffness_fault(k[a])) throw std::invalid_argument("stiffness of arm " + std::to_string(a) + ": " + *why);
+  throw std::logic_error("the controller refused an in-process stiffness decision");
+}
+}  // namespace
+
 ArmStateView view_of(const SimState& s) {
   ArmStateView v;
   v.tick = s.tick;
@@ -73,7 +82,8 @@ EpisodeResult EpisodeRunner::run(const EpisodeConfig& config, StiffnessSource& s
     const SimState& s = sim.state();
     ArmStateView v = view_of(s);
     const StiffnessPair K = stiffness.decide(v, ctl);
-    core.set_stiffness(K);
+    // Through the bus's door: the in-process sender decides at every tick, its clock its ticks.
+    if (core.offer_stiffness({K, 0, s.tick, s.tick + 1}, nullptr) != StiffnessVerdict::kApplied) refuse_stiffness(K);
     core.tick(0, v, {s.time, sim.guard().fallback(), sim.guard().applied(), sim.guard().rejected()}, &out);
     if (config.on_controller) config.on_controller(ctl);
     if (ctl.done() || (config.stop_when_dropped && ctl.metrics().dropped())) break;

@@ -137,9 +137,20 @@ TEST(ControllerCore, ADecisionReplacesTheKInForceOnlyWhenInRangeAndNewer) {
   core.add_plan(1, f.plan());
   f.run(core, 1, 1);
   EXPECT_EQ(core.offer_stiffness(decision(4000, 0, 40, now + 5), nullptr), StiffnessVerdict::kLate);
-  // The in-process path checks the same range.
+}
+
+// The in-process wiring's K comes through the same door: a source's K out of range stops the
+// episode at its first tick, with the arm and axis named.
+TEST(ControllerCore, AnInProcessSourcesKOutOfRangeIsRefusedAndNamed) {
+  struct Negative : StiffnessSource {
+    void reset(uint64_t) override {}
+    StiffnessPair at(int64_t) override { return {Vector6d::Constant(1000), Vector6d::Constant(-1)}; }
+  } negative;
+  EpisodeRunner runner;
+  EpisodeConfig c;
+  c.task = make_task("crate", 1.0, 3);
   try {
-    core.set_stiffness({Vector6d::Constant(1000), Vector6d::Constant(-1)});
+    runner.run(c, negative);
     ADD_FAILURE() << "a negative K was taken";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("arm 1: axis 0 is -1"), std::string::npos) << e.what();
