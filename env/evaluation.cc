@@ -96,12 +96,12 @@ Protocol::Protocol(const ProtocolOptions& options) : options_(options) {
                                  : method;
     const std::string policy_obj = base == method ? obj : "all";
     if (base == "ours" || base == "ours-no-ema" || base == "rl+ic") {
-      m.source = EvalMethod::Source::policy;
+      m.source = StiffnessSourceKind::kPolicy;
       m.law = base == "rl+ic" ? "ic" : "qp";
       const std::string stem = base == "rl+ic" ? "rl-ic" : base;
       m.policy = "policies/" + cond + "/" + stem + "_" + policy_obj + ".bin";
     } else if (method == "oic") {
-      m.source = EvalMethod::Source::uniform;
+      m.source = StiffnessSourceKind::kUniform;
     } else if (method == "ic" || method == "ic-osc") {
       m.law = method;
       m.k = default_stiffness();
@@ -114,9 +114,9 @@ Protocol::Protocol(const ProtocolOptions& options) : options_(options) {
     }
     std::ostringstream line;
     line << cond << " " << obj << " " << method << " law " << m.law << " ";
-    if (m.source == EvalMethod::Source::policy)
+    if (m.source == StiffnessSourceKind::kPolicy)
       line << "policy " << m.policy << " " << file_checksum(root + "/" + m.policy);
-    else if (m.source == EvalMethod::Source::uniform)
+    else if (m.source == StiffnessSourceKind::kUniform)
       line << "uniform";
     else
       line << "k " << m.k.transpose();

@@ -13,14 +13,14 @@
 #include <vector>
 
 #include "env/episode_csv.h"
+#include "policy/stiffness_source.h"
 
 namespace davil {
 
 // How one method gets its stiffness and which law it runs.
 struct EvalMethod {
-  enum class Source { fixed, uniform, policy };
   std::string law = "qp";      // qp | ic | ic-osc
-  Source source = Source::fixed;
+  StiffnessSourceKind source = StiffnessSourceKind::kFixed;
   Vector6d k = Vector6d::Zero();  // fixed
   std::string policy;          // policy file, relative to the protocol's root
   // Its line of the protocol's fingerprint: condition, object, method, law, and the K, "uniform"

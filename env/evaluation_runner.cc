@@ -20,7 +20,7 @@ EvaluationRunner::EvaluationRunner(const Protocol& protocol) : protocol_(protoco
   const std::string root = protocol.options().root.empty() ? "." : protocol.options().root;
   for (const auto& e : protocol.episodes()) {
     const EvalMethod& m = protocol.method(e);
-    if (m.source == EvalMethod::Source::policy && !policies_.count(m.policy))
+    if (m.source == StiffnessSourceKind::kPolicy && !policies_.count(m.policy))
       policies_[m.policy] = std::make_unique<Policy>(Policy::load(root + "/" + m.policy));
   }
 }
@@ -37,8 +37,8 @@ EpisodeRow run_on(EpisodeRunner& runner, Workspace& ws, const std::map<std::stri
   c.condition = ArmCondition::by_name(e.condition);
   c.controller.law = m.law;
   StiffnessSources sources;
-  StiffnessSource& K = sources.get(m.source == EvalMethod::Source::policy    ? StiffnessChoice::learned(*policies.at(m.policy))
-                                   : m.source == EvalMethod::Source::uniform ? StiffnessChoice::uniform()
+  StiffnessSource& K = sources.get(m.source == StiffnessSourceKind::kPolicy    ? StiffnessChoice::learned(*policies.at(m.policy))
+                                   : m.source == StiffnessSourceKind::kUniform ? StiffnessChoice::uniform()
                                                                              : StiffnessChoice::fixed(m.k));
   if (trace) record_trace(c, runner.scene(e.object, e.mass, c.condition.joint_friction), trace);
   EpisodeResult r = runner.run(c, K);

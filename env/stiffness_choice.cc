@@ -5,8 +5,8 @@
 namespace davil {
 
 StiffnessChoice::Kind StiffnessChoice::parse_kind(const std::string& name) {
-  if (name == "fixed") return Kind::kFixed;
-  if (name == "uniform") return Kind::kUniform;
+  // A policy is chosen by its file (--policy), not by this name.
+  if (name == "fixed" || name == "uniform") return parse_stiffness_source(name);
   throw std::invalid_argument("--k-source must be fixed or uniform, not '" + name + "'");
 }
 

@@ -13,7 +13,7 @@
 namespace davil {
 
 struct StiffnessChoice {
-  enum class Kind { kFixed, kUniform, kPolicy };
+  using Kind = StiffnessSourceKind;
   Kind kind = Kind::kFixed;
   Vector6d k = default_stiffness();  // kFixed
   const Policy* policy = nullptr;    // kPolicy; must outlive the sources

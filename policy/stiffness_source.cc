@@ -1,10 +1,18 @@
 #include "policy/stiffness_source.h"
 
 #include <random>
+#include <stdexcept>
 
 #include "robot/arm_state.h"
 
 namespace davil {
+
+StiffnessSourceKind parse_stiffness_source(const std::string& name) {
+  if (name == "fixed") return StiffnessSourceKind::kFixed;
+  if (name == "uniform") return StiffnessSourceKind::kUniform;
+  if (name == "policy") return StiffnessSourceKind::kPolicy;
+  throw std::invalid_argument("unknown stiffness source '" + name + "': valid sources are fixed, uniform, policy");
+}
 
 StiffnessPair StiffnessSource::decide(const ArmStateView& s, const TaskController&) { return at(s.tick); }
 

@@ -4,11 +4,18 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <string>
 
 #include "robot/stiffness.h"
 #include "robot/stiffness_bins.h"
 
 namespace davil {
+
+// Which source an episode's K comes from: one K (fixed), OIC's per-episode draw (uniform) or a
+// learned policy. The one list the tools, the evaluation protocol and the policy_server name.
+enum class StiffnessSourceKind { kFixed, kUniform, kPolicy };
+// "fixed" | "uniform" | "policy"; throws std::invalid_argument naming the valid ones.
+StiffnessSourceKind parse_stiffness_source(const std::string& name);
 
 struct ArmStateView;
 // Only named here: a source that reads the episode so far (the policy, the reward audit) gets it

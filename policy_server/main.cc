@@ -9,7 +9,7 @@ int main(int argc, char** argv) {
   davil::Flags flags("policy_server", "Publishes STIFFNESS for each episode from a stiffness source.");
   davil::PolicyNodeOptions o;
   flags.add("lcm-url", o.lcm_url, "LCM bus (keep ttl=0: traffic stays on this host)");
-  flags.add("source", o.source, "fixed (--k), uniform (OIC: each axis drawn per episode from the task seed) or policy (--policy FILE)");
+  flags.add("source", "uniform", "fixed (--k), uniform (OIC: each axis drawn per episode from the task seed) or policy (--policy FILE)");
   flags.add("policy", "", "a trained policy file (implies --source policy)");
   flags.add("k", "", "fixed source: kx,ky,kz,kphi,ktheta,kpsi (default 1500,1500,1500,150,150,150)");
   davil::add_run_id_flag(flags);
@@ -18,9 +18,9 @@ int main(int argc, char** argv) {
   if (!flags.parse(argc, argv, &code)) return code;
   return davil::run_process("policy_server", [&](const std::atomic<bool>& stop) {
     o.lcm_url = flags.str("lcm-url");
-    o.source = flags.str("source");
+    o.source = davil::parse_stiffness_source(flags.str("source"));
     o.policy_file = flags.str("policy");
-    if (!o.policy_file.empty()) o.source = "policy";
+    if (!o.policy_file.empty()) o.source = davil::StiffnessSourceKind::kPolicy;
     if (!flags.str("k").empty()) o.fixed_k = davil::parse_stiffness(flags.str("k"));
     o.rate_hz = flags.num("rate");
     o.run_id = davil::run_id_from_flags(flags);

@@ -36,15 +36,14 @@ class PolicyNode : public LcmNode {
  public:
   explicit PolicyNode(const PolicyNodeOptions& o) : run_(o.run_id), lcm_(o.lcm_url), health_(lcm_, "policy_server") {
     require_good(lcm_, o.lcm_url);
-    if (o.source == "policy") {
+    if (o.source == StiffnessSourceKind::kPolicy) {
       if (o.policy_file.empty()) throw std::invalid_argument("--source policy needs --policy FILE");
       // A missing or foreign file is an error at start. Greedy: each axis' most likely bin.
       policy_.emplace(Policy::load(o.policy_file), true);
       clock_ = policy_->policy().clock();
     } else {
-      if (o.source == "fixed") source_ = std::make_unique<FixedStiffness>(o.fixed_k);
-      else if (o.source == "uniform") source_ = std::make_unique<UniformStiffness>(oic_stiffness());
-      else throw std::invalid_argument("unknown stiffness source '" + o.source + "': valid sources are fixed, uniform, policy");
+      if (o.source == StiffnessSourceKind::kFixed) source_ = std::make_unique<FixedStiffness>(o.fixed_k);
+      else source_ = std::make_unique<UniformStiffness>(oic_stiffness());
       clock_ = DecisionClock::at_rate(o.rate_hz);
     }
     subs_.add(lcm_, channel::kTaskRequest, this, &PolicyNode::on_task);

@@ -21,7 +21,7 @@ namespace davil {
 
 struct PolicyNodeOptions {
   std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
-  std::string source = "uniform";  // fixed | uniform | policy
+  StiffnessSourceKind source = StiffnessSourceKind::kUniform;
   Vector6d fixed_k = default_stiffness();
   std::string policy_file;         // source policy
   double rate_hz = 50;             // fixed and uniform; a policy file names its own rate

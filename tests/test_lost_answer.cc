@@ -108,7 +108,7 @@ TEST(LostAnswer, ThePolicyServerSendsItsDecisionAgainForARepublishedDecisionStat
   Listener out(url, channel::kStiffness);
   PolicyNodeOptions o;
   o.lcm_url = url;
-  o.source = "fixed";
+  o.source = StiffnessSourceKind::kFixed;
   o.rate_hz = 50;  // a decision every 20 ticks
   o.run_id = kRun;
   auto node = make_policy_node(o);

@@ -90,7 +90,7 @@ TEST(PolicyRejoin, ARestartedServerDecidesFromTheControllersK) {
   };
   PolicyNodeOptions o;
   o.lcm_url = url;
-  o.source = "policy";
+  o.source = StiffnessSourceKind::kPolicy;
   o.policy_file = path;
   o.run_id = kRun;
   auto node = make_policy_node(o);

@@ -52,6 +52,20 @@ TEST(StiffnessChoice, TheKSourceFlagIsFixedOrUniform) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("'oic'"), std::string::npos);
   }
+  EXPECT_THROW(StiffnessChoice::parse_kind("policy"), std::invalid_argument);  // a policy comes by its file
+}
+
+// The policy_server's --source and the protocol name the same three sources.
+TEST(StiffnessChoice, TheSourcesAreFixedUniformAndPolicy) {
+  EXPECT_EQ(parse_stiffness_source("fixed"), StiffnessSourceKind::kFixed);
+  EXPECT_EQ(parse_stiffness_source("uniform"), StiffnessSourceKind::kUniform);
+  EXPECT_EQ(parse_stiffness_source("policy"), StiffnessSourceKind::kPolicy);
+  try {
+    parse_stiffness_source("Fixed");
+    ADD_FAILURE();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'Fixed': valid sources are fixed, uniform, policy"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
