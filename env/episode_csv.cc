@@ -1,5 +1,6 @@
 #include "env/episode_csv.h"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -7,16 +8,67 @@
 #include <iterator>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
+#include <variant>
 
 #include "env/workspace.h"
 
 namespace davil {
 
+namespace {
+
+// The schema, declared once: each column's name, its printf conversion and the row's field. The
+// header, the writer and the reader are all read off this table.
+using Field = std::variant<std::string*, double*, int*, long long*>;
+struct Column {
+  const char* name;
+  const char* format;
+  Field (*field)(EpisodeRow&);
+};
+
+#define DAVIL_COLUMN(name, format, member) {name, format, [](EpisodeRow& r) -> Field { return &r.member; }}
+const std::array<Column, 30> kColumns{{
+    DAVIL_COLUMN("method", "%s", method),
+    DAVIL_COLUMN("object", "%s", object),
+    DAVIL_COLUMN("mass", "%g", mass),
+    DAVIL_COLUMN("condition", "%s", condition),
+    DAVIL_COLUMN("seed", "%lld", seed),
+    DAVIL_COLUMN("grasp", "%d", grasp),
+    DAVIL_COLUMN("goal_x", "%.6f", goal_x),
+    DAVIL_COLUMN("goal_y", "%.6f", goal_y),
+    DAVIL_COLUMN("goal_z", "%.6f", goal_z),
+    DAVIL_COLUMN("goal_yaw", "%.6f", goal_yaw),
+    DAVIL_COLUMN("waypoint_z", "%.6f", waypoint_z),
+    DAVIL_COLUMN("tracking_error", "%.7f", tracking_error),
+    DAVIL_COLUMN("carry_error", "%.7f", carry_error),
+    DAVIL_COLUMN("ee_error_l", "%.7f", ee_error_l),
+    DAVIL_COLUMN("ee_error_r", "%.7f", ee_error_r),
+    DAVIL_COLUMN("max_object_error", "%.7f", max_object_error),
+    DAVIL_COLUMN("success", "%d", success),
+    DAVIL_COLUMN("dropped", "%d", dropped),
+    DAVIL_COLUMN("infeasible_ticks", "%lld", infeasible_ticks),
+    DAVIL_COLUMN("max_abs_torque", "%.4f", max_abs_torque),
+    DAVIL_COLUMN("max_internal_force", "%.4f", max_internal_force),
+    DAVIL_COLUMN("wall_s", "%.3f", wall_s),
+    DAVIL_COLUMN("k_x", "%g", k[0]),
+    DAVIL_COLUMN("k_y", "%g", k[1]),
+    DAVIL_COLUMN("k_z", "%g", k[2]),
+    DAVIL_COLUMN("k_phi", "%g", k[3]),
+    DAVIL_COLUMN("k_theta", "%g", k[4]),
+    DAVIL_COLUMN("k_psi", "%g", k[5]),
+    DAVIL_COLUMN("joint_limit_excess", "%.6f", joint_limit_excess),
+    DAVIL_COLUMN("joint_speed_ratio", "%.4f", joint_speed_ratio),
+}};
+#undef DAVIL_COLUMN
+
+}  // namespace
+
 const std::string& episode_csv_header() {
-  static const std::string h =
-      "method,object,mass,condition,seed,grasp,goal_x,goal_y,goal_z,goal_yaw,waypoint_z,tracking_error,carry_error,"
-      "ee_error_l,ee_error_r,max_object_error,success,dropped,infeasible_ticks,max_abs_torque,max_internal_force,"
-      "wall_s,k_x,k_y,k_z,k_phi,k_theta,k_psi,joint_limit_excess,joint_speed_ratio";
+  static const std::string h = [] {
+    std::string joined;
+    for (const Column& c : kColumns) joined += (joined.empty() ? "" : ",") + std::string(c.name);
+    return joined;
+  }();
   return h;
 }
 
@@ -59,15 +111,18 @@ EpisodeRow episode_row(const std::string& method, const std::string& condition, 
 }
 
 std::string to_csv(const EpisodeRow& r) {
-  char buf[1024];
-  std::snprintf(buf, sizeof buf,
-                "%s,%s,%g,%s,%lld,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.7f,%.7f,%.7f,%.7f,%.7f,%d,%d,%lld,%.4f,%.4f,%.3f,"
-                "%g,%g,%g,%g,%g,%g,%.6f,%.4f",
-                r.method.c_str(), r.object.c_str(), r.mass, r.condition.c_str(), r.seed, r.grasp, r.goal_x, r.goal_y,
-                r.goal_z, r.goal_yaw, r.waypoint_z, r.tracking_error, r.carry_error, r.ee_error_l, r.ee_error_r,
-                r.max_object_error, r.success, r.dropped, r.infeasible_ticks, r.max_abs_torque, r.max_internal_force,
-                r.wall_s, r.k[0], r.k[1], r.k[2], r.k[3], r.k[4], r.k[5], r.joint_limit_excess, r.joint_speed_ratio);
-  return buf;
+  EpisodeRow& row = const_cast<EpisodeRow&>(r);  // the table's fields are only read here
+  std::string line;
+  char buf[256];
+  for (const Column& c : kColumns) {
+    std::visit([&](auto* v) {
+      if constexpr (std::is_same_v<decltype(v), std::string*>) std::snprintf(buf, sizeof buf, c.format, v->c_str());
+      else std::snprintf(buf, sizeof buf, c.format, *v);
+    }, c.field(row));
+    if (!line.empty()) line += ',';
+    line += buf;
+  }
+  return line;
 }
 
 EpisodeRow parse_csv_row(const std::string& line, int n) {
@@ -76,7 +131,7 @@ EpisodeRow parse_csv_row(const std::string& line, int n) {
   std::string cell;
   while (std::getline(ss, cell, ',')) f.push_back(cell);
   if (!line.empty() && line.back() == ',') f.push_back("");
-  const size_t want = 30;
+  const size_t want = kColumns.size();
   auto where = [&](size_t c) { return "episode CSV line " + std::to_string(n) + " column " + std::to_string(c + 1); };
   if (f.size() != want)
     throw std::runtime_error("episode CSV line " + std::to_string(n) + ": " + std::to_string(f.size()) + " columns, expected " + std::to_string(want));
@@ -87,24 +142,12 @@ EpisodeRow parse_csv_row(const std::string& line, int n) {
     return v;
   };
   EpisodeRow r;
-  r.method = f[0];
-  r.object = f[1];
-  r.mass = num(2);
-  r.condition = f[3];
-  r.seed = (long long)num(4);
-  r.grasp = int(num(5));
-  double* dst[] = {&r.goal_x, &r.goal_y, &r.goal_z, &r.goal_yaw, &r.waypoint_z, &r.tracking_error, &r.carry_error,
-                   &r.ee_error_l, &r.ee_error_r, &r.max_object_error};
-  for (size_t i = 0; i < 10; ++i) *dst[i] = num(6 + i);
-  r.success = int(num(16));
-  r.dropped = int(num(17));
-  r.infeasible_ticks = (long long)num(18);
-  r.max_abs_torque = num(19);
-  r.max_internal_force = num(20);
-  r.wall_s = num(21);
-  for (int k = 0; k < 6; ++k) r.k[k] = num(22 + k);
-  r.joint_limit_excess = num(28);
-  r.joint_speed_ratio = num(29);
+  for (size_t c = 0; c < want; ++c)
+    std::visit([&](auto* v) {
+      using T = std::remove_pointer_t<decltype(v)>;
+      if constexpr (std::is_same_v<T, std::string>) *v = f[c];
+      else *v = T(num(c));
+    }, kColumns[c].field(r));
   return r;
 }
 
