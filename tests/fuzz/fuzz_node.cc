@@ -45,7 +45,7 @@ std::unique_ptr<davil::LcmNode> make() {
   davil::PolicyNodeOptions o;
   o.lcm_url = url;
   o.run_id = kRunId;
-  o.source = "policy";
+  o.source = davil::StiffnessSourceKind::kPolicy;
   o.policy_file = std::string(DAVIL_SOURCE_DIR) + "/policies/ideal/ours_chair.bin";
   return davil::make_policy_node(o);
 }
